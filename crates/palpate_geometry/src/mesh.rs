@@ -1,0 +1,288 @@
+//! Triangle meshes: loading from OBJ and STL, writing OBJ, and the parry
+//! `TriMesh` used for exact distance and ray queries.
+
+use std::path::{Path, PathBuf};
+
+use crate::convert::point_to_glam;
+use crate::math::{Point3, Real, Vector3};
+use parry3d_f64::shape::{TriMesh, TriMeshFlags};
+
+/// Why a mesh could not be loaded or used. Every variant names the file.
+#[derive(Debug, thiserror::Error)]
+pub enum MeshError {
+    /// The file could not be read or parsed.
+    #[error("{path}: cannot read mesh: {reason}")]
+    Read {
+        /// The mesh file.
+        path: PathBuf,
+        /// What the parser or the file system said.
+        reason: String,
+    },
+    /// The file has an extension palpate does not load.
+    #[error("{path}: unsupported mesh format (expected .obj or .stl)")]
+    UnsupportedFormat {
+        /// The mesh file.
+        path: PathBuf,
+    },
+    /// The mesh is empty, references missing vertices, or holds NaN.
+    #[error("{path}: invalid mesh: {reason}")]
+    Invalid {
+        /// The mesh file, or `<memory>` for a mesh built in code.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
+}
+
+/// An indexed triangle mesh, counter-clockwise faces seen from outside.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TriangleMesh {
+    /// Vertex positions (m).
+    pub vertices: Vec<Point3<Real>>,
+    /// Vertex indices of each triangle, counter-clockwise seen from outside.
+    pub triangles: Vec<[u32; 3]>,
+}
+
+impl TriangleMesh {
+    /// Checks that the mesh is non-empty, indices are in range and
+    /// coordinates finite. `origin` names the file in the error.
+    pub fn validate(&self, origin: &Path) -> Result<(), MeshError> {
+        let invalid = |reason: String| MeshError::Invalid {
+            path: origin.to_path_buf(),
+            reason,
+        };
+        if self.vertices.is_empty() || self.triangles.is_empty() {
+            return Err(invalid("no triangles".into()));
+        }
+        if let Some(i) = self
+            .vertices
+            .iter()
+            .position(|v| !v.coords.iter().all(|c| c.is_finite()))
+        {
+            return Err(invalid(format!("vertex {i} is not finite")));
+        }
+        let n = self.vertices.len() as u64;
+        if let Some(t) = self
+            .triangles
+            .iter()
+            .position(|t| t.iter().any(|&i| u64::from(i) >= n))
+        {
+            return Err(invalid(format!(
+                "triangle {t} references a vertex beyond {n}"
+            )));
+        }
+        Ok(())
+    }
+
+    /// Loads a mesh from an `.obj` or `.stl` file (by extension).
+    pub fn load(path: &Path) -> Result<Self, MeshError> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        let mesh = match ext.as_deref() {
+            Some("obj") => Self::load_obj(path)?,
+            Some("stl") => Self::load_stl(path)?,
+            _ => {
+                return Err(MeshError::UnsupportedFormat {
+                    path: path.to_path_buf(),
+                });
+            }
+        };
+        mesh.validate(path)?;
+        Ok(mesh)
+    }
+
+    fn load_obj(path: &Path) -> Result<Self, MeshError> {
+        let options = tobj::LoadOptions {
+            triangulate: true,
+            single_index: true,
+            ..Default::default()
+        };
+        let (models, _) = tobj::load_obj(path, &options).map_err(|e| MeshError::Read {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        let mut mesh = Self {
+            vertices: Vec::new(),
+            triangles: Vec::new(),
+        };
+        for model in models {
+            let base = mesh.vertices.len() as u32;
+            mesh.vertices.extend(
+                model
+                    .mesh
+                    .positions
+                    .chunks_exact(3)
+                    .map(|p| Point3::new(Real::from(p[0]), Real::from(p[1]), Real::from(p[2]))),
+            );
+            mesh.triangles.extend(
+                model
+                    .mesh
+                    .indices
+                    .chunks_exact(3)
+                    .map(|t| [base + t[0], base + t[1], base + t[2]]),
+            );
+        }
+        Ok(mesh)
+    }
+
+    fn load_stl(path: &Path) -> Result<Self, MeshError> {
+        let read_err = |reason: String| MeshError::Read {
+            path: path.to_path_buf(),
+            reason,
+        };
+        let mut file = std::fs::File::open(path).map_err(|e| read_err(e.to_string()))?;
+        let stl = stl_io::read_stl(&mut file).map_err(|e| read_err(e.to_string()))?;
+        Ok(Self {
+            vertices: stl
+                .vertices
+                .iter()
+                .map(|v| Point3::new(Real::from(v[0]), Real::from(v[1]), Real::from(v[2])))
+                .collect(),
+            triangles: stl
+                .faces
+                .iter()
+                .map(|f| f.vertices.map(|i| i as u32))
+                .collect(),
+        })
+    }
+
+    /// The mesh as Wavefront OBJ text (`v` and 1-based `f` lines), with
+    /// vertices printed to 0.1 um so files are stable and diffable.
+    #[must_use]
+    pub fn to_obj_string(&self, header: &str) -> String {
+        use std::fmt::Write;
+        let mut out = String::new();
+        for line in header.lines() {
+            let _ = writeln!(out, "# {line}");
+        }
+        for v in &self.vertices {
+            let _ = writeln!(out, "v {:.7} {:.7} {:.7}", v.x, v.y, v.z);
+        }
+        for t in &self.triangles {
+            let _ = writeln!(out, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1);
+        }
+        out
+    }
+
+    /// The outward unit normal of triangle `t` (zero for a degenerate one).
+    #[must_use]
+    pub fn triangle_normal(&self, t: usize) -> Vector3<Real> {
+        let [a, b, c] = self.triangles[t].map(|i| self.vertices[i as usize]);
+        (b - a)
+            .cross(&(c - a))
+            .try_normalize(0.0)
+            .unwrap_or_else(Vector3::zeros)
+    }
+
+    /// The enclosed volume (m^3) by the divergence theorem: positive for a
+    /// closed mesh whose faces point outwards.
+    #[must_use]
+    pub fn signed_volume(&self) -> Real {
+        self.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| self.vertices[i as usize].coords);
+                a.dot(&b.cross(&c)) / 6.0
+            })
+            .sum()
+    }
+
+    /// Axis-aligned bounds `(min, max)`.
+    #[must_use]
+    pub fn bounds(&self) -> (Point3<Real>, Point3<Real>) {
+        let mut lo = Point3::from([Real::INFINITY; 3]);
+        let mut hi = Point3::from([Real::NEG_INFINITY; 3]);
+        for v in &self.vertices {
+            lo = lo.inf(v);
+            hi = hi.sup(v);
+        }
+        (lo, hi)
+    }
+
+    /// The mesh as a parry `TriMesh` with pseudo-normals, so that
+    /// point queries with `solid = true` tell inside from outside.
+    pub fn to_parry(&self, origin: &Path) -> Result<TriMesh, MeshError> {
+        self.validate(origin)?;
+        let vertices = self.vertices.iter().map(point_to_glam).collect();
+        TriMesh::with_flags(
+            vertices,
+            self.triangles.clone(),
+            TriMeshFlags::ORIENTED | TriMeshFlags::MERGE_DUPLICATE_VERTICES,
+        )
+        .map_err(|e| MeshError::Invalid {
+            path: origin.to_path_buf(),
+            reason: format!("{e:?}"),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A unit cube, faces outward.
+    pub(crate) fn cube() -> TriangleMesh {
+        let v = |x, y, z| Point3::new(x, y, z);
+        TriangleMesh {
+            vertices: vec![
+                v(0., 0., 0.),
+                v(1., 0., 0.),
+                v(1., 1., 0.),
+                v(0., 1., 0.),
+                v(0., 0., 1.),
+                v(1., 0., 1.),
+                v(1., 1., 1.),
+                v(0., 1., 1.),
+            ],
+            triangles: vec![
+                [0, 2, 1],
+                [0, 3, 2],
+                [4, 5, 6],
+                [4, 6, 7],
+                [0, 1, 5],
+                [0, 5, 4],
+                [1, 2, 6],
+                [1, 6, 5],
+                [2, 3, 7],
+                [2, 7, 6],
+                [3, 0, 4],
+                [3, 4, 7],
+            ],
+        }
+    }
+
+    #[test]
+    fn cube_volume_is_one() {
+        assert!((cube().signed_volume() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn obj_round_trip() {
+        let dir = std::env::temp_dir().join(format!("palpate_mesh_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("cube.obj");
+        std::fs::write(&path, cube().to_obj_string("unit cube")).unwrap();
+        let back = TriangleMesh::load(&path).unwrap();
+        assert_eq!(back.triangles.len(), 12);
+        assert!((back.signed_volume() - 1.0).abs() < 1e-9);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn missing_file_names_the_path() {
+        let err = TriangleMesh::load(Path::new("/nonexistent/mug.obj")).unwrap_err();
+        assert!(err.to_string().contains("/nonexistent/mug.obj"));
+    }
+
+    #[test]
+    fn parry_trimesh_tells_inside_from_outside() {
+        use parry3d_f64::query::PointQuery;
+        let mesh = cube().to_parry(Path::new("<memory>")).unwrap();
+        let inside = mesh.project_local_point(parry3d_f64::math::Vector::new(0.5, 0.5, 0.5), true);
+        assert!(inside.is_inside);
+        let outside = mesh.project_local_point(parry3d_f64::math::Vector::new(1.5, 0.5, 0.5), true);
+        assert!(!outside.is_inside);
+    }
+}
