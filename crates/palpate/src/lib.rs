@@ -1,0 +1,1 @@
+//! The palpate orchestrator: scenarios, the re-planning loop, the three strategies, and the palpate binary.

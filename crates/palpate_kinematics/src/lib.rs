@@ -1,0 +1,1 @@
+//! Robot kinematics from URDF: forward kinematics, Jacobians, chains, limits, inverse kinematics.

@@ -1,0 +1,1 @@
+//! The physics testbed (rapier): executes trajectories with per-joint torque contact sensing, a depth camera, grasp execution.
