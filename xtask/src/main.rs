@@ -1,0 +1,38 @@
+//! `cargo xtask <task>`: repository tasks for palpate that produce committed
+//! artefacts (the mug mesh, the scenario's grasp). One module per task; each
+//! task is a plain function over a small argument struct.
+
+mod mesh_topology;
+mod mug;
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+/// Repository tasks for palpate.
+#[derive(Debug, Parser)]
+#[command(name = "xtask", about = "Repository tasks for palpate")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Debug, Subcommand)]
+enum Task {
+    /// Generate the mug mesh from its documented parameters (docs/mug.md).
+    Mug(mug::MugArgs),
+}
+
+fn main() -> anyhow::Result<()> {
+    match Cli::parse().task {
+        Task::Mug(args) => mug::run(&args),
+    }
+}
+
+/// The workspace root: the parent of this crate's manifest directory.
+fn project_root() -> PathBuf {
+    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    manifest
+        .parent()
+        .map_or_else(|| manifest.clone(), std::path::Path::to_path_buf)
+}
