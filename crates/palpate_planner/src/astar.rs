@@ -1,0 +1,302 @@
+//! A* over any graph that can list a node's successors on demand.
+//!
+//! The graph is asked for successors only when A* expands a node, which is
+//! what lets the PRM connect and validate its edges lazily during the query
+//! (Section IV-B: "we incrementally build connections between neighbouring
+//! nodes during the query phase").
+
+use crate::problem::Termination;
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashMap};
+
+/// A graph A* can search. Nodes are `usize` ids.
+pub trait Graph {
+    /// Appends to `out` the successors of `node` with the cost of the edge to
+    /// each (finite, non-negative). Called once per expanded node.
+    fn successors(&mut self, node: usize, out: &mut Vec<(usize, f64)>);
+
+    /// Estimated cost from `node` to the goal (0 for the goal). A* returns a
+    /// minimum-cost path when this never overestimates.
+    fn heuristic(&mut self, node: usize) -> f64;
+}
+
+/// How an A* search ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SearchStatus {
+    /// The goal was reached: the node ids from start to goal and the cost.
+    Found {
+        /// Node ids, start first, goal last.
+        path: Vec<usize>,
+        /// Sum of the edge costs.
+        cost: f64,
+    },
+    /// Every node reachable from the start was expanded; the goal is not
+    /// among them.
+    Exhausted,
+    /// The termination condition stopped the search.
+    Stopped,
+}
+
+/// The result of [`astar`]: how it ended and the search tree it grew.
+#[derive(Debug, Clone)]
+pub struct SearchResult {
+    /// How the search ended.
+    pub status: SearchStatus,
+    /// Number of node expansions.
+    pub expansions: usize,
+    /// Best known parent and cost-to-come of every reached node.
+    tree: HashMap<usize, (usize, f64)>,
+    start: usize,
+}
+
+impl SearchResult {
+    /// The nodes the search reached (start included), in ascending id order.
+    #[must_use]
+    pub fn reached(&self) -> Vec<usize> {
+        let mut nodes: Vec<usize> = self.tree.keys().copied().collect();
+        nodes.sort_unstable();
+        nodes
+    }
+
+    /// The best known path from the start to `node`, if it was reached.
+    #[must_use]
+    pub fn path_to(&self, node: usize) -> Option<Vec<usize>> {
+        self.tree.get(&node)?;
+        let mut path = vec![node];
+        let mut at = node;
+        while at != self.start {
+            at = self.tree[&at].0;
+            path.push(at);
+        }
+        path.reverse();
+        Some(path)
+    }
+
+    /// Cost-to-come of `node`, if it was reached.
+    #[must_use]
+    pub fn cost_to(&self, node: usize) -> Option<f64> {
+        self.tree.get(&node).map(|&(_, g)| g)
+    }
+}
+
+/// An open-list entry ordered by smallest `f`, then largest `g` (deeper
+/// first), then smallest id, so that the search order is fully determined.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Entry {
+    f: f64,
+    g: f64,
+    node: usize,
+}
+
+impl Eq for Entry {}
+
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .f
+            .total_cmp(&self.f)
+            .then(self.g.total_cmp(&other.g))
+            .then(other.node.cmp(&self.node))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// A* from `start` to `goal` over `graph`, stopping when `termination` is
+/// reached (counting node expansions as iterations, starting from
+/// `iterations_spent`).
+///
+/// Nodes may be expanded again when a cheaper path to them is found later
+/// (needed when the heuristic is admissible but not consistent), so the
+/// returned path is of minimum cost whenever the heuristic is admissible.
+pub fn astar<G: Graph + ?Sized>(
+    graph: &mut G,
+    start: usize,
+    goal: usize,
+    termination: &Termination,
+    iterations_spent: usize,
+) -> SearchResult {
+    let mut tree: HashMap<usize, (usize, f64)> = HashMap::from([(start, (start, 0.0))]);
+    let mut open = BinaryHeap::from([Entry {
+        f: graph.heuristic(start),
+        g: 0.0,
+        node: start,
+    }]);
+    let mut successors = Vec::new();
+    let mut expansions = 0;
+    let status = loop {
+        let Some(Entry { g, node, .. }) = open.pop() else {
+            break SearchStatus::Exhausted;
+        };
+        if g > tree[&node].1 {
+            continue; // A stale entry: a cheaper path to `node` was found.
+        }
+        if node == goal {
+            break SearchStatus::Found {
+                path: Vec::new(),
+                cost: g,
+            };
+        }
+        if termination.reached(iterations_spent + expansions) {
+            break SearchStatus::Stopped;
+        }
+        expansions += 1;
+        successors.clear();
+        graph.successors(node, &mut successors);
+        for &(next, cost) in &successors {
+            debug_assert!(cost >= 0.0 && cost.is_finite(), "edge cost {cost}");
+            let g_next = g + cost;
+            if tree.get(&next).is_some_and(|&(_, known)| known <= g_next) {
+                continue;
+            }
+            tree.insert(next, (node, g_next));
+            open.push(Entry {
+                f: g_next + graph.heuristic(next),
+                g: g_next,
+                node: next,
+            });
+        }
+    };
+    let mut result = SearchResult {
+        status,
+        expansions,
+        tree,
+        start,
+    };
+    if let SearchStatus::Found { cost, .. } = result.status {
+        let path = result.path_to(goal).unwrap_or_default();
+        result.status = SearchStatus::Found { path, cost };
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+    use proptest::test_runner::RngSeed;
+
+    /// An explicit weighted digraph with a given heuristic.
+    struct Explicit {
+        edges: Vec<Vec<(usize, f64)>>,
+        h: Vec<f64>,
+    }
+
+    impl Graph for Explicit {
+        fn successors(&mut self, node: usize, out: &mut Vec<(usize, f64)>) {
+            out.extend_from_slice(&self.edges[node]);
+        }
+        fn heuristic(&mut self, node: usize) -> f64 {
+            self.h[node]
+        }
+    }
+
+    fn dijkstra(edges: &[Vec<(usize, f64)>], start: usize, goal: usize) -> Option<f64> {
+        let mut graph = Explicit {
+            edges: edges.to_vec(),
+            h: vec![0.0; edges.len()],
+        };
+        match astar(&mut graph, start, goal, &Termination::none(), 0).status {
+            SearchStatus::Found { cost, .. } => Some(cost),
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn finds_the_cheaper_detour() {
+        // 0 -> 1 -> 3 costs 2 + 2; 0 -> 2 -> 3 costs 1 + 1.5.
+        let edges = vec![
+            vec![(1, 2.0), (2, 1.0)],
+            vec![(3, 2.0)],
+            vec![(3, 1.5)],
+            vec![],
+        ];
+        let mut graph = Explicit {
+            edges,
+            h: vec![2.0, 1.0, 1.0, 0.0],
+        };
+        let result = astar(&mut graph, 0, 3, &Termination::none(), 0);
+        assert_eq!(
+            result.status,
+            SearchStatus::Found {
+                path: vec![0, 2, 3],
+                cost: 2.5
+            }
+        );
+    }
+
+    #[test]
+    fn disconnected_goal_exhausts() {
+        let mut graph = Explicit {
+            edges: vec![vec![(1, 1.0)], vec![(0, 1.0)], vec![]],
+            h: vec![0.0; 3],
+        };
+        let result = astar(&mut graph, 0, 2, &Termination::none(), 0);
+        assert_eq!(result.status, SearchStatus::Exhausted);
+        assert_eq!(result.reached(), vec![0, 1]);
+        assert_eq!(result.path_to(1), Some(vec![0, 1]));
+    }
+
+    #[test]
+    fn iteration_cap_stops() {
+        let n = 50;
+        let edges = (0..n)
+            .map(|i| {
+                if i + 1 < n {
+                    vec![(i + 1, 1.0)]
+                } else {
+                    vec![]
+                }
+            })
+            .collect();
+        let mut graph = Explicit {
+            edges,
+            h: vec![0.0; n],
+        };
+        let result = astar(
+            &mut graph,
+            0,
+            n - 1,
+            &Termination::none().with_max_iterations(5),
+            0,
+        );
+        assert_eq!(result.status, SearchStatus::Stopped);
+        assert_eq!(result.expansions, 5);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, rng_seed: RngSeed::Fixed(9), ..ProptestConfig::default() })]
+        /// With an admissible heuristic (a fraction of the true cost-to-go)
+        /// A* finds the same cost as Dijkstra.
+        #[test]
+        fn admissible_heuristic_is_optimal(
+            raw in proptest::collection::vec((0usize..12, 0usize..12, 0.1..10.0f64), 10..60),
+            fraction in 0.0..1.0f64,
+        ) {
+            let n = 12;
+            let mut edges = vec![Vec::new(); n];
+            for &(a, b, w) in &raw {
+                edges[a].push((b, w));
+            }
+            let goal = n - 1;
+            let h: Vec<f64> = (0..n)
+                .map(|s| fraction * dijkstra(&edges, s, goal).unwrap_or(0.0))
+                .collect();
+            let best = dijkstra(&edges, 0, goal);
+            let mut graph = Explicit { edges, h };
+            let found = match astar(&mut graph, 0, goal, &Termination::none(), 0).status {
+                SearchStatus::Found { cost, .. } => Some(cost),
+                _ => None,
+            };
+            match (best, found) {
+                (Some(a), Some(b)) => prop_assert!((a - b).abs() < 1e-9),
+                (None, None) => {}
+                other => prop_assert!(false, "{other:?}"),
+            }
+        }
+    }
+}

@@ -1,0 +1,470 @@
+//! A multi-query probabilistic roadmap with lazy, parallel edge validation.
+//!
+//! - **Learning** ([`Prm::grow_roadmap`]) only samples states and checks
+//!   their validity, in parallel. No edge is built.
+//! - **Query** ([`Prm::solve`]) adds the start and goal, then runs [`astar`]
+//!   over the roadmap's k-nearest-neighbour graph. A node's neighbours are
+//!   found, their motion costs computed and their motions validated only
+//!   when A* expands the node (in parallel over the neighbours); validated
+//!   motions are cached. This is the incremental connection of Section IV-B.
+//! - **Reuse**: [`Prm::clear_query`] drops the start and goal but keeps the
+//!   samples and the validated motions, so the next query (re-planning after a
+//!   touch) starts from the same roadmap. [`Prm::set_validity_checker`]
+//!   swaps the environment (e.g. the object moved to a new most-likely pose):
+//!   the samples stay, their validity is re-checked, the motion cache is
+//!   dropped.
+//!
+//! Determinism: samples are drawn from the caller's generator in sequence,
+//! and every parallel task is a pure function of its inputs whose results are
+//! gathered in order, so the same seed gives the same path whatever the
+//! number of threads.
+
+use crate::astar::{Graph, SearchStatus, astar};
+use crate::objective::Objective;
+use crate::problem::{PlanOutcome, Planner, Problem, Termination};
+use crate::space::StateSpace;
+use crate::validity::{MotionValidator, ValidityChecker};
+use palpate_geometry::rng::SeededRng;
+use rayon::prelude::*;
+use std::collections::HashMap;
+
+/// Parameters of a [`Prm`].
+#[derive(Debug, Clone, PartialEq, serde::Deserialize, serde::Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PrmParams {
+    /// Samples drawn per roadmap growth (default 500).
+    pub batch_nodes: usize,
+    /// Roadmap capacity: when the search exhausts a roadmap of this many
+    /// samples the query ends with [`PlanOutcome::NoPath`] (default 5000).
+    pub max_nodes: usize,
+    /// Neighbours tried from each expanded node: its `neighbours` nearest
+    /// valid states in the space's distance (default 10).
+    pub neighbours: usize,
+    /// Neighbours farther than this are not tried (default infinite).
+    pub max_edge_distance: f64,
+}
+
+impl Default for PrmParams {
+    fn default() -> Self {
+        Self {
+            batch_nodes: 500,
+            max_nodes: 5000,
+            neighbours: 10,
+            max_edge_distance: f64::INFINITY,
+        }
+    }
+}
+
+/// Counters of the work a [`Prm`] did since it was built.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct PrmStats {
+    /// States whose validity was checked (samples and query states).
+    pub state_checks: usize,
+    /// Motions validated with the motion validator.
+    pub motion_checks: usize,
+    /// A* node expansions.
+    pub expansions: usize,
+}
+
+/// Node id of the query's start; the goal is [`GOAL`], roadmap sample `i` is
+/// `FIRST_SAMPLE + i`. Fixed ids keep cached motions valid while the roadmap
+/// grows.
+const START: usize = 0;
+const GOAL: usize = 1;
+const FIRST_SAMPLE: usize = 2;
+
+/// A multi-query PRM over the space `S`, with validity checker `V`, motion
+/// validator `M` and objective `O` (see the module documentation).
+#[derive(Debug)]
+pub struct Prm<S, V, M, O> {
+    space: S,
+    checker: V,
+    motion: M,
+    objective: O,
+    params: PrmParams,
+    samples: Vec<Vec<f64>>,
+    valid: Vec<bool>,
+    query: Option<[Vec<f64>; 2]>,
+    /// k-nearest lists of expanded nodes (cleared when the roadmap grows).
+    neighbours: HashMap<usize, Vec<usize>>,
+    /// Roadmap nodes that have a query node among their k nearest, so that
+    /// the goal is reachable from the nodes it would have chosen itself.
+    reverse: HashMap<usize, Vec<usize>>,
+    /// Validated motions, keyed by (smaller id, larger id).
+    motions: HashMap<(usize, usize), bool>,
+    stats: PrmStats,
+}
+
+impl<S, V, M, O> Prm<S, V, M, O>
+where
+    S: StateSpace,
+    V: ValidityChecker,
+    M: MotionValidator,
+    O: Objective,
+{
+    /// An empty roadmap.
+    #[must_use]
+    pub fn new(space: S, checker: V, motion: M, objective: O, params: PrmParams) -> Self {
+        Self {
+            space,
+            checker,
+            motion,
+            objective,
+            params,
+            samples: Vec::new(),
+            valid: Vec::new(),
+            query: None,
+            neighbours: HashMap::new(),
+            reverse: HashMap::new(),
+            motions: HashMap::new(),
+            stats: PrmStats::default(),
+        }
+    }
+
+    /// The state space.
+    #[must_use]
+    pub fn space(&self) -> &S {
+        &self.space
+    }
+
+    /// The validity checker.
+    #[must_use]
+    pub fn checker(&self) -> &V {
+        &self.checker
+    }
+
+    /// The objective.
+    #[must_use]
+    pub fn objective(&self) -> &O {
+        &self.objective
+    }
+
+    /// The parameters.
+    #[must_use]
+    pub fn params(&self) -> &PrmParams {
+        &self.params
+    }
+
+    /// Work counters.
+    #[must_use]
+    pub fn stats(&self) -> PrmStats {
+        self.stats
+    }
+
+    /// Number of roadmap samples (valid or not).
+    #[must_use]
+    pub fn roadmap_len(&self) -> usize {
+        self.samples.len()
+    }
+
+    /// Number of valid roadmap samples.
+    #[must_use]
+    pub fn valid_len(&self) -> usize {
+        self.valid.iter().filter(|&&v| v).count()
+    }
+
+    /// Number of motions validated and cached.
+    #[must_use]
+    pub fn cached_motions(&self) -> usize {
+        self.motions.len()
+    }
+
+    /// Replaces the objective (e.g. new hypotheses for the information-gain
+    /// cost). The roadmap and the motion cache stay: costs are never cached
+    /// across queries.
+    pub fn set_objective(&mut self, objective: O) {
+        self.objective = objective;
+    }
+
+    /// Replaces the validity checker (the environment changed). The samples
+    /// stay and are re-checked in parallel; the query and the motion cache
+    /// are dropped.
+    pub fn set_validity_checker(&mut self, checker: V) {
+        self.checker = checker;
+        self.clear_query();
+        self.motions.clear();
+        self.valid = self.check_states(&self.samples);
+        self.stats.state_checks += self.samples.len();
+    }
+
+    /// Draws `count` more samples from the space and checks their validity in
+    /// parallel. Invalid samples are kept (they are re-checked when the
+    /// environment changes) but never connected.
+    pub fn grow_roadmap(&mut self, count: usize, rng: &mut SeededRng) {
+        let dimension = self.space.dimension();
+        let fresh: Vec<Vec<f64>> = (0..count)
+            .map(|_| {
+                let mut state = vec![0.0; dimension];
+                self.space.sample_uniform(rng, &mut state);
+                state
+            })
+            .collect();
+        let valid = self.check_states(&fresh);
+        self.stats.state_checks += fresh.len();
+        self.samples.extend(fresh);
+        self.valid.extend(valid);
+        self.neighbours.clear();
+        self.link_query();
+    }
+
+    /// Adds given states to the roadmap (e.g. the waypoints of a coarser path
+    /// the local planner refines), checking their validity.
+    pub fn add_states(&mut self, states: Vec<Vec<f64>>) {
+        let valid = self.check_states(&states);
+        self.stats.state_checks += states.len();
+        self.samples.extend(states);
+        self.valid.extend(valid);
+        self.neighbours.clear();
+        self.link_query();
+    }
+
+    /// Forgets the start and goal of the last query and every motion cached
+    /// to or from them; the roadmap stays.
+    pub fn clear_query(&mut self) {
+        self.query = None;
+        self.neighbours.clear();
+        self.reverse.clear();
+        self.motions.retain(|&(a, _), _| a >= FIRST_SAMPLE);
+    }
+
+    fn check_states(&self, states: &[Vec<f64>]) -> Vec<bool> {
+        let checker = &self.checker;
+        let space = &self.space;
+        states
+            .par_iter()
+            .map_init(
+                || checker.new_scratch(),
+                |scratch, state| space.contains(state) && checker.is_valid(state, scratch),
+            )
+            .collect()
+    }
+
+    fn state(&self, id: usize) -> &[f64] {
+        match (id, &self.query) {
+            (START, Some(q)) => &q[0],
+            (GOAL, Some(q)) => &q[1],
+            _ => &self.samples[id - FIRST_SAMPLE],
+        }
+    }
+
+    /// The `k` nearest valid nodes to `state` (query nodes included), within
+    /// the maximum edge distance, ties broken by id.
+    fn nearest(&self, state: &[f64], exclude: usize) -> Vec<usize> {
+        let query_ids = if self.query.is_some() {
+            START..FIRST_SAMPLE
+        } else {
+            0..0
+        };
+        let sample_ids = self
+            .valid
+            .iter()
+            .enumerate()
+            .filter(|&(_, &v)| v)
+            .map(|(i, _)| i + FIRST_SAMPLE);
+        let mut candidates: Vec<(f64, usize)> = query_ids
+            .chain(sample_ids)
+            .filter(|&id| id != exclude)
+            .map(|id| (self.space.distance(state, self.state(id)), id))
+            .filter(|&(d, _)| d <= self.params.max_edge_distance)
+            .collect();
+        let k = self.params.neighbours.min(candidates.len());
+        let order = |a: &(f64, usize), b: &(f64, usize)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
+        if k < candidates.len() && k > 0 {
+            candidates.select_nth_unstable_by(k - 1, order);
+        }
+        candidates.truncate(k);
+        candidates.sort_unstable_by(order);
+        candidates.into_iter().map(|(_, id)| id).collect()
+    }
+
+    /// Records, for the query nodes, which roadmap nodes they would connect
+    /// to, so that those nodes offer the query node as a successor too.
+    fn link_query(&mut self) {
+        self.reverse.clear();
+        if self.query.is_none() {
+            return;
+        }
+        for q in [START, GOAL] {
+            for id in self.nearest(self.state(q), q) {
+                self.reverse.entry(id).or_default().push(q);
+            }
+        }
+    }
+
+    /// Successors of `node`: neighbours with a finite motion cost and a valid
+    /// motion, validated in parallel. Also returns the heuristic of each.
+    fn expand(&mut self, node: usize, heuristics: &mut HashMap<usize, f64>) -> Vec<(usize, f64)> {
+        if !self.neighbours.contains_key(&node) {
+            let mut list = self.nearest(self.state(node), node);
+            if let Some(extra) = self.reverse.get(&node) {
+                list.extend(extra.iter().copied().filter(|&q| q != node));
+            }
+            list.sort_unstable();
+            list.dedup();
+            self.neighbours.insert(node, list);
+        }
+        let list = &self.neighbours[&node];
+        let (checker, motion, objective) = (&self.checker, &self.motion, &self.objective);
+        let motions = &self.motions;
+        let from = self.state(node);
+        let goal = self.state(GOAL);
+        let this = &*self;
+        let results: Vec<(usize, f64, Option<bool>, Option<f64>)> = list
+            .par_iter()
+            .map_init(
+                || (checker.new_scratch(), objective.new_scratch()),
+                |(check_scratch, cost_scratch), &next| {
+                    let to = this.state(next);
+                    let cost = objective.motion_cost(from, to, cost_scratch);
+                    if !(cost.is_finite() && cost >= 0.0) {
+                        return (next, f64::INFINITY, None, None);
+                    }
+                    let key = (node.min(next), node.max(next));
+                    let fresh = match motions.get(&key) {
+                        Some(_) => None,
+                        None => Some(motion.check_motion(checker, from, to, check_scratch)),
+                    };
+                    let h = if heuristics.contains_key(&next) {
+                        None
+                    } else {
+                        Some(objective.heuristic(to, goal, cost_scratch))
+                    };
+                    (next, cost, fresh, h)
+                },
+            )
+            .collect();
+        let mut out = Vec::with_capacity(results.len());
+        for (next, cost, fresh, h) in results {
+            if !cost.is_finite() {
+                continue;
+            }
+            let key = (node.min(next), node.max(next));
+            if let Some(valid) = fresh {
+                self.stats.motion_checks += 1;
+                self.motions.insert(key, valid);
+            }
+            if let Some(h) = h {
+                heuristics.insert(next, h);
+            }
+            if self.motions[&key] {
+                out.push((next, cost));
+            }
+        }
+        out
+    }
+
+    fn valid_query_state(&self, state: &[f64]) -> bool {
+        self.space.contains(state)
+            && self
+                .checker
+                .is_valid(state, &mut self.checker.new_scratch())
+    }
+}
+
+/// The PRM seen as a graph for one query.
+struct QueryGraph<'a, S, V, M, O> {
+    prm: &'a mut Prm<S, V, M, O>,
+    heuristics: HashMap<usize, f64>,
+}
+
+impl<S, V, M, O> Graph for QueryGraph<'_, S, V, M, O>
+where
+    S: StateSpace,
+    V: ValidityChecker,
+    M: MotionValidator,
+    O: Objective,
+{
+    fn successors(&mut self, node: usize, out: &mut Vec<(usize, f64)>) {
+        out.extend(self.prm.expand(node, &mut self.heuristics));
+    }
+
+    fn heuristic(&mut self, node: usize) -> f64 {
+        if let Some(&h) = self.heuristics.get(&node) {
+            return h;
+        }
+        let prm = &*self.prm;
+        let mut scratch = prm.objective.new_scratch();
+        let h = prm
+            .objective
+            .heuristic(prm.state(node), prm.state(GOAL), &mut scratch);
+        self.heuristics.insert(node, h);
+        h
+    }
+}
+
+impl<S, V, M, O> Planner for Prm<S, V, M, O>
+where
+    S: StateSpace,
+    V: ValidityChecker,
+    M: MotionValidator,
+    O: Objective,
+{
+    fn solve(
+        &mut self,
+        problem: &Problem,
+        termination: &Termination,
+        rng: &mut SeededRng,
+    ) -> PlanOutcome {
+        self.clear_query();
+        self.stats.state_checks += 2;
+        if !self.valid_query_state(&problem.start) {
+            return PlanOutcome::InvalidStart;
+        }
+        if !self.valid_query_state(&problem.goal) {
+            return PlanOutcome::InvalidGoal;
+        }
+        self.query = Some([problem.start.clone(), problem.goal.clone()]);
+        if self.samples.is_empty() {
+            let count = self.params.batch_nodes.min(self.params.max_nodes);
+            self.grow_roadmap(count, rng);
+        } else {
+            self.link_query();
+        }
+        let mut iterations = 0;
+        loop {
+            let mut graph = QueryGraph {
+                prm: self,
+                heuristics: HashMap::new(),
+            };
+            let result = astar(&mut graph, START, GOAL, termination, iterations);
+            iterations += result.expansions;
+            self.stats.expansions += result.expansions;
+            match result.status {
+                SearchStatus::Found { path, cost } => {
+                    let path = path.iter().map(|&id| self.state(id).to_vec()).collect();
+                    return PlanOutcome::Found { path, cost };
+                }
+                SearchStatus::Stopped => {
+                    let goal = self.state(GOAL);
+                    let best = result
+                        .reached()
+                        .into_iter()
+                        .map(|id| (self.space.distance(self.state(id), goal), id))
+                        .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                    return match best {
+                        Some((distance_to_goal, id)) if id != START => PlanOutcome::Approximate {
+                            path: result
+                                .path_to(id)
+                                .unwrap_or_default()
+                                .iter()
+                                .map(|&n| self.state(n).to_vec())
+                                .collect(),
+                            distance_to_goal,
+                        },
+                        _ => PlanOutcome::Timeout,
+                    };
+                }
+                SearchStatus::Exhausted => {
+                    let room = self.params.max_nodes.saturating_sub(self.samples.len());
+                    if room == 0 {
+                        return PlanOutcome::NoPath;
+                    }
+                    if termination.reached(iterations) {
+                        return PlanOutcome::Timeout;
+                    }
+                    self.grow_roadmap(self.params.batch_nodes.clamp(1, room), rng);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,266 @@
+//! Conformance suite run against every planner of the crate on small 2-D
+//! maps (OMPL's planner-conformance idea): it finds a path through a maze and
+//! never through a wall (the returned path is checked densely), reports no
+//! path when there is none, rejects invalid starts and goals, and gives the
+//! same path for the same seed whatever the number of threads.
+
+use palpate_geometry::rng::{SeededRng, seeded_rng};
+use palpate_planner::{
+    DiscreteMotionValidator, PathLength, PlanOutcome, Planner, Prm, PrmParams, Problem,
+    RealVectorSpace, StateSpace, Termination, ValidityChecker,
+};
+
+/// Axis-aligned rectangular obstacles `[x0, x1] x [y0, y1]` in the unit
+/// square.
+#[derive(Debug, Clone)]
+struct Map {
+    walls: Vec<[f64; 4]>,
+}
+
+impl Map {
+    fn free(&self, p: &[f64]) -> bool {
+        self.walls
+            .iter()
+            .all(|w| !(w[0] <= p[0] && p[0] <= w[1] && w[2] <= p[1] && p[1] <= w[3]))
+    }
+
+    /// Three horizontal walls 3 cm thick with gaps alternating right, left,
+    /// right: the only way up zig-zags.
+    fn maze() -> Self {
+        Self {
+            walls: vec![
+                [0.0, 0.8, 0.24, 0.27],
+                [0.2, 1.0, 0.49, 0.52],
+                [0.0, 0.8, 0.74, 0.77],
+            ],
+        }
+    }
+
+    /// A wall from side to side: the bottom and the top are disconnected.
+    fn blocked() -> Self {
+        Self {
+            walls: vec![[0.0, 1.0, 0.48, 0.52]],
+        }
+    }
+}
+
+impl ValidityChecker for Map {
+    type Scratch = ();
+    fn new_scratch(&self) {}
+    fn is_valid(&self, state: &[f64], (): &mut ()) -> bool {
+        self.free(state)
+    }
+}
+
+/// Motion resolution of the planners under test: a third of the walls'
+/// thickness, so a checked motion cannot jump a wall.
+const RESOLUTION: f64 = 0.01;
+
+type Factory = fn(Map) -> Box<dyn Planner>;
+
+fn unit_square() -> RealVectorSpace {
+    RealVectorSpace::new(vec![0.0; 2], vec![1.0; 2]).unwrap()
+}
+
+fn prm_k10(map: Map) -> Box<dyn Planner> {
+    let params = PrmParams {
+        batch_nodes: 300,
+        max_nodes: 1500,
+        neighbours: 10,
+        max_edge_distance: f64::INFINITY,
+    };
+    let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
+    Box::new(Prm::new(unit_square(), map, motion, PathLength, params))
+}
+
+fn prm_short_edges(map: Map) -> Box<dyn Planner> {
+    let params = PrmParams {
+        batch_nodes: 200,
+        max_nodes: 2000,
+        neighbours: 15,
+        max_edge_distance: 0.2,
+    };
+    let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
+    Box::new(Prm::new(unit_square(), map, motion, PathLength, params))
+}
+
+const PLANNERS: [(&str, Factory); 2] = [("prm_k10", prm_k10), ("prm_short_edges", prm_short_edges)];
+
+fn problem(start: [f64; 2], goal: [f64; 2]) -> Problem {
+    Problem {
+        start: start.to_vec(),
+        goal: goal.to_vec(),
+    }
+}
+
+/// Every state on every segment, 1 mm apart, is free.
+fn assert_densely_free(map: &Map, path: &[Vec<f64>]) {
+    let space = unit_square();
+    let mut p = [0.0; 2];
+    for pair in path.windows(2) {
+        let n = (space.distance(&pair[0], &pair[1]) / 1e-3).ceil().max(1.0) as usize;
+        for i in 0..=n {
+            space.interpolate(&pair[0], &pair[1], i as f64 / n as f64, &mut p);
+            assert!(map.free(&p), "path enters a wall at {p:?}");
+        }
+    }
+}
+
+fn solve(planner: &mut dyn Planner, problem: &Problem, rng: &mut SeededRng) -> PlanOutcome {
+    planner.solve(problem, &Termination::none(), rng)
+}
+
+#[test]
+fn finds_a_path_through_the_maze_never_through_a_wall() {
+    for (name, make) in PLANNERS {
+        let map = Map::maze();
+        let mut planner = make(map.clone());
+        let query = problem([0.1, 0.05], [0.1, 0.95]);
+        let outcome = solve(planner.as_mut(), &query, &mut seeded_rng(1));
+        let PlanOutcome::Found { path, cost } = outcome else {
+            panic!("{name}: {outcome:?}");
+        };
+        assert_eq!(path.first(), Some(&query.start), "{name}");
+        assert_eq!(path.last(), Some(&query.goal), "{name}");
+        assert_densely_free(&map, &path);
+        // The zig-zag is at least three crossings of ~0.7 m.
+        assert!(
+            cost > 2.0,
+            "{name}: cost {cost} is shorter than any way through"
+        );
+    }
+}
+
+#[test]
+fn empty_map_gives_a_near_straight_path() {
+    for (name, make) in PLANNERS {
+        let mut planner = make(Map { walls: vec![] });
+        let outcome = solve(
+            planner.as_mut(),
+            &problem([0.1, 0.1], [0.9, 0.9]),
+            &mut seeded_rng(2),
+        );
+        let PlanOutcome::Found { cost, .. } = outcome else {
+            panic!("{name}: {outcome:?}");
+        };
+        assert!(cost < 1.2 * 0.8 * 2f64.sqrt(), "{name}: cost {cost}");
+    }
+}
+
+#[test]
+fn reports_no_path_when_there_is_none() {
+    for (name, make) in PLANNERS {
+        let map = Map::blocked();
+        let mut planner = make(map);
+        let outcome = solve(
+            planner.as_mut(),
+            &problem([0.5, 0.1], [0.5, 0.9]),
+            &mut seeded_rng(3),
+        );
+        assert_eq!(outcome, PlanOutcome::NoPath, "{name}");
+    }
+}
+
+#[test]
+fn invalid_start_and_goal_are_outcomes() {
+    for (name, make) in PLANNERS {
+        let mut planner = make(Map::maze());
+        let mut rng = seeded_rng(4);
+        let in_wall = [0.5, 0.25];
+        let free = [0.1, 0.05];
+        let cases = [
+            (problem(in_wall, free), PlanOutcome::InvalidStart),
+            (problem(free, in_wall), PlanOutcome::InvalidGoal),
+            (problem([1.5, 0.1], free), PlanOutcome::InvalidStart),
+            (problem(free, [f64::NAN, 0.1]), PlanOutcome::InvalidGoal),
+        ];
+        for (query, expected) in cases {
+            assert_eq!(
+                solve(planner.as_mut(), &query, &mut rng),
+                expected,
+                "{name}: {query:?}"
+            );
+        }
+        let short = Problem {
+            start: vec![0.1],
+            goal: free.to_vec(),
+        };
+        assert_eq!(
+            solve(planner.as_mut(), &short, &mut rng),
+            PlanOutcome::InvalidStart
+        );
+    }
+}
+
+#[test]
+fn a_tight_iteration_cap_stops_without_a_path() {
+    for (name, make) in PLANNERS {
+        let mut planner = make(Map::maze());
+        let termination = Termination::none().with_max_iterations(3);
+        let query = problem([0.1, 0.05], [0.1, 0.95]);
+        match planner.solve(&query, &termination, &mut seeded_rng(5)) {
+            PlanOutcome::Approximate {
+                path,
+                distance_to_goal,
+            } => {
+                assert_eq!(path.first(), Some(&query.start), "{name}");
+                assert!(distance_to_goal > 0.0, "{name}");
+                assert_densely_free(&Map::maze(), &path);
+            }
+            PlanOutcome::Timeout => {}
+            other => panic!("{name}: {other:?}"),
+        }
+        let zero = Termination::none().with_max_iterations(0);
+        assert_eq!(
+            planner.solve(&query, &zero, &mut seeded_rng(5)),
+            PlanOutcome::Timeout,
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn same_seed_same_path_whatever_the_thread_count() {
+    for (name, make) in PLANNERS {
+        let query = problem([0.1, 0.05], [0.1, 0.95]);
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| solve(make(Map::maze()).as_mut(), &query, &mut seeded_rng(6)))
+        };
+        let one = run(1);
+        assert!(matches!(one, PlanOutcome::Found { .. }), "{name}: {one:?}");
+        assert_eq!(one, run(3), "{name}");
+        assert_eq!(one, run(1), "{name}");
+    }
+}
+
+#[test]
+fn roadmap_is_reused_across_queries() {
+    let map = Map::maze();
+    let params = PrmParams::default();
+    let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
+    let mut prm = Prm::new(unit_square(), map.clone(), motion, PathLength, params);
+    let mut rng = seeded_rng(7);
+    let first = solve(&mut prm, &problem([0.1, 0.05], [0.1, 0.95]), &mut rng);
+    assert!(matches!(first, PlanOutcome::Found { .. }), "{first:?}");
+    let samples = prm.roadmap_len();
+    let motions = prm.cached_motions();
+    assert!(motions > 0);
+    // A second query between different states reuses the samples and the
+    // motions validated for the first.
+    let second = solve(&mut prm, &problem([0.9, 0.1], [0.5, 0.9]), &mut rng);
+    let PlanOutcome::Found { path, .. } = second else {
+        panic!("{second:?}");
+    };
+    assert_densely_free(&map, &path);
+    assert_eq!(prm.roadmap_len(), samples);
+    assert!(prm.cached_motions() >= motions / 2);
+    // A new environment keeps the samples but re-checks them.
+    prm.set_validity_checker(Map::blocked());
+    assert_eq!(prm.roadmap_len(), samples);
+    assert_eq!(prm.cached_motions(), 0);
+    assert!(prm.valid_len() < samples);
+}
