@@ -1,1 +1,76 @@
-//! Robot kinematics from URDF: forward kinematics, Jacobians, chains, limits, inverse kinematics.
+//! Robot kinematics from URDF: forward kinematics, Jacobians, chains,
+//! limits, inverse kinematics and joint trajectories.
+//!
+//! - [`Model`]: an immutable tree of links and joints loaded from a URDF
+//!   ([`Model::from_urdf_path`], [`Model::from_urdf_str`]); the configuration
+//!   `q` holds the actuated joints (revolute, continuous, prismatic, not
+//!   mimic) in URDF document order. `Send + Sync`: share one between threads.
+//! - [`FkScratch`] ([`Model::new_scratch`]): caller-owned state;
+//!   [`Model::forward_kinematics`] fills the world pose of every link and the
+//!   world axis of every joint without allocating. "World" is the root link.
+//! - [`Model::jacobian`]: the geometric Jacobian (6 x dof, world frame, rows
+//!   `[linear; angular]`) of any point on any link.
+//! - [`Chain`]: named paths (`torso`, `arm`, each finger) with their indices
+//!   in `q` ([`Model::chain_between`], [`Model::chains_by_prefix`]).
+//! - [`ik::solve_ik`]: damped least squares on chosen joints, within limits,
+//!   with seeded random restarts; unreachable targets are an outcome.
+//! - [`trajectory::JointTrajectory`]: time-stamped waypoints, linearly
+//!   interpolated.
+//!
+//! ```
+//! use palpate_kinematics::Model;
+//! let urdf = r#"<robot name="r">
+//!   <link name="base"/><link name="arm"/>
+//!   <joint name="shoulder" type="revolute">
+//!     <parent link="base"/><child link="arm"/>
+//!     <origin xyz="0 0 0.5"/><axis xyz="0 0 1"/>
+//!     <limit lower="-1" upper="1" effort="10" velocity="1"/>
+//!   </joint></robot>"#;
+//! let model = Model::from_urdf_str(urdf, None).unwrap();
+//! let mut scratch = model.new_scratch();
+//! model.forward_kinematics(&[0.3], &mut scratch).unwrap();
+//! let arm = model.link_index("arm").unwrap();
+//! assert!((scratch.world_from_link(arm).translation.z - 0.5).abs() < 1e-12);
+//! ```
+//!
+//! # Limitations
+//! - Joint types: revolute, continuous, prismatic, fixed (and mimic on the
+//!   first three). `planar`, `floating` and `spherical` joints are an error,
+//!   not approximated.
+//! - Ignored with a [`LoadWarning`] in [`Model::warnings`]: `<transmission>`,
+//!   `<gazebo>`, unknown top-level elements, and per joint `<dynamics>`,
+//!   `<safety_controller>` (soft limits are not applied) and `<calibration>`.
+//!   Ignored silently: `<inertial>`, `<visual>`, `<material>` (kinematics
+//!   only). Namespaced elements (unexpanded `xacro:` macros) are an error.
+//! - A mimic joint's own `<limit>` is not enforced; only `q` is limited.
+//!   Mimic chains (a mimic of a mimic) are resolved to the actuated joint at
+//!   their end.
+//! - Revolute and prismatic joints need a `<limit>` (as in urdfdom). A
+//!   continuous joint without `<limit>` gets infinite velocity and effort
+//!   limits.
+//! - `package://` mesh URIs are not resolved (there is no ROS package path):
+//!   [`Model::link_collision`] reports them as errors naming the file, as it
+//!   does missing files. Meshes load as OBJ or STL only.
+//! - [`Model::configuration_distance`] is Euclidean in `q`, mixing radians
+//!   and metres, and does not wrap continuous joints.
+//! - The pre-scan of elements is lexical (see the `scan` module): it relies
+//!   on urdf-rs having accepted the XML first.
+
+mod chain;
+mod collision;
+mod error;
+mod fk;
+pub mod ik;
+mod jacobian;
+mod limits;
+mod model;
+mod scan;
+pub mod trajectory;
+
+pub use chain::{Chain, JUSTIN_CHAIN_NAMES};
+pub use collision::{CollisionGeometry, CollisionShape};
+pub use error::KinematicsError;
+pub use fk::FkScratch;
+pub use ik::{IkOptions, IkOutcome, IkProblem, solve_ik};
+pub use model::{Joint, JointKind, JointLimits, JointMotion, Link, LinkId, LoadWarning, Model};
+pub use trajectory::JointTrajectory;

@@ -1,0 +1,196 @@
+//! Collision geometry of links: the URDF primitives and meshes, with meshes
+//! resolved to files and loaded only when a link's geometry is asked for.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use palpate_geometry::math::{Pose, Real, Vector3, pose_from_xyz_rpy};
+use palpate_geometry::mesh::TriangleMesh;
+
+use crate::error::KinematicsError;
+
+/// The shape of one `<collision>` element, in its own frame.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CollisionGeometry {
+    /// A box centred on the origin.
+    Box {
+        /// Half the URDF `size` along x, y, z (m).
+        half_extents: Vector3<Real>,
+    },
+    /// A cylinder centred on the origin, its axis along z (URDF convention).
+    Cylinder {
+        /// Radius (m).
+        radius: Real,
+        /// Full length along z (m).
+        length: Real,
+    },
+    /// A capsule centred on the origin, its axis along z (URDF 1.2): a
+    /// cylinder of `length` capped by two hemispheres.
+    Capsule {
+        /// Radius (m).
+        radius: Real,
+        /// Length of the cylindrical part along z (m).
+        length: Real,
+    },
+    /// A sphere centred on the origin.
+    Sphere {
+        /// Radius (m).
+        radius: Real,
+    },
+    /// A triangle mesh, already scaled.
+    Mesh {
+        /// The file it was loaded from.
+        file: PathBuf,
+        /// The URDF `scale` (already applied to the vertices).
+        scale: Vector3<Real>,
+        /// The scaled mesh, shared between clones.
+        mesh: Arc<TriangleMesh>,
+    },
+}
+
+/// One collision shape of a link.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CollisionShape {
+    /// The shape frame in the link frame (the `<collision><origin>`).
+    pub link_from_shape: Pose,
+    /// The shape.
+    pub geometry: CollisionGeometry,
+}
+
+/// A `<collision>` as read: everything checked except the mesh file.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct RawCollision {
+    link_from_shape: Pose,
+    geometry: RawGeometry,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum RawGeometry {
+    Ready(CollisionGeometry),
+    Mesh {
+        filename: String,
+        scale: Vector3<Real>,
+    },
+}
+
+/// Checks a `<collision>` element's numbers (positive finite dimensions,
+/// finite origin); the mesh file is left for [`resolve_collision`].
+pub(crate) fn raw_collision(
+    file: &str,
+    link: &str,
+    c: &urdf_rs::Collision,
+) -> Result<RawCollision, KinematicsError> {
+    let err = |reason: String| KinematicsError::Link {
+        file: file.to_owned(),
+        link: link.to_owned(),
+        reason: format!("<collision>: {reason}"),
+    };
+    let (xyz, rpy) = (c.origin.xyz.0, c.origin.rpy.0);
+    if xyz.iter().chain(rpy.iter()).any(|v| !v.is_finite()) {
+        return Err(err("<origin> has a non-finite value".into()));
+    }
+    let positive = |what: &str, v: &[Real]| {
+        if v.iter().all(|x| x.is_finite() && *x > 0.0) {
+            Ok(())
+        } else {
+            Err(err(format!(
+                "{what} must be positive and finite, got {v:?}"
+            )))
+        }
+    };
+    let geometry = match &c.geometry {
+        urdf_rs::Geometry::Box { size } => {
+            positive("box size", &size.0)?;
+            RawGeometry::Ready(CollisionGeometry::Box {
+                half_extents: Vector3::from(size.0) * 0.5,
+            })
+        }
+        urdf_rs::Geometry::Cylinder { radius, length } => {
+            positive("cylinder radius and length", &[*radius, *length])?;
+            RawGeometry::Ready(CollisionGeometry::Cylinder {
+                radius: *radius,
+                length: *length,
+            })
+        }
+        urdf_rs::Geometry::Capsule { radius, length } => {
+            positive("capsule radius and length", &[*radius, *length])?;
+            RawGeometry::Ready(CollisionGeometry::Capsule {
+                radius: *radius,
+                length: *length,
+            })
+        }
+        urdf_rs::Geometry::Sphere { radius } => {
+            positive("sphere radius", &[*radius])?;
+            RawGeometry::Ready(CollisionGeometry::Sphere { radius: *radius })
+        }
+        urdf_rs::Geometry::Mesh { filename, scale } => {
+            let scale = scale.map_or([1.0; 3], |s| s.0);
+            positive("mesh scale", &scale)?;
+            RawGeometry::Mesh {
+                filename: filename.clone(),
+                scale: Vector3::from(scale),
+            }
+        }
+    };
+    Ok(RawCollision {
+        link_from_shape: pose_from_xyz_rpy(xyz, rpy),
+        geometry,
+    })
+}
+
+/// Resolves the mesh file of a collision (if any) and loads and scales it.
+pub(crate) fn resolve_collision(
+    file: &str,
+    link: &str,
+    base_dir: Option<&Path>,
+    raw: &RawCollision,
+) -> Result<CollisionShape, KinematicsError> {
+    let geometry = match &raw.geometry {
+        RawGeometry::Ready(g) => g.clone(),
+        RawGeometry::Mesh { filename, scale } => {
+            let err = |mesh: PathBuf, reason: String| KinematicsError::Mesh {
+                file: file.to_owned(),
+                link: link.to_owned(),
+                mesh,
+                reason,
+            };
+            let path = mesh_path(filename, base_dir).map_err(|r| err(filename.into(), r))?;
+            let mut mesh =
+                TriangleMesh::load(&path).map_err(|e| err(path.clone(), e.to_string()))?;
+            for v in &mut mesh.vertices {
+                v.coords.component_mul_assign(scale);
+            }
+            CollisionGeometry::Mesh {
+                file: path,
+                scale: *scale,
+                mesh: Arc::new(mesh),
+            }
+        }
+    };
+    Ok(CollisionShape {
+        link_from_shape: raw.link_from_shape,
+        geometry,
+    })
+}
+
+/// The file a URDF mesh `filename` names. `package://` URIs need a ROS
+/// package path, which palpate does not have: they are an error here.
+fn mesh_path(filename: &str, base_dir: Option<&Path>) -> Result<PathBuf, String> {
+    if filename.starts_with("package://") {
+        return Err("package:// URIs are not resolved (no ROS package path); \
+                    use a path relative to the URDF"
+            .into());
+    }
+    let path = Path::new(filename.strip_prefix("file://").unwrap_or(filename));
+    if path.is_absolute() {
+        return Ok(path.to_path_buf());
+    }
+    match base_dir {
+        Some(dir) => Ok(dir.join(path)),
+        None => Err(
+            "relative mesh path, but the URDF was given as text without a base \
+                     directory"
+                .into(),
+        ),
+    }
+}
