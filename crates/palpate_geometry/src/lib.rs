@@ -17,6 +17,7 @@
 pub mod convert;
 pub mod math;
 pub mod mesh;
+pub mod object_model;
 pub mod metrics;
 pub mod point_cloud;
 pub mod rng;
