@@ -1,1 +1,45 @@
-//! A 6-D particle belief over the object pose: initial fit from a point cloud, contact/no-contact updates, hypotheses.
+//! `palpate_belief`: the 6-D particle belief over the object pose.
+//!
+//! What it is: a weighted set of `world_from_object` poses ([`Belief`]) with
+//! log weights, the statistics the planner needs (mean, the diagonal
+//! covariance `A` and the Mahalanobis distance `d_A` of eq. (6), the
+//! hypotheses `p1..pk` of Section III-A), and the Bayes update of Section
+//! IV-D from what an execution reports.
+//!
+//! How:
+//! - Weights live in log space and are normalised by log-sum-exp; resampling
+//!   is systematic (low variance) and only when the effective sample size
+//!   drops below a fraction of N, followed by roughening: Gaussian jitter in
+//!   the tangent space of SE(3) scaled to the belief's own spread ([`tangent`]
+//!   fixes how a pose difference becomes a 6-vector).
+//! - `p1` is the density maximum found by mean shift over the particles in
+//!   the 6-D space scaled by `A`; `p2..pk` are drawn by weight, unjittered.
+//! - An update scores every particle in parallel (rayon, no randomness
+//!   inside), then [`Belief::apply_scores`] normalises, detects a collapse
+//!   (every particle contradicts the evidence) and resamples.
+//!
+//! # Limitations
+//! - The belief is over rigid poses of one known object; the object is
+//!   assumed not to move when touched (the paper's assumption).
+//! - Contacts with the environment must not be passed in: they do not update
+//!   the belief (Section IV-D); telling them apart is the orchestrator's job.
+//! - The rotation part of `A` and of the jitter is a tangent-space
+//!   approximation, accurate for spreads well below a half turn.
+
+mod belief;
+mod error;
+pub mod link_samples;
+mod mode;
+mod params;
+mod resample;
+mod reweight;
+mod robot;
+pub mod tangent;
+mod update;
+
+pub use belief::{Belief, PoseCovariance, log_sum_exp};
+pub use error::BeliefError;
+pub use params::BeliefParams;
+pub use reweight::{ParticleScore, UpdateReport};
+pub use robot::ObservedRobot;
+pub use update::{Evidence, update};
