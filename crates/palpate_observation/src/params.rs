@@ -1,0 +1,203 @@
+//! Parameters of the contact observation model (Section IV-A) and of the
+//! information-gain factor J (eq. (7)), with the authors' values as defaults.
+
+use palpate_geometry::math::Real;
+
+use crate::error::ObservationError;
+
+/// Which form of the information-gain factor J to compute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JVariant {
+    /// Eq. (7) as printed: `J = 1/(k-1) sum_{i=2..k} exp(-||h(x',p_i) -
+    /// h(x',p_1)||_2)`. In `(0, 1]`, and exactly 1 when no hypothesis is
+    /// within reach of a sensor. The default.
+    #[default]
+    Paper,
+    /// The authors' code (NOTES.md): one exponential of the norm of all
+    /// stacked differences, divided by `k-1`: `J = exp(-||[h(x',p_2) -
+    /// h(x',p_1); ...; h(x',p_k) - h(x',p_1)]||_2) / (k-1)`. In
+    /// `(0, 1/(k-1)]`: it equals `1/(k-1)`, not 1, where nothing is within
+    /// reach, and equals [`JVariant::Paper`] for `k = 2`.
+    AuthorsCode,
+}
+
+/// One observed part of the robot: a contact sensor whose pad is the origin
+/// of `link`'s frame with the pad's outward normal along the frame's +z
+/// (the robot contract's `{f}_tip` frames; the Justin palm frame has its
+/// normal on +z as well).
+#[derive(Debug, Clone, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sensor {
+    /// Name used in logs and reports, unique in a sensor set.
+    pub name: String,
+    /// The chain a contact report names when this sensor touches
+    /// (`thumb`, `index`, `middle`, `ring`, or `palm`).
+    pub chain: String,
+    /// The link whose frame is the pad frame.
+    pub link: String,
+}
+
+impl Sensor {
+    /// The fingertip sensor of finger `finger`: chain `finger`, link
+    /// `{finger}_tip`.
+    #[must_use]
+    pub fn fingertip(finger: &str) -> Self {
+        Self {
+            name: format!("{finger}_tip"),
+            chain: finger.to_owned(),
+            link: format!("{finger}_tip"),
+        }
+    }
+
+    /// The palm sensor: chain `palm`, link `palm`.
+    #[must_use]
+    pub fn palm() -> Self {
+        Self {
+            name: "palm".to_owned(),
+            chain: "palm".to_owned(),
+            link: "palm".to_owned(),
+        }
+    }
+
+    /// The default set: the four fingertips of thumb, index, middle, ring.
+    #[must_use]
+    pub fn fingertips() -> Vec<Self> {
+        ["thumb", "index", "middle", "ring"]
+            .into_iter()
+            .map(Self::fingertip)
+            .collect()
+    }
+}
+
+/// Parameters of the observation model and of J.
+#[derive(Debug, Clone, PartialEq, serde::Deserialize, serde::Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ObservationParams {
+    /// Decay rate of the contact likelihood with distance (1/m), `>= 0`.
+    /// Default 1, the authors' value (NOTES.md).
+    pub lambda: Real,
+    /// Range (m) beyond which the contact likelihood is 0, `> 0`. Default
+    /// 0.10, the authors' value (NOTES.md).
+    pub d_max_m: Real,
+    /// The normaliser eta: the likelihood at the surface, in `(0, 1]`.
+    /// Default 1, so that a touch is certain to be sensed and the
+    /// likelihood is a probability (docs/decisions.md). The authors' code
+    /// used `1 - exp(-lambda d_max)` (0.0952 with the defaults).
+    pub eta: Real,
+    /// Which form of J. Default [`JVariant::Paper`], eq. (7).
+    pub j_variant: JVariant,
+    /// The observed sensors, in the order of `h`. Default: the four
+    /// fingertips (`thumb_tip`, `index_tip`, `middle_tip`, `ring_tip`).
+    pub sensors: Vec<Sensor>,
+}
+
+impl Default for ObservationParams {
+    fn default() -> Self {
+        Self {
+            lambda: 1.0,
+            d_max_m: 0.10,
+            eta: 1.0,
+            j_variant: JVariant::Paper,
+            sensors: Sensor::fingertips(),
+        }
+    }
+}
+
+impl ObservationParams {
+    /// The authors' normaliser `1 - exp(-lambda d_max)` (NOTES.md), to set
+    /// [`Self::eta`] to when reproducing their code.
+    #[must_use]
+    pub fn authors_eta(&self) -> Real {
+        1.0 - (-self.lambda * self.d_max_m).exp()
+    }
+
+    /// Checks every field's range and that the sensor names are unique.
+    pub fn validate(&self) -> Result<(), ObservationError> {
+        let check = |field, value: Real, ok: bool, reason| {
+            if ok {
+                Ok(())
+            } else {
+                Err(ObservationError::InvalidParameter {
+                    field,
+                    value,
+                    reason,
+                })
+            }
+        };
+        check(
+            "lambda",
+            self.lambda,
+            self.lambda.is_finite() && self.lambda >= 0.0,
+            "must be finite and >= 0",
+        )?;
+        check(
+            "d_max_m",
+            self.d_max_m,
+            self.d_max_m.is_finite() && self.d_max_m > 0.0,
+            "must be finite and > 0",
+        )?;
+        check(
+            "eta",
+            self.eta,
+            self.eta > 0.0 && self.eta <= 1.0,
+            "must lie in (0, 1]",
+        )?;
+        if self.sensors.is_empty() {
+            return Err(ObservationError::InvalidSensors {
+                reason: "the list is empty".into(),
+            });
+        }
+        for (i, s) in self.sensors.iter().enumerate() {
+            if self.sensors[..i].iter().any(|t| t.name == s.name) {
+                return Err(ObservationError::InvalidSensors {
+                    reason: format!("sensor name {} appears twice", s.name),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_authors_values_and_valid() {
+        let p = ObservationParams::default();
+        p.validate().unwrap();
+        assert_eq!((p.lambda, p.d_max_m, p.eta), (1.0, 0.10, 1.0));
+        assert_eq!(p.sensors.len(), 4);
+        assert_eq!(p.sensors[1], Sensor::fingertip("index"));
+        assert!((p.authors_eta() - 0.095_162_581_964).abs() < 1e-9);
+    }
+
+    #[test]
+    fn out_of_range_fields_are_named() {
+        type Edit = fn(&mut ObservationParams);
+        let cases: [(Edit, &str); 4] = [
+            (|p| p.eta = 1.5, "eta"),
+            (|p| p.eta = Real::NAN, "eta"),
+            (|p| p.lambda = -1.0, "lambda"),
+            (|p| p.d_max_m = 0.0, "d_max_m"),
+        ];
+        for (edit, field) in cases {
+            let mut p = ObservationParams::default();
+            edit(&mut p);
+            let err = p.validate().unwrap_err();
+            assert!(err.to_string().contains(field), "{err}");
+        }
+    }
+
+    #[test]
+    fn empty_or_duplicate_sensors_are_rejected() {
+        let mut p = ObservationParams {
+            sensors: Vec::new(),
+            ..ObservationParams::default()
+        };
+        assert!(p.validate().is_err());
+        p.sensors = vec![Sensor::palm(), Sensor::palm()];
+        assert!(p.validate().unwrap_err().to_string().contains("twice"));
+    }
+}
