@@ -28,6 +28,7 @@
 
 mod belief;
 mod error;
+pub mod fit;
 pub mod link_samples;
 mod mode;
 mod params;

@@ -1,0 +1,197 @@
+//! The initial belief on rendered clouds of a mug on a table: accuracy
+//! without calibration error, following an injected calibration error,
+//! determinism, and the handle ambiguity when the handle is hidden.
+
+mod fit_support;
+
+use fit_support::{BODY_HEIGHT, Camera, Scene, circular_std, mug, mug_on_table, wrap, yaw_of};
+use palpate_belief::fit::{FitOutcome, FitParams, fit_particles};
+use palpate_geometry::object_model::ObjectModel;
+use palpate_geometry::point_cloud::PointCloud;
+use palpate_geometry::rng::seeded_rng;
+use palpate_geometry::{Point3, Pose, Real, pose_from_xyz_rpy};
+
+/// Particles per test belief: enough for the statistics asserted, few
+/// enough for a quick debug-build test.
+const PARTICLES: usize = 120;
+
+/// Test fits: all particles from full fits (no refits), as the accuracy is
+/// the fits' own.
+fn params() -> FitParams {
+    FitParams {
+        max_full_fits: 60,
+        ..FitParams::default()
+    }
+}
+
+/// Renders the mug at `truth` from 0.8 m, `elevation` above the horizontal,
+/// seen from the world azimuth `azimuth`.
+fn render(
+    model: &ObjectModel,
+    truth: &Pose,
+    azimuth: Real,
+    seed: u64,
+) -> (PointCloud, Point3<Real>) {
+    let target = truth * Point3::new(0.0, 0.0, BODY_HEIGHT / 2.0);
+    let camera = Camera::looking_at(target, 0.8, 30.0_f64.to_radians(), azimuth);
+    let scene = Scene {
+        mesh: model.mesh(),
+        world_from_object: *truth,
+    };
+    (scene.render(&camera, seed), camera.eye)
+}
+
+fn fit(model: &ObjectModel, cloud: &PointCloud, eye: &Point3<Real>, seed: u64) -> FitOutcome {
+    fit_particles(
+        cloud,
+        eye,
+        model,
+        PARTICLES,
+        &params(),
+        &mut seeded_rng(seed),
+    )
+    .expect("fit")
+}
+
+/// Mean pose of the particles: translation mean and quaternion average.
+fn mean_pose(particles: &[Pose]) -> Pose {
+    let n = particles.len() as Real;
+    let t = particles
+        .iter()
+        .fold(palpate_geometry::Vector3::zeros(), |s, p| {
+            s + p.translation.vector
+        })
+        / n;
+    let q0 = particles[0].rotation.coords;
+    let q = particles
+        .iter()
+        .fold(palpate_geometry::nalgebra::Vector4::zeros(), |s, p| {
+            let c = p.rotation.coords;
+            if c.dot(&q0) < 0.0 { s - c } else { s + c }
+        });
+    Pose::from_parts(
+        t.into(),
+        palpate_geometry::UnitQuaternion::from_quaternion(palpate_geometry::Quaternion::from(q)),
+    )
+}
+
+/// Translation (m) and rotation (rad) between two poses.
+fn error(a: &Pose, b: &Pose) -> (Real, Real) {
+    (
+        (a.translation.vector - b.translation.vector).norm(),
+        a.rotation.angle_to(&b.rotation),
+    )
+}
+
+#[test]
+fn belief_mean_is_within_1cm_5deg_without_calibration_error() {
+    let model = mug();
+    for (k, yaw) in [0.7, 2.9, -2.0].into_iter().enumerate() {
+        let truth = mug_on_table(0.6, -0.1, yaw);
+        // The camera sees the handle side-on (azimuth 90 deg from it).
+        let (cloud, eye) = render(
+            model,
+            &truth,
+            yaw + std::f64::consts::FRAC_PI_2,
+            10 + k as u64,
+        );
+        let outcome = fit(model, &cloud, &eye, 20 + k as u64);
+        assert_eq!(outcome.particles.len(), PARTICLES);
+        assert!(outcome.table.is_some());
+        let (dt, dr) = error(&mean_pose(&outcome.particles), &truth);
+        assert!(dt < 0.01, "yaw {yaw}: mean {dt} m from the truth");
+        assert!(
+            dr < 5.0_f64.to_radians(),
+            "yaw {yaw}: mean {} deg from the truth",
+            dr.to_degrees()
+        );
+    }
+}
+
+#[test]
+fn belief_follows_an_injected_calibration_error() {
+    let model = mug();
+    let truth = mug_on_table(0.55, 0.05, 1.3);
+    let (cloud, eye) = render(model, &truth, 1.3 + std::f64::consts::FRAC_PI_2, 3);
+    // A wrong camera pose moves the whole cloud (and the viewpoint) by
+    // `error_pose`: the object then appears at error_pose * truth.
+    let error_pose = pose_from_xyz_rpy([0.03, -0.04, 0.015], [0.06, -0.08, 0.2]);
+    let wrong = cloud.transformed(&error_pose);
+    let outcome = fit(model, &wrong, &(error_pose * eye), 4);
+    let mean = mean_pose(&outcome.particles);
+    let (dt, dr) = error(&mean, &(error_pose * truth));
+    assert!(
+        dt < 0.01 && dr < 5.0_f64.to_radians(),
+        "{dt} m, {} deg from the erroneous pose",
+        dr.to_degrees()
+    );
+    let (dt_true, _) = error(&mean, &truth);
+    assert!(
+        dt_true > 0.04,
+        "the mean should carry the error, is {dt_true} m from the truth"
+    );
+}
+
+#[test]
+fn same_seed_same_particles() {
+    let model = mug();
+    let truth = mug_on_table(0.6, 0.0, 0.3);
+    let (cloud, eye) = render(model, &truth, 2.0, 5);
+    let small = FitParams {
+        max_full_fits: 10,
+        ..FitParams::default()
+    };
+    let run = |seed| {
+        fit_particles(&cloud, &eye, model, 30, &small, &mut seeded_rng(seed))
+            .expect("fit")
+            .particles
+    };
+    let a = run(77);
+    assert_eq!(a, run(77));
+    assert_ne!(a, run(78));
+}
+
+#[test]
+fn hidden_handle_spreads_the_yaw() {
+    let model = mug();
+    let yaw = 0.4;
+    let truth = mug_on_table(0.6, 0.0, yaw);
+    let spreads: Vec<(Real, Real)> = [
+        yaw + std::f64::consts::FRAC_PI_2,
+        yaw + std::f64::consts::PI,
+    ]
+    .iter()
+    .enumerate()
+    .map(|(k, &azimuth)| {
+        let (cloud, eye) = render(model, &truth, azimuth, 40 + k as u64);
+        let outcome = fit(model, &cloud, &eye, 50 + k as u64);
+        let errors: Vec<Real> = outcome
+            .particles
+            .iter()
+            .map(|p| wrap(yaw_of(p) - yaw))
+            .collect();
+        let far = errors
+            .iter()
+            .filter(|e| e.abs() > 30.0_f64.to_radians())
+            .count();
+        (circular_std(&errors), far as Real / errors.len() as Real)
+    })
+    .collect();
+    let (visible_std, visible_far) = spreads[0];
+    let (hidden_std, hidden_far) = spreads[1];
+    eprintln!(
+        "yaw spread: handle visible {visible_std} rad ({visible_far} beyond 30 deg), hidden {hidden_std} rad ({hidden_far})"
+    );
+    assert!(
+        visible_std < 5.0_f64.to_radians(),
+        "visible handle: yaw std {visible_std}"
+    );
+    assert!(
+        hidden_std > 5.0 * visible_std,
+        "hidden handle: yaw std {hidden_std} vs {visible_std}"
+    );
+    assert!(
+        hidden_far > 0.25,
+        "hidden handle: only {hidden_far} of the particles beyond 30 deg"
+    );
+}
