@@ -248,7 +248,8 @@ mod tests {
         };
         for i in 0..10 {
             for j in 0..10 {
-                let (u, v) = (i as Real / 9.0 * 2.0 - 1.0, j as Real / 9.0 * 2.0 - 1.0);
+                // Inside the faces: on an edge the normal is ambiguous.
+                let (u, v) = (i as Real / 9.0 * 1.8 - 0.9, j as Real / 9.0 * 1.8 - 0.9);
                 push(Point3::new(0.05, 0.03 * u, 0.02 * v), Vector3::x());
                 push(Point3::new(0.05 * u, 0.03, 0.02 * v), Vector3::y());
                 push(Point3::new(0.05 * u, 0.03 * v, 0.02), Vector3::z());
