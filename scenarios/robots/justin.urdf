@@ -259,11 +259,15 @@
     <inertial>
       <origin xyz="0.022 0 0" rpy="0 0 0"/>
       <mass value="0.06"/>
-      <inertia ixx="4.4200e-06" ixy="0" ixz="0" iyy="8.4800e-06" iyz="0" izz="8.9000e-06"/>
+      <inertia ixx="3.0000e-06" ixy="0" ixz="0" iyy="9.5000e-06" iyz="0" izz="9.5000e-06"/>
     </inertial>
     <collision>
-      <origin xyz="0.022 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.036 0.022 0.02"/></geometry>
+      <origin xyz="0.017 0 0" rpy="0 1.570796327 0"/>
+      <geometry><cylinder radius="0.01" length="0.026"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.03 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
   </link>
   <joint name="thumb_tip_joint" type="fixed">
@@ -337,11 +341,15 @@
     <inertial>
       <origin xyz="0.022 0 0" rpy="0 0 0"/>
       <mass value="0.06"/>
-      <inertia ixx="4.4200e-06" ixy="0" ixz="0" iyy="8.4800e-06" iyz="0" izz="8.9000e-06"/>
+      <inertia ixx="3.0000e-06" ixy="0" ixz="0" iyy="9.5000e-06" iyz="0" izz="9.5000e-06"/>
     </inertial>
     <collision>
-      <origin xyz="0.022 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.036 0.022 0.02"/></geometry>
+      <origin xyz="0.017 0 0" rpy="0 1.570796327 0"/>
+      <geometry><cylinder radius="0.01" length="0.026"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.03 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
   </link>
   <joint name="index_tip_joint" type="fixed">
@@ -415,11 +423,15 @@
     <inertial>
       <origin xyz="0.022 0 0" rpy="0 0 0"/>
       <mass value="0.06"/>
-      <inertia ixx="4.4200e-06" ixy="0" ixz="0" iyy="8.4800e-06" iyz="0" izz="8.9000e-06"/>
+      <inertia ixx="3.0000e-06" ixy="0" ixz="0" iyy="9.5000e-06" iyz="0" izz="9.5000e-06"/>
     </inertial>
     <collision>
-      <origin xyz="0.022 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.036 0.022 0.02"/></geometry>
+      <origin xyz="0.017 0 0" rpy="0 1.570796327 0"/>
+      <geometry><cylinder radius="0.01" length="0.026"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.03 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
   </link>
   <joint name="middle_tip_joint" type="fixed">
@@ -493,11 +505,15 @@
     <inertial>
       <origin xyz="0.022 0 0" rpy="0 0 0"/>
       <mass value="0.06"/>
-      <inertia ixx="4.4200e-06" ixy="0" ixz="0" iyy="8.4800e-06" iyz="0" izz="8.9000e-06"/>
+      <inertia ixx="3.0000e-06" ixy="0" ixz="0" iyy="9.5000e-06" iyz="0" izz="9.5000e-06"/>
     </inertial>
     <collision>
-      <origin xyz="0.022 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.036 0.022 0.02"/></geometry>
+      <origin xyz="0.017 0 0" rpy="0 1.570796327 0"/>
+      <geometry><cylinder radius="0.01" length="0.026"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.03 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
   </link>
   <joint name="ring_tip_joint" type="fixed">
