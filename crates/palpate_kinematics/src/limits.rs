@@ -117,3 +117,59 @@ impl Model {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use palpate_geometry::rng::seeded_rng;
+
+    use crate::Model;
+
+    /// A revolute joint in [-1, 2] and a continuous joint.
+    fn model() -> Model {
+        Model::from_urdf_str(
+            r#"<robot name="t"><link name="a"/><link name="b"/><link name="c"/>
+            <joint name="r" type="revolute"><parent link="a"/><child link="b"/>
+              <limit lower="-1" upper="2" effort="3" velocity="4"/></joint>
+            <joint name="c" type="continuous"><parent link="b"/><child link="c"/></joint>
+            </robot>"#,
+            None,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn clamp_and_within_limits_agree() {
+        let m = model();
+        assert_eq!(m.effort_limits(), [3.0, f64::INFINITY]);
+        assert_eq!(m.velocity_limits(), [4.0, f64::INFINITY]);
+        let mut q = [5.0, 100.0];
+        assert!(!m.within_limits(&q));
+        m.clamp_to_limits(&mut q);
+        assert_eq!(q, [2.0, 100.0]);
+        assert!(m.within_limits(&q));
+        assert!(!m.within_limits(&[0.0]));
+        assert!(!m.within_limits(&[0.0, f64::NAN]));
+    }
+
+    #[test]
+    fn distance_is_euclidean_without_wrapping() {
+        let m = model();
+        assert_eq!(m.configuration_distance(&[0.0, 0.0], &[3.0, 4.0]), 5.0);
+        let turn = 2.0 * std::f64::consts::PI;
+        assert_eq!(m.configuration_distance(&[0.0, 0.0], &[0.0, turn]), turn);
+    }
+
+    #[test]
+    fn random_configurations_stay_within_sampling_bounds() {
+        let m = model();
+        assert_eq!(m.sampling_bounds(0), (-1.0, 2.0));
+        let pi = std::f64::consts::PI;
+        assert_eq!(m.sampling_bounds(1), (-pi, pi));
+        let mut rng = seeded_rng(3);
+        let mut q = [0.0; 2];
+        for _ in 0..100 {
+            m.random_configuration(&mut rng, &mut q);
+            assert!(m.within_limits(&q) && q[1].abs() <= pi);
+        }
+    }
+}

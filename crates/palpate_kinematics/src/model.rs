@@ -743,3 +743,54 @@ fn resolve_mimics(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mimic_of_a_mimic_composes_multipliers_and_offsets() {
+        // c = 2 b + 1 and b = 3 a + 0.5, so c = 6 a + 2.
+        let m = Model::from_urdf_str(
+            r#"<robot name="t"><link name="l0"/><link name="l1"/><link name="l2"/><link name="l3"/>
+            <joint name="a" type="continuous"><parent link="l0"/><child link="l1"/></joint>
+            <joint name="b" type="continuous"><parent link="l1"/><child link="l2"/>
+              <mimic joint="a" multiplier="3" offset="0.5"/></joint>
+            <joint name="c" type="continuous"><parent link="l2"/><child link="l3"/>
+              <mimic joint="b" multiplier="2" offset="1"/></joint></robot>"#,
+            None,
+        )
+        .unwrap();
+        assert_eq!(m.dof(), 1);
+        let c = m.joint("c").unwrap();
+        assert_eq!(
+            c.motion,
+            JointMotion::Mimic {
+                leader: 0,
+                multiplier: 6.0,
+                offset: 2.0
+            }
+        );
+        assert_eq!(c.value(&[1.0]), 8.0);
+    }
+
+    #[test]
+    fn mimic_cycles_are_errors() {
+        let err = Model::from_urdf_str(
+            r#"<robot name="t"><link name="l0"/><link name="l1"/><link name="l2"/>
+            <joint name="a" type="continuous"><parent link="l0"/><child link="l1"/>
+              <mimic joint="b"/></joint>
+            <joint name="b" type="continuous"><parent link="l1"/><child link="l2"/>
+              <mimic joint="a"/></joint></robot>"#,
+            None,
+        )
+        .unwrap_err();
+        assert!(err.to_string().contains("cycle"), "{err}");
+    }
+
+    #[test]
+    fn model_is_send_and_sync() {
+        fn assert_send_sync<T: Send + Sync>() {}
+        assert_send_sync::<Model>();
+    }
+}

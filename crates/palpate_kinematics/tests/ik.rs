@@ -222,3 +222,30 @@ fn malformed_problems_are_errors() {
     assert!(solve(&good, &bad_options).is_err());
     assert!(solve(&good, &o).is_ok());
 }
+
+#[test]
+fn justin_arm_reaches_random_palm_poses() {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/robots/justin.urdf");
+    let model = Model::from_urdf_path(&path).unwrap();
+    let palm = model.link_index("palm").unwrap();
+    let arm = model.chain_by_prefix("arm").unwrap().joints;
+    let mut rng = seeded_rng(14);
+    for trial in 0..10 {
+        let seed = random_q(&model, 500 + trial);
+        let mut goal = seed.clone();
+        let other = random_q(&model, 600 + trial);
+        for &j in &arm {
+            goal[j] = other[j];
+        }
+        let problem = IkProblem {
+            link: palm,
+            link_from_tool: Pose::identity(),
+            world_from_target: model.world_from_link(&goal, palm).unwrap(),
+            active_joints: arm.clone(),
+            seed,
+        };
+        let outcome = solve_ik(&model, &problem, &IkOptions::default(), &mut rng).unwrap();
+        assert!(outcome.converged().is_some(), "trial {trial}: {outcome:?}");
+    }
+}
