@@ -143,7 +143,7 @@ impl std::fmt::Display for LoadWarning {
 ///
 /// Shared freely between threads (`Send + Sync`); all per-query state lives
 /// in caller-owned scratch ([`crate::FkScratch`]).
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Model {
     pub(crate) name: String,
     pub(crate) source: String,

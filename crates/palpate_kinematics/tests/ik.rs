@@ -215,6 +215,13 @@ fn malformed_problems_are_errors() {
         )
         .is_err()
     );
+    let mut nan_target = Pose::identity();
+    nan_target.translation.x = f64::NAN;
+    let nan_problem = IkProblem {
+        world_from_target: nan_target,
+        ..good.clone()
+    };
+    assert!(solve(&nan_problem, &o).is_err());
     let bad_options = IkOptions {
         position_tolerance_m: 0.0,
         ..IkOptions::default()
