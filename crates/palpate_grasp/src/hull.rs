@@ -355,8 +355,8 @@ impl<'a, const D: usize> Builder<'a, D> {
             created.push(id);
         }
         // Each ridge through the apex is shared by exactly two new facets.
-        open.sort_unstable_by(|a, b| a.key.cmp(&b.key));
-        if open.len() % 2 != 0 {
+        open.sort_unstable_by_key(|r| r.key);
+        if !open.len().is_multiple_of(2) {
             return Err(HullError::Numerical("horizon is not a closed manifold"));
         }
         for pair in open.chunks_exact(2) {
@@ -455,7 +455,7 @@ fn hyperplane<const D: usize>(
         let norm = dot(&residual, &residual).sqrt();
         // A ridge that collapses relative to its own edge length means the
         // vertices are (numerically) affinely dependent.
-        if !(norm > 1e-12 * edge_norm && norm > 0.0) {
+        if norm <= 1e-12 * edge_norm || norm == 0.0 {
             return None;
         }
         basis.push(scaled(&residual, 1.0 / norm));
@@ -464,7 +464,7 @@ fn hyperplane<const D: usize>(
     // outward; the interior point is well off every facet (module doc).
     let outward = orthogonal_residual(&sub(origin, interior), &basis);
     let norm = dot(&outward, &outward).sqrt();
-    if !(norm > 0.0) {
+    if norm == 0.0 {
         return None;
     }
     let normal = scaled(&outward, 1.0 / norm);

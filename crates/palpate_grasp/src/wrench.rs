@@ -101,7 +101,7 @@ pub fn unit_normal(contact: &Contact, index: usize) -> Result<Vector3<f64>, Gras
         return bad("normal", "must be finite");
     }
     let norm = contact.normal.norm();
-    if !(norm > 1e-12) {
+    if norm <= 1e-12 {
         return bad("normal", "must not be zero");
     }
     Ok(contact.normal / norm)
