@@ -34,6 +34,10 @@
 //! ```
 //!
 //! # Limitations
+//! - Fixed-base robots only: the root link is the world frame. A floating
+//!   base is the caller's pose composed in front of every FK pose.
+//! - [`Model::jacobian`] uses the configuration last computed into the
+//!   scratch ([`FkScratch::configuration`]); it does not take `q`.
 //! - Joint types: revolute, continuous, prismatic, fixed (and mimic on the
 //!   first three). `planar`, `floating` and `spherical` joints are an error,
 //!   not approximated.
