@@ -1,0 +1,118 @@
+//! `palpate check SCENARIO`: loads a scenario and reports what is wrong
+//! with it: schema and value errors, missing files, a URDF or mesh that
+//! does not load, joint names the robot lacks, and whether the grasp is
+//! real ([`crate::scenario::verify`]): fingertips on the surface, pre-grasp
+//! clear of the object, IK reaching the palm pose from the start
+//! configuration, no link in the table at start, pre-grasp or grasp.
+//!
+//! A file that cannot be read or is not TOML at all is unusable input
+//! ([`CliError`], exit 2); everything else is reported as a problem
+//! ([`Outcome::ProblemsFound`], exit 1).
+
+use std::fmt::Write;
+use std::path::Path;
+
+use palpate_geometry::object_model::{ObjectModel, SdfOptions};
+
+use super::{CliError, Outcome, read_input};
+use crate::scenario::Scenario;
+use crate::scenario::verify::{GraspCheckOptions, check_grasp};
+
+/// Runs the checks; returns the report text and the outcome.
+pub fn run(path: &Path) -> Result<(String, Outcome), CliError> {
+    let text = read_input(path)?;
+    if let Err(e) = text.parse::<toml::Table>() {
+        return Err(CliError::BadInput(format!(
+            "{}: not a TOML file: {}",
+            path.display(),
+            e.message()
+        )));
+    }
+    let mut report = String::new();
+    let problem = |report: &mut String, what: &dyn std::fmt::Display| {
+        let _ = writeln!(report, "problem: {what}");
+        Ok((std::mem::take(report), Outcome::ProblemsFound))
+    };
+    let scenario = match Scenario::from_toml_str(&text, path) {
+        Ok(s) => s,
+        Err(e) => return problem(&mut report, &e),
+    };
+    let _ = writeln!(
+        report,
+        "ok: {} parses ({} trials)",
+        path.display(),
+        scenario.trials.len()
+    );
+    let model = match scenario.robot_model() {
+        Ok(m) => m,
+        Err(e) => return problem(&mut report, &e),
+    };
+    let _ = writeln!(
+        report,
+        "ok: robot {} loads ({} actuated joints)",
+        model.name(),
+        model.dof()
+    );
+    let mesh = match scenario.object_mesh() {
+        Ok(m) => m,
+        Err(e) => return problem(&mut report, &e),
+    };
+    // The checks use exact mesh distances only: a coarse grid keeps the
+    // model cheap to build.
+    let sdf = SdfOptions {
+        cell_size_m: 0.005,
+        margin_m: 0.01,
+        ..SdfOptions::default()
+    };
+    let object = match ObjectModel::from_mesh(mesh, &scenario.object.mesh, &sdf) {
+        Ok(o) => o,
+        Err(e) => {
+            return problem(
+                &mut report,
+                &format!("{}: field `object.mesh`: {e}", path.display()),
+            );
+        }
+    };
+    let _ = writeln!(
+        report,
+        "ok: object mesh loads ({} triangles, closed)",
+        object.mesh().triangles.len()
+    );
+    let options = GraspCheckOptions::default();
+    let check = match check_grasp(&scenario, &model, &object, &options) {
+        Ok(c) => c,
+        Err(e) => return problem(&mut report, &format!("{}: {e}", path.display())),
+    };
+    for tip in &check.grasp_tips {
+        let _ = writeln!(
+            report,
+            "info: grasp {} tip {:+.5} m from the surface, pad alignment {:.3}",
+            tip.finger, tip.distance_m, tip.pad_alignment
+        );
+    }
+    if let Some(c) = &check.pregrasp_clearance {
+        let _ = writeln!(
+            report,
+            "info: pre-grasp hand clearance {:.4} m ({})",
+            c.distance_m, c.link
+        );
+    }
+    for (phase, c) in &check.table_clearance {
+        if let Some(c) = c {
+            let _ = writeln!(
+                report,
+                "info: {phase} table clearance {:.4} m ({})",
+                c.distance_m, c.link
+            );
+        }
+    }
+    let problems = check.problems(&options);
+    if problems.is_empty() {
+        let _ = writeln!(report, "ok: the grasp is real and reachable");
+        return Ok((report, Outcome::Ok));
+    }
+    for p in problems {
+        let _ = writeln!(report, "problem: {p}");
+    }
+    Ok((report, Outcome::ProblemsFound))
+}

@@ -1,0 +1,59 @@
+//! The `palpate` command line: `fk`, `check`, `quality` (see
+//! [`palpate::cli`]). Exit codes: 0 all well, 1 problems found, 2 unusable
+//! input (the message on stderr).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use palpate::cli::{self, CliError, Outcome};
+
+/// palpate: dexterous grasping under object-pose uncertainty with tactile
+/// re-planning (Zito et al.).
+#[derive(Debug, Parser)]
+#[command(name = "palpate", version, about)]
+struct Args {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Print the world pose of every link for each joint vector of a JSON file.
+    Fk {
+        /// The robot's URDF.
+        #[arg(long)]
+        urdf: PathBuf,
+        /// `{"joint_names": [...], "q": [[...], ...]}`.
+        #[arg(long)]
+        joints: PathBuf,
+    },
+    /// Load a scenario and report what is wrong with it.
+    Check {
+        /// The scenario file (TOML).
+        scenario: PathBuf,
+    },
+    /// Ferrari-Canny grasp quality of contacts given as JSON (file or `-`).
+    Quality {
+        /// The request file, or `-` for standard input.
+        input: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    let result: Result<(String, Outcome), CliError> = match Args::parse().command {
+        Command::Fk { urdf, joints } => cli::fk::run(&urdf, &joints).map(|s| (s, Outcome::Ok)),
+        Command::Check { scenario } => cli::check::run(&scenario),
+        Command::Quality { input } => cli::quality::run(&input).map(|s| (s, Outcome::Ok)),
+    };
+    match result {
+        Ok((output, outcome)) => {
+            println!("{}", output.trim_end());
+            ExitCode::from(outcome.exit_code())
+        }
+        Err(e) => {
+            eprintln!("palpate: {e}");
+            ExitCode::from(e.exit_code())
+        }
+    }
+}

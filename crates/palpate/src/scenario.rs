@@ -1,0 +1,402 @@
+//! The scenario file: one TOML file holding everything a trial needs (robot,
+//! object, table, camera, the object's nominal pose, the precomputed grasp,
+//! the trials of Table I, and the parameter sections of the other crates).
+//!
+//! [`Scenario::load`] reads and checks the file: unknown fields and
+//! malformed values are errors naming the file, the line and the field;
+//! relative paths are resolved against the scenario's directory; values are
+//! checked for their domain. [`Scenario::robot_model`] loads the URDF and
+//! checks that every joint name the scenario uses exists and is actuated.
+//! [`verify`] checks that the grasp is real (fingertips on the surface,
+//! pre-grasp clear, IK reaches it, no table collision).
+//!
+//! `scenarios/justin_mug.toml` is the reference file; `docs/robot.md` and
+//! `docs/mug.md` describe the robot and the object it names.
+
+mod error;
+pub mod verify;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use palpate_geometry::math::{Pose, Real, pose_from_xyz_rpy};
+use palpate_kinematics::Model;
+use serde::{Deserialize, Serialize};
+
+pub use error::ScenarioError;
+
+/// A pose written as a translation (m) and roll-pitch-yaw angles (rad, URDF
+/// convention `R = Rz(yaw) Ry(pitch) Rx(roll)`).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseSpec {
+    /// Translation (m).
+    pub xyz: [Real; 3],
+    /// Roll, pitch, yaw (rad).
+    pub rpy: [Real; 3],
+}
+
+impl PoseSpec {
+    /// The pose.
+    #[must_use]
+    pub fn pose(&self) -> Pose {
+        pose_from_xyz_rpy(self.xyz, self.rpy)
+    }
+
+    fn is_finite(&self) -> bool {
+        self.xyz.iter().chain(&self.rpy).all(|v| v.is_finite())
+    }
+}
+
+/// Joint values by joint name (rad or m). Joints not named keep the value
+/// of the configuration they are applied to.
+pub type JointTable = BTreeMap<String, Real>;
+
+/// The robot: its URDF and its start configuration.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSpec {
+    /// The URDF, relative to the scenario file (absolute after loading).
+    pub urdf: PathBuf,
+    /// The start configuration: actuated joints by name; joints not named
+    /// are 0. The robot returns here after every attempt (paper, Sec. V).
+    pub start: JointTable,
+}
+
+/// The object: its mesh, its physical properties and its nominal pose.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectSpec {
+    /// The object's mesh (OBJ or STL), relative to the scenario file
+    /// (absolute after loading), in the object frame.
+    pub mesh: PathBuf,
+    /// Mass (kg), for a testbed that simulates the object as a free body.
+    pub mass_kg: Real,
+    /// Coulomb friction coefficient of the object's surface.
+    pub friction: Real,
+    /// The object's nominal pose on the table: where the grasp was
+    /// computed, and the ground truth a trial's initial error is added to.
+    pub world_from_object: PoseSpec,
+}
+
+/// The table: an axis-aligned box in the world frame.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct TableSpec {
+    /// Centre of the box (m, world frame).
+    pub centre: [Real; 3],
+    /// Half extents of the box along world x, y, z (m).
+    pub half_extents: [Real; 3],
+}
+
+impl TableSpec {
+    /// Height of the table top (m).
+    #[must_use]
+    pub fn top_z(&self) -> Real {
+        self.centre[2] + self.half_extents[2]
+    }
+}
+
+/// Noise of the simulated depth camera.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraNoise {
+    /// Standard deviation of the Gaussian noise added to each depth (m).
+    pub depth_stddev_m: Real,
+    /// Probability that a pixel returns no depth.
+    pub dropout_probability: Real,
+}
+
+/// A pinhole depth camera. Optical frame: `z` along the optical axis,
+/// `x` to the right of the image, `y` down.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraSpec {
+    /// Pose of the optical frame in the world.
+    pub world_from_camera: PoseSpec,
+    /// Focal length along x (pixels).
+    pub fx: Real,
+    /// Focal length along y (pixels).
+    pub fy: Real,
+    /// Principal point x (pixels).
+    pub cx: Real,
+    /// Principal point y (pixels).
+    pub cy: Real,
+    /// Image width (pixels).
+    pub width: u32,
+    /// Image height (pixels).
+    pub height: u32,
+    /// Only every `subsample`-th pixel along each image axis is cast (1:
+    /// every pixel).
+    pub subsample: u32,
+    /// Depth noise.
+    pub noise: CameraNoise,
+}
+
+/// The precomputed grasp, in the object frame (see `cargo xtask grasp`).
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraspSpec {
+    /// Pose of the `palm` frame in the object frame.
+    pub object_from_palm: PoseSpec,
+    /// Finger joints before closing: the hand cages the object without
+    /// touching it.
+    pub pregrasp: JointTable,
+    /// Finger joints of the grasp: the fingertips on the object's surface.
+    pub grasp: JointTable,
+}
+
+/// One trial: the initial error of the pose estimate (a row of Table I)
+/// and the seed of everything random in the trial.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrialSpec {
+    /// Translational error of the initial estimate (m).
+    pub linear_m: Real,
+    /// Angular error of the initial estimate, `1 - |<q1, q2>|` of unit
+    /// quaternions (`palpate_geometry::metrics::quaternion_distance`).
+    pub angular: Real,
+    /// Seed of the trial.
+    pub seed: u64,
+}
+
+/// A scenario file.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Master seed (derives seeds that trials do not set themselves).
+    pub seed: u64,
+    /// Largest number of (re-)planning iterations of one trial.
+    pub max_iterations: usize,
+    /// A grasp succeeds when it is force closure with a Ferrari-Canny
+    /// epsilon of at least this value.
+    pub min_grasp_quality: Real,
+    /// The robot.
+    pub robot: RobotSpec,
+    /// The object.
+    pub object: ObjectSpec,
+    /// The table.
+    pub table: TableSpec,
+    /// The depth camera.
+    pub camera: CameraSpec,
+    /// The grasp.
+    pub grasp: GraspSpec,
+    /// The trials (Table I's initial errors).
+    pub trials: Vec<TrialSpec>,
+    /// Where the scenario was loaded from (set by [`Scenario::load`]).
+    #[serde(skip)]
+    pub source: PathBuf,
+}
+
+impl Scenario {
+    /// Reads, parses and checks a scenario file; relative paths in it become
+    /// absolute (resolved against the file's directory). Does not load the
+    /// URDF or the mesh: see [`Self::robot_model`] and [`Self::object_mesh`].
+    pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_toml_str(&text, path)
+    }
+
+    /// Parses and checks scenario text; `path` names the file in errors and
+    /// its directory resolves relative paths.
+    pub fn from_toml_str(text: &str, path: &Path) -> Result<Self, ScenarioError> {
+        let mut scenario: Self = toml::from_str(text)
+            .map_err(|e| ScenarioError::from_toml(path.to_path_buf(), text, &e))?;
+        scenario.source = path.to_path_buf();
+        let dir = path.parent().unwrap_or_else(|| Path::new(""));
+        scenario.robot.urdf = dir.join(&scenario.robot.urdf);
+        scenario.object.mesh = dir.join(&scenario.object.mesh);
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    /// Checks every value's domain and that referenced files exist.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let path = self.source.as_path();
+        let invalid = |field: &str, reason: &str| Err(ScenarioError::invalid(path, field, reason));
+        let positive = |field: &str, v: Real| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                invalid(field, &format!("{v} must be finite and > 0"))
+            }
+        };
+        let non_negative = |field: &str, v: Real| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                invalid(field, &format!("{v} must be finite and >= 0"))
+            }
+        };
+        if self.max_iterations == 0 {
+            return invalid("max_iterations", "must be at least 1");
+        }
+        non_negative("min_grasp_quality", self.min_grasp_quality)?;
+        for (field, file) in [
+            ("robot.urdf", &self.robot.urdf),
+            ("object.mesh", &self.object.mesh),
+        ] {
+            if !file.is_file() {
+                return Err(ScenarioError::MissingFile {
+                    path: path.to_path_buf(),
+                    field: field.into(),
+                    file: file.clone(),
+                });
+            }
+        }
+        let tables = [
+            ("robot.start", &self.robot.start),
+            ("grasp.pregrasp", &self.grasp.pregrasp),
+            ("grasp.grasp", &self.grasp.grasp),
+        ];
+        for (table, joints) in tables {
+            if let Some((name, v)) = joints.iter().find(|(_, v)| !v.is_finite()) {
+                return invalid(&format!("{table}.{name}"), &format!("{v} is not finite"));
+            }
+        }
+        positive("object.mass_kg", self.object.mass_kg)?;
+        non_negative("object.friction", self.object.friction)?;
+        let poses = [
+            ("object.world_from_object", &self.object.world_from_object),
+            ("camera.world_from_camera", &self.camera.world_from_camera),
+            ("grasp.object_from_palm", &self.grasp.object_from_palm),
+        ];
+        for (field, pose) in poses {
+            if !pose.is_finite() {
+                return invalid(field, "not finite");
+            }
+        }
+        if self.table.centre.iter().any(|v| !v.is_finite()) {
+            return invalid("table.centre", "not finite");
+        }
+        for (i, &h) in self.table.half_extents.iter().enumerate() {
+            positive(&format!("table.half_extents[{i}]"), h)?;
+        }
+        let c = &self.camera;
+        for (field, v) in [("camera.fx", c.fx), ("camera.fy", c.fy)] {
+            positive(field, v)?;
+        }
+        for (field, v) in [("camera.cx", c.cx), ("camera.cy", c.cy)] {
+            non_negative(field, v)?;
+        }
+        for (field, v) in [
+            ("camera.width", c.width),
+            ("camera.height", c.height),
+            ("camera.subsample", c.subsample),
+        ] {
+            if v == 0 {
+                return invalid(field, "must be at least 1");
+            }
+        }
+        non_negative("camera.noise.depth_stddev_m", c.noise.depth_stddev_m)?;
+        if !(0.0..1.0).contains(&c.noise.dropout_probability) {
+            return invalid("camera.noise.dropout_probability", "must lie in [0, 1)");
+        }
+        if self.trials.is_empty() {
+            return invalid("trials", "at least one trial is needed");
+        }
+        for (i, t) in self.trials.iter().enumerate() {
+            non_negative(&format!("trials[{i}].linear_m"), t.linear_m)?;
+            if !(t.angular.is_finite() && (0.0..=1.0).contains(&t.angular)) {
+                return invalid(
+                    &format!("trials[{i}].angular"),
+                    "must lie in [0, 1] (1 - |<q1, q2>|)",
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Loads the robot's URDF and checks that every joint the scenario
+    /// names (start, pre-grasp, grasp) is an actuated joint of it and that
+    /// the start configuration is within the joint limits.
+    pub fn robot_model(&self) -> Result<Model, ScenarioError> {
+        let model =
+            Model::from_urdf_path(&self.robot.urdf).map_err(|source| ScenarioError::Robot {
+                path: self.source.clone(),
+                source,
+            })?;
+        let tables = [
+            ("robot.start", &self.robot.start),
+            ("grasp.pregrasp", &self.grasp.pregrasp),
+            ("grasp.grasp", &self.grasp.grasp),
+        ];
+        for (table, joints) in tables {
+            for name in joints.keys() {
+                if model.joint_index(name).is_none() {
+                    let reason = if model.joint(name).is_some() {
+                        "is not an actuated joint (fixed or mimic) of the robot"
+                    } else {
+                        "is not a joint of the robot"
+                    };
+                    return Err(ScenarioError::invalid(
+                        &self.source,
+                        format!("{table}.{name}"),
+                        reason,
+                    ));
+                }
+            }
+        }
+        let start = self.start_configuration(&model);
+        for (i, &v) in start.iter().enumerate() {
+            let limits = &model.actuated_joint(i).limits;
+            if v < limits.lower || v > limits.upper {
+                let name = &model.joint_names()[i];
+                return Err(ScenarioError::invalid(
+                    &self.source,
+                    format!("robot.start.{name}"),
+                    format!(
+                        "{v} is outside the joint limits [{}, {}]",
+                        limits.lower, limits.upper
+                    ),
+                ));
+            }
+        }
+        Ok(model)
+    }
+
+    /// Loads the object's mesh.
+    pub fn object_mesh(&self) -> Result<palpate_geometry::mesh::TriangleMesh, ScenarioError> {
+        palpate_geometry::mesh::TriangleMesh::load(&self.object.mesh).map_err(|source| {
+            ScenarioError::Object {
+                path: self.source.clone(),
+                source,
+            }
+        })
+    }
+
+    /// The start configuration as a vector `q` of `model` (unnamed joints
+    /// 0). Assumes [`Self::robot_model`] checked the names; unknown names
+    /// are skipped.
+    #[must_use]
+    pub fn start_configuration(&self, model: &Model) -> Vec<Real> {
+        let mut q = vec![0.0; model.dof()];
+        apply_joints(model, &self.robot.start, &mut q);
+        q
+    }
+
+    /// The object's nominal pose.
+    #[must_use]
+    pub fn world_from_object(&self) -> Pose {
+        self.object.world_from_object.pose()
+    }
+
+    /// The palm pose of the grasp with the object at its nominal pose.
+    #[must_use]
+    pub fn world_from_grasp_palm(&self) -> Pose {
+        self.world_from_object() * self.grasp.object_from_palm.pose()
+    }
+}
+
+/// Writes the values of `joints` into `q` (names unknown to `model` are
+/// skipped).
+pub fn apply_joints(model: &Model, joints: &JointTable, q: &mut [Real]) {
+    for (name, &v) in joints {
+        if let Some(i) = model.joint_index(name) {
+            q[i] = v;
+        }
+    }
+}

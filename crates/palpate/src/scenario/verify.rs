@@ -1,0 +1,555 @@
+//! Is the scenario's grasp real? With the object at its nominal pose:
+//! the grasp's fingertip frames lie on the object's surface, the pre-grasp
+//! hand clears the object while caging it, IK puts the palm on the grasp
+//! pose from the start configuration, and no link touches the table at the
+//! start, pre-grasp or grasp configuration.
+//!
+//! Distances between links and the object or the table are measured on
+//! points sampled over each link's collision surfaces (spacing chosen by
+//! the caller), against the exact mesh distance (parry, through
+//! `palpate_geometry::object_model`) and the table box's exact signed
+//! distance. A link whose sampled clearance is positive can still graze by
+//! at most the sagitta of the sample spacing; 2 mm spacing bounds that well
+//! below a millimetre on our link sizes.
+
+use std::f64::consts::PI;
+
+use palpate_geometry::math::{Point3, Pose, Real, Vector3};
+use palpate_geometry::object_model::ObjectModel;
+use palpate_geometry::rng::seeded_rng;
+use palpate_kinematics::{
+    CollisionGeometry, FkScratch, IkOptions, IkOutcome, IkProblem, KinematicsError, LinkId, Model,
+    solve_ik,
+};
+
+use super::{JointTable, Scenario, apply_joints};
+
+/// The fingers of the hand, in configuration order.
+pub const FINGERS: [&str; 4] = ["thumb", "index", "middle", "ring"];
+
+/// Points on the collision surfaces of some links, in each link's frame.
+#[derive(Debug, Clone)]
+pub struct LinkSamples {
+    links: Vec<(LinkId, Vec<Point3<Real>>)>,
+}
+
+/// The smallest distance of one set of links from an obstacle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clearance {
+    /// The link closest to the obstacle.
+    pub link: String,
+    /// Its sampled signed distance (m): negative when it penetrates.
+    pub distance_m: Real,
+}
+
+impl LinkSamples {
+    /// Samples the collision surfaces of `links` about every `spacing_m`.
+    /// Links without collision geometry contribute no points.
+    pub fn new(model: &Model, links: &[LinkId], spacing_m: Real) -> Result<Self, KinematicsError> {
+        let links = links
+            .iter()
+            .map(|&link| {
+                let mut points = Vec::new();
+                for shape in model.link_collision(link)? {
+                    let local = shape_surface_points(&shape.geometry, spacing_m);
+                    points.extend(local.into_iter().map(|p| shape.link_from_shape * p));
+                }
+                Ok((link, points))
+            })
+            .collect::<Result<Vec<_>, KinematicsError>>()?;
+        Ok(Self { links })
+    }
+
+    /// Total number of sample points.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.links.iter().map(|(_, p)| p.len()).sum()
+    }
+
+    /// True when no link has a sample point.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The smallest `signed_distance(world point)` per link at the
+    /// configuration in `fk` (computed), for links with samples.
+    pub fn per_link(
+        &self,
+        model: &Model,
+        fk: &FkScratch,
+        signed_distance: impl Fn(&Point3<Real>) -> Real,
+    ) -> Vec<Clearance> {
+        self.links
+            .iter()
+            .filter(|(_, p)| !p.is_empty())
+            .map(|(link, points)| {
+                let world_from_link = fk.world_from_link(*link);
+                let distance_m = points
+                    .iter()
+                    .map(|p| signed_distance(&(world_from_link * p)))
+                    .fold(Real::INFINITY, Real::min);
+                Clearance {
+                    link: model.link_name(*link).to_owned(),
+                    distance_m,
+                }
+            })
+            .collect()
+    }
+
+    /// The closest link, if any link has samples.
+    pub fn min(
+        &self,
+        model: &Model,
+        fk: &FkScratch,
+        signed_distance: impl Fn(&Point3<Real>) -> Real,
+    ) -> Option<Clearance> {
+        self.per_link(model, fk, signed_distance)
+            .into_iter()
+            .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
+    }
+}
+
+/// Points on the surface of one collision shape, in the shape's frame,
+/// about `spacing` apart.
+fn shape_surface_points(geometry: &CollisionGeometry, spacing: Real) -> Vec<Point3<Real>> {
+    let steps = |length: Real| ((length / spacing).ceil() as usize).max(1);
+    let mut out = Vec::new();
+    match geometry {
+        CollisionGeometry::Box { half_extents: h } => {
+            for axis in 0..3 {
+                let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+                let (nu, nv) = (steps(2.0 * h[u]), steps(2.0 * h[v]));
+                for side in [-1.0, 1.0] {
+                    for i in 0..=nu {
+                        for j in 0..=nv {
+                            let mut p = Vector3::zeros();
+                            p[axis] = side * h[axis];
+                            p[u] = -h[u] + 2.0 * h[u] * i as Real / nu as Real;
+                            p[v] = -h[v] + 2.0 * h[v] * j as Real / nv as Real;
+                            out.push(Point3::from(p));
+                        }
+                    }
+                }
+            }
+        }
+        CollisionGeometry::Cylinder { radius, length } => {
+            cylinder_side(*radius, *length, spacing, &mut out);
+            for z in [-length / 2.0, length / 2.0] {
+                disc(*radius, z, spacing, &mut out);
+            }
+        }
+        CollisionGeometry::Capsule { radius, length } => {
+            cylinder_side(*radius, *length, spacing, &mut out);
+            for p in sphere(*radius, spacing) {
+                let shift = if p.z >= 0.0 {
+                    length / 2.0
+                } else {
+                    -length / 2.0
+                };
+                out.push(p + Vector3::z() * shift);
+            }
+        }
+        CollisionGeometry::Sphere { radius } => out.extend(sphere(*radius, spacing)),
+        CollisionGeometry::Mesh { mesh, .. } => {
+            out.extend(mesh.vertices.iter().copied());
+            for t in &mesh.triangles {
+                let c = t
+                    .iter()
+                    .map(|&i| mesh.vertices[i as usize].coords)
+                    .sum::<Vector3<Real>>()
+                    / 3.0;
+                out.push(Point3::from(c));
+            }
+        }
+    }
+    out
+}
+
+fn cylinder_side(radius: Real, length: Real, spacing: Real, out: &mut Vec<Point3<Real>>) {
+    let around = ((2.0 * PI * radius / spacing).ceil() as usize).max(8);
+    let along = ((length / spacing).ceil() as usize).max(1);
+    for i in 0..around {
+        let a = 2.0 * PI * i as Real / around as Real;
+        for j in 0..=along {
+            let z = -length / 2.0 + length * j as Real / along as Real;
+            out.push(Point3::new(radius * a.cos(), radius * a.sin(), z));
+        }
+    }
+}
+
+fn disc(radius: Real, z: Real, spacing: Real, out: &mut Vec<Point3<Real>>) {
+    out.push(Point3::new(0.0, 0.0, z));
+    let rings = ((radius / spacing).ceil() as usize).max(1);
+    for k in 1..=rings {
+        let r = radius * k as Real / rings as Real;
+        let around = ((2.0 * PI * r / spacing).ceil() as usize).max(6);
+        for i in 0..around {
+            let a = 2.0 * PI * i as Real / around as Real;
+            out.push(Point3::new(r * a.cos(), r * a.sin(), z));
+        }
+    }
+}
+
+/// A Fibonacci lattice on the sphere.
+fn sphere(radius: Real, spacing: Real) -> Vec<Point3<Real>> {
+    let n = ((4.0 * PI * radius * radius / (spacing * spacing)).ceil() as usize).max(12);
+    let golden = PI * (3.0 - 5.0_f64.sqrt());
+    (0..n)
+        .map(|i| {
+            let z = 1.0 - 2.0 * (i as Real + 0.5) / n as Real;
+            let r = (1.0 - z * z).sqrt();
+            let a = golden * i as Real;
+            Point3::new(radius * r * a.cos(), radius * r * a.sin(), radius * z)
+        })
+        .collect()
+}
+
+/// Signed distance (m) from `p` to an axis-aligned box, negative inside.
+#[must_use]
+pub fn box_signed_distance(centre: &[Real; 3], half_extents: &[Real; 3], p: &Point3<Real>) -> Real {
+    let q = Vector3::from_fn(|i, _| (p[i] - centre[i]).abs() - half_extents[i]);
+    let outside = q.map(|v| v.max(0.0)).norm();
+    let inside = q.max().min(0.0);
+    outside + inside
+}
+
+/// The hand's links: `palm` and every link of the four fingers.
+pub fn hand_links(model: &Model) -> Result<Vec<LinkId>, KinematicsError> {
+    let mut links = vec![model.require_link("palm")?];
+    for finger in FINGERS {
+        links.extend(model.chain_by_prefix(finger)?.links);
+    }
+    Ok(links)
+}
+
+/// Every link of the model.
+#[must_use]
+pub fn all_links(model: &Model) -> Vec<LinkId> {
+    (0..model.link_count()).map(LinkId).collect()
+}
+
+/// Where one fingertip frame is relative to the object's surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TipContact {
+    /// The finger.
+    pub finger: String,
+    /// Exact signed distance of the tip frame's origin from the surface (m).
+    pub distance_m: Real,
+    /// Cosine between the pad's outward normal (+z of the tip frame) and
+    /// the surface normal pointing into the object: 1 when the pad presses
+    /// straight onto the surface.
+    pub pad_alignment: Real,
+}
+
+/// The fingertip frames `{finger}_tip` at the configuration in `fk`,
+/// measured against `object` placed at `world_from_object`.
+pub fn fingertip_contacts(
+    model: &Model,
+    fk: &FkScratch,
+    object: &ObjectModel,
+    world_from_object: &Pose,
+) -> Result<Vec<TipContact>, KinematicsError> {
+    let object_from_world = world_from_object.inverse();
+    FINGERS
+        .iter()
+        .map(|&finger| {
+            let tip = model.require_link(&format!("{finger}_tip"))?;
+            let object_from_tip = object_from_world * fk.world_from_link(tip);
+            let (distance_m, outward) =
+                object.exact_distance_and_normal(&Point3::from(object_from_tip.translation.vector));
+            let pad_normal = object_from_tip.rotation * Vector3::z();
+            Ok(TipContact {
+                finger: finger.to_owned(),
+                distance_m,
+                pad_alignment: -pad_normal.dot(&outward),
+            })
+        })
+        .collect()
+}
+
+/// How [`check_grasp`] measures.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GraspCheckOptions {
+    /// Largest allowed distance of a grasp fingertip frame from the surface
+    /// (m). Default 0.002.
+    pub tip_tolerance_m: Real,
+    /// Largest allowed penetration of any hand link into the object at the
+    /// grasp (m): the pads touch the surface, so sampled points on them can
+    /// sit a hair inside. Default 0.001.
+    pub grasp_penetration_tolerance_m: Real,
+    /// Sample spacing on the hand's links (m). Default 0.002.
+    pub hand_spacing_m: Real,
+    /// Sample spacing on all links for the table check (m). Default 0.01.
+    pub robot_spacing_m: Real,
+    /// IK options for the palm pose. Default: `IkOptions::default()`.
+    pub ik: IkOptions,
+    /// Seed of the IK restarts. Default 0.
+    pub ik_seed: u64,
+}
+
+impl Default for GraspCheckOptions {
+    fn default() -> Self {
+        Self {
+            tip_tolerance_m: 0.002,
+            grasp_penetration_tolerance_m: 0.001,
+            hand_spacing_m: 0.002,
+            robot_spacing_m: 0.01,
+            ik: IkOptions::default(),
+            ik_seed: 0,
+        }
+    }
+}
+
+/// What [`check_grasp`] measured.
+#[derive(Debug, Clone)]
+pub struct GraspCheck {
+    /// IK of the palm onto the grasp pose, arm joints only, seeded with the
+    /// start configuration. Pre-grasp and grasp share this palm pose.
+    pub ik: IkOutcome,
+    /// The pre-grasp configuration (IK arm, pre-grasp fingers), or the
+    /// start configuration with the pre-grasp fingers when IK failed.
+    pub q_pregrasp: Vec<Real>,
+    /// The grasp configuration, likewise.
+    pub q_grasp: Vec<Real>,
+    /// The fingertips at the grasp.
+    pub grasp_tips: Vec<TipContact>,
+    /// The fingertips at the pre-grasp.
+    pub pregrasp_tips: Vec<TipContact>,
+    /// Closest hand link to the object at the pre-grasp.
+    pub pregrasp_clearance: Option<Clearance>,
+    /// Closest hand link to the object at the grasp.
+    pub grasp_clearance: Option<Clearance>,
+    /// True when, at the pre-grasp, the object's centre projects between
+    /// the thumb tip and each other fingertip (the hand surrounds it).
+    pub pregrasp_cages: bool,
+    /// Closest link to the table at the start, pre-grasp and grasp.
+    pub table_clearance: [(String, Option<Clearance>); 3],
+}
+
+impl GraspCheck {
+    /// Every claim that fails, as a sentence; empty when the grasp is real.
+    #[must_use]
+    pub fn problems(&self, options: &GraspCheckOptions) -> Vec<String> {
+        let mut out = Vec::new();
+        if let IkOutcome::Unreachable {
+            position_error_m,
+            angle_error_rad,
+            ..
+        } = &self.ik
+        {
+            out.push(format!(
+                "IK does not reach the grasp palm pose from the start configuration \
+                 (best: {position_error_m:.4} m, {angle_error_rad:.4} rad off)"
+            ));
+        }
+        for tip in &self.grasp_tips {
+            if tip.distance_m.abs() > options.tip_tolerance_m {
+                out.push(format!(
+                    "grasp: {} tip is {:.4} m from the object surface (tolerance {} m)",
+                    tip.finger, tip.distance_m, options.tip_tolerance_m
+                ));
+            }
+        }
+        if let Some(c) = &self.grasp_clearance
+            && c.distance_m < -options.grasp_penetration_tolerance_m
+        {
+            out.push(format!(
+                "grasp: link {} penetrates the object by {:.4} m",
+                c.link, -c.distance_m
+            ));
+        }
+        match &self.pregrasp_clearance {
+            Some(c) if c.distance_m <= 0.0 => {
+                out.push(format!(
+                    "pre-grasp: link {} touches the object ({:.4} m)",
+                    c.link, c.distance_m
+                ));
+            }
+            None => out.push("pre-grasp: the hand has no collision geometry".into()),
+            _ => {}
+        }
+        if !self.pregrasp_cages {
+            out.push("pre-grasp: the fingers do not surround the object".into());
+        }
+        for (phase, clearance) in &self.table_clearance {
+            if let Some(c) = clearance
+                && c.distance_m <= 0.0
+            {
+                out.push(format!(
+                    "{phase}: link {} intersects the table ({:.4} m)",
+                    c.link, c.distance_m
+                ));
+            }
+        }
+        out
+    }
+}
+
+/// The configuration `base` with `fingers` applied.
+#[must_use]
+pub fn with_joints(model: &Model, base: &[Real], fingers: &JointTable) -> Vec<Real> {
+    let mut q = base.to_vec();
+    apply_joints(model, fingers, &mut q);
+    q
+}
+
+/// IK of the palm onto `world_from_palm`, moving the arm joints only,
+/// seeded with `start`.
+pub fn reach_palm(
+    model: &Model,
+    start: &[Real],
+    world_from_palm: &Pose,
+    options: &IkOptions,
+    seed: u64,
+) -> Result<IkOutcome, KinematicsError> {
+    let problem = IkProblem {
+        link: model.require_link("palm")?,
+        link_from_tool: Pose::identity(),
+        world_from_target: *world_from_palm,
+        active_joints: model.chain_by_prefix("arm")?.joints,
+        seed: start.to_vec(),
+    };
+    solve_ik(model, &problem, options, &mut seeded_rng(seed))
+}
+
+/// Measures every claim of the module doc for `scenario`.
+pub fn check_grasp(
+    scenario: &Scenario,
+    model: &Model,
+    object: &ObjectModel,
+    options: &GraspCheckOptions,
+) -> Result<GraspCheck, KinematicsError> {
+    let start = scenario.start_configuration(model);
+    let world_from_object = scenario.world_from_object();
+    let ik = reach_palm(
+        model,
+        &start,
+        &scenario.world_from_grasp_palm(),
+        &options.ik,
+        options.ik_seed,
+    )?;
+    let arm_q = match &ik {
+        IkOutcome::Converged { q, .. } => q.clone(),
+        IkOutcome::Unreachable { best_q, .. } => best_q.clone(),
+    };
+    let q_pregrasp = with_joints(model, &arm_q, &scenario.grasp.pregrasp);
+    let q_grasp = with_joints(model, &arm_q, &scenario.grasp.grasp);
+
+    let hand = LinkSamples::new(model, &hand_links(model)?, options.hand_spacing_m)?;
+    let robot = LinkSamples::new(model, &all_links(model), options.robot_spacing_m)?;
+    let object_from_world = world_from_object.inverse();
+    let object_distance = |p: &Point3<Real>| object.exact_signed_distance(&(object_from_world * p));
+    let table = scenario.table;
+    let table_distance =
+        |p: &Point3<Real>| box_signed_distance(&table.centre, &table.half_extents, p);
+
+    let mut fk = model.new_scratch();
+    model.forward_kinematics(&start, &mut fk)?;
+    let table_start = robot.min(model, &fk, table_distance);
+
+    model.forward_kinematics(&q_pregrasp, &mut fk)?;
+    let pregrasp_tips = fingertip_contacts(model, &fk, object, &world_from_object)?;
+    let pregrasp_clearance = hand.min(model, &fk, object_distance);
+    let pregrasp_cages = cages(model, &fk, &(world_from_object * object.centroid()))?;
+    let table_pregrasp = robot.min(model, &fk, table_distance);
+
+    model.forward_kinematics(&q_grasp, &mut fk)?;
+    let grasp_tips = fingertip_contacts(model, &fk, object, &world_from_object)?;
+    let grasp_clearance = hand.min(model, &fk, object_distance);
+    let table_grasp = robot.min(model, &fk, table_distance);
+
+    Ok(GraspCheck {
+        ik,
+        q_pregrasp,
+        q_grasp,
+        grasp_tips,
+        pregrasp_tips,
+        pregrasp_clearance,
+        grasp_clearance,
+        pregrasp_cages,
+        table_clearance: [
+            ("start".into(), table_start),
+            ("pre-grasp".into(), table_pregrasp),
+            ("grasp".into(), table_grasp),
+        ],
+    })
+}
+
+/// True when `centre` projects strictly between the thumb tip and each
+/// other fingertip.
+fn cages(model: &Model, fk: &FkScratch, centre: &Point3<Real>) -> Result<bool, KinematicsError> {
+    let tip = |f: &str| -> Result<Point3<Real>, KinematicsError> {
+        Ok(Point3::from(
+            fk.world_from_link(model.require_link(&format!("{f}_tip"))?)
+                .translation
+                .vector,
+        ))
+    };
+    let thumb = tip("thumb")?;
+    for finger in &FINGERS[1..] {
+        let other = tip(finger)?;
+        let d = other - thumb;
+        let t = (centre - thumb).dot(&d) / d.norm_squared();
+        if !(t > 0.0 && t < 1.0) {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn box_distance_inside_outside_and_corner() {
+        let (c, h) = ([0.0, 0.0, 0.0], [1.0, 2.0, 3.0]);
+        assert!((box_signed_distance(&c, &h, &Point3::new(0.0, 0.0, 0.0)) + 1.0).abs() < 1e-12);
+        assert!((box_signed_distance(&c, &h, &Point3::new(3.0, 0.0, 0.0)) - 2.0).abs() < 1e-12);
+        let corner = box_signed_distance(&c, &h, &Point3::new(2.0, 3.0, 3.0));
+        assert!((corner - 2.0_f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn samples_lie_on_the_shapes() {
+        let spacing = 0.005;
+        let shapes = [
+            CollisionGeometry::Box {
+                half_extents: Vector3::new(0.01, 0.02, 0.03),
+            },
+            CollisionGeometry::Cylinder {
+                radius: 0.02,
+                length: 0.05,
+            },
+            CollisionGeometry::Sphere { radius: 0.015 },
+            CollisionGeometry::Capsule {
+                radius: 0.01,
+                length: 0.04,
+            },
+        ];
+        for shape in &shapes {
+            let points = shape_surface_points(shape, spacing);
+            assert!(points.len() > 20, "{shape:?}");
+            for p in points {
+                let d = match shape {
+                    CollisionGeometry::Box { half_extents: h } => {
+                        box_signed_distance(&[0.0; 3], &[h.x, h.y, h.z], &p)
+                    }
+                    CollisionGeometry::Cylinder { radius, length } => {
+                        let radial = p.x.hypot(p.y) - radius;
+                        let axial = p.z.abs() - length / 2.0;
+                        radial.max(axial)
+                    }
+                    CollisionGeometry::Sphere { radius } => p.coords.norm() - radius,
+                    CollisionGeometry::Capsule { radius, length } => {
+                        let z = p.z.clamp(-length / 2.0, length / 2.0);
+                        (p - Point3::new(0.0, 0.0, z)).norm() - radius
+                    }
+                    CollisionGeometry::Mesh { .. } => unreachable!(),
+                };
+                assert!(d.abs() < 1e-9, "{shape:?}: {p} off by {d}");
+            }
+        }
+    }
+}
