@@ -217,6 +217,32 @@ impl ObjectModel {
         if let Some(hit) = self.grid_distance_and_normal(p) {
             return (hit.0 <= max_dist).then_some(hit);
         }
+        self.exact_within(p, max_dist)
+    }
+
+    /// Like [`Self::distance_and_normal_within`], but inside the grid the
+    /// second value is the gradient of the interpolant, not normalised
+    /// (outside the grid, the exact unit normal). Its direction is the
+    /// outward normal's, so it serves wherever only the sign of a dot
+    /// product with it matters, a square root and a division cheaper. Where
+    /// the gradient vanishes (a medial point, no defined normal) it is zero.
+    #[inline]
+    #[must_use]
+    pub fn distance_and_gradient_within(
+        &self,
+        p: &Point3<Real>,
+        max_dist: Real,
+    ) -> Option<(Real, Vector3<Real>)> {
+        match self.grid.distance_and_gradient(p) {
+            Some(hit) => (hit.0 <= max_dist).then_some(hit),
+            None => self.exact_within(p, max_dist),
+        }
+    }
+
+    /// The exact query for a point outside the grid (or where its gradient
+    /// vanishes), skipped when the mesh's bounding box alone shows the
+    /// surface is further than `max_dist`.
+    fn exact_within(&self, p: &Point3<Real>, max_dist: Real) -> Option<(Real, Vector3<Real>)> {
         if !p.coords.iter().all(|c| c.is_finite()) {
             return None;
         }
@@ -492,6 +518,13 @@ mod tests {
                 .distance_and_normal_within(&Point3::new(Real::NAN, 0.0, 0.0), 0.1)
                 .is_none()
         );
+        // The raw gradient points the same way as the normal.
+        let q = Point3::new(0.06, 0.025, 0.015);
+        let (d, g) = model.distance_and_gradient_within(&q, 0.1).unwrap();
+        let (dn, n) = model.distance_and_normal_within(&q, 0.1).unwrap();
+        assert_eq!(d, dn);
+        assert!((g.normalize() - n).norm() < 1e-12);
+        assert!(model.distance_and_gradient_within(&q, 0.001).is_none());
     }
 
     #[test]

@@ -3,12 +3,17 @@
 //! pad 1 cm off the surface, facing it, against a batch of 1000 hypotheses
 //! spread like a belief (2 cm, 10 deg per axis, seeded), and J for 4 pads x
 //! 5 hypotheses. Criterion reports the time per batch; divide by 1000 for
-//! the time per pad-hypothesis likelihood.
+//! the time per pad-hypothesis likelihood. Each is measured twice: wall
+//! time, and the thread's CPU time (`cpu_time.rs`), which a machine shared
+//! with other builds does not inflate.
+
+mod cpu_time;
 
 use std::hint::black_box;
 use std::path::Path;
 use std::sync::Arc;
 
+use criterion::measurement::Measurement;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use palpate_geometry::math::{Pose, Real, Translation3, UnitQuaternion, Vector3};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions, primitives};
@@ -52,7 +57,7 @@ fn hypotheses(n: usize, rng: &mut SeededRng) -> Vec<Pose> {
         .collect()
 }
 
-fn bench(c: &mut Criterion) {
+fn bench<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
     let model = ContactModel::new(Arc::new(object()), ObservationParams::default()).unwrap();
     let mut rng = seeded_rng(21);
     let pad = pad_near_surface(model.object(), 0.01, &mut rng);
@@ -64,8 +69,22 @@ fn bench(c: &mut Criterion) {
         "{nonzero} of {} hypotheses have a non-zero likelihood",
         batch.len()
     );
+    // The fastest of many single batches: a batch (tens of us) that ran
+    // without being preempted or sharing its core shows the uncontended
+    // cost, which criterion's median on a busy machine does not.
+    let fastest = (0..3000)
+        .map(|_| {
+            let start = std::time::Instant::now();
+            model.likelihoods(black_box(&pad), black_box(&batch), &mut out);
+            start.elapsed().as_secs_f64()
+        })
+        .fold(Real::INFINITY, Real::min);
+    eprintln!(
+        "fastest of 3000 batches: {:.1} ns per pad-hypothesis likelihood",
+        fastest * 1e9 / batch.len() as Real
+    );
 
-    let mut group = c.benchmark_group("likelihood");
+    let mut group = c.benchmark_group(format!("likelihood_{clock}"));
     group.throughput(Throughput::Elements(batch.len() as u64));
     group.bench_function("one_pad_1000_hypotheses", |b| {
         b.iter(|| model.likelihoods(black_box(&pad), black_box(&batch), &mut out))
@@ -80,10 +99,28 @@ fn bench(c: &mut Criterion) {
         "J(4 pads, 5 hypotheses) = {:.4}",
         model.information_gain_factor(&pads, &five)
     );
-    c.bench_function("information_gain_4_pads_5_hypotheses", |b| {
-        b.iter(|| model.information_gain_factor(black_box(&pads), black_box(&five)))
-    });
+    c.bench_function(
+        &format!("information_gain_4_pads_5_hypotheses_{clock}"),
+        |b| b.iter(|| model.information_gain_factor(black_box(&pads), black_box(&five))),
+    );
 }
 
-criterion_group!(benches, bench);
-criterion_main!(benches);
+fn bench_wall(c: &mut Criterion) {
+    bench(c, "wall");
+}
+
+fn bench_cpu(c: &mut Criterion<cpu_time::ThreadCpuTime>) {
+    bench(c, "cpu");
+}
+
+criterion_group!(wall, bench_wall);
+criterion_group! {
+    name = cpu;
+    // Long samples: the CPU-time counter advances in scheduler ticks.
+    config = Criterion::default()
+        .with_measurement(cpu_time::ThreadCpuTime)
+        .sample_size(10)
+        .measurement_time(std::time::Duration::from_secs(20));
+    targets = bench_cpu
+}
+criterion_main!(wall, cpu);

@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use palpate_geometry::math::{Pose, Real, Vector3};
+use palpate_geometry::math::{Point3, Pose, Real, Vector3};
 use palpate_geometry::object_model::ObjectModel;
 
 use crate::error::ObservationError;
@@ -45,36 +45,12 @@ impl ContactModel {
         &self.object
     }
 
-    /// The likelihood of a pad at `object_from_pad` (pad origin and its
-    /// outward normal, object frame). Penetration (`d < 0`) is clamped to
-    /// `d = 0`: the surest contact, likelihood `eta`, never above it.
-    #[inline]
-    fn likelihood_in_object_frame(
-        &self,
-        pad_origin: &palpate_geometry::math::Point3<Real>,
-        pad_normal: &Vector3<Real>,
-    ) -> Real {
-        match self
-            .object
-            .distance_and_normal_within(pad_origin, self.params.d_max_m)
-        {
-            Some((d, surface_normal)) if pad_normal.dot(&surface_normal) < 0.0 => {
-                self.params.eta * (-self.params.lambda * d.max(0.0)).exp()
-            }
-            _ => 0.0,
-        }
-    }
-
     /// `p(y = 1 | x, p)` for one pad (`world_from_pad`: origin on the pad,
     /// +z its outward normal) and the object at `world_from_object`. Both
     /// normals are compared in the object frame. A non-finite pose gives 0.
     #[must_use]
     pub fn contact_likelihood(&self, world_from_pad: &Pose, world_from_object: &Pose) -> Real {
-        let origin = world_from_pad.translation.vector.into();
-        let normal = world_from_pad.rotation * Vector3::z();
-        let object_origin = world_from_object.inverse_transform_point(&origin);
-        let object_normal = world_from_object.inverse_transform_vector(&normal);
-        self.likelihood_in_object_frame(&object_origin, &object_normal)
+        Pad::new(self, world_from_pad).likelihood(world_from_object)
     }
 
     /// The likelihood of one pad against every hypothesis pose of the
@@ -84,12 +60,9 @@ impl ContactModel {
     /// If `out.len() != hypotheses.len()`.
     pub fn likelihoods(&self, world_from_pad: &Pose, hypotheses: &[Pose], out: &mut [Real]) {
         assert_eq!(out.len(), hypotheses.len(), "one output per hypothesis");
-        let origin = world_from_pad.translation.vector.into();
-        let normal = world_from_pad.rotation * Vector3::z();
+        let pad = Pad::new(self, world_from_pad);
         for (o, world_from_object) in out.iter_mut().zip(hypotheses) {
-            let object_origin = world_from_object.inverse_transform_point(&origin);
-            let object_normal = world_from_object.inverse_transform_vector(&normal);
-            *o = self.likelihood_in_object_frame(&object_origin, &object_normal);
+            *o = pad.likelihood(world_from_object);
         }
     }
 
@@ -102,6 +75,52 @@ impl ContactModel {
         assert_eq!(out.len(), pads.len(), "one output per pad");
         for (o, pad) in out.iter_mut().zip(pads) {
             *o = self.contact_likelihood(pad, hypothesis);
+        }
+    }
+}
+
+/// One pad against many hypotheses, with everything that does not depend on
+/// the hypothesis read once (the loop then touches only the grid).
+struct Pad<'a> {
+    object: &'a ObjectModel,
+    origin: Point3<Real>,
+    normal: Vector3<Real>,
+    eta: Real,
+    lambda: Real,
+    d_max: Real,
+}
+
+impl<'a> Pad<'a> {
+    #[inline]
+    fn new(model: &'a ContactModel, world_from_pad: &Pose) -> Self {
+        Self {
+            object: &model.object,
+            origin: world_from_pad.translation.vector.into(),
+            normal: world_from_pad.rotation * Vector3::z(),
+            eta: model.params.eta,
+            lambda: model.params.lambda,
+            d_max: model.params.d_max_m,
+        }
+    }
+
+    /// The likelihood with the object at `world_from_object`: the pad moved
+    /// into the object frame, where the grid lives. Penetration (`d < 0`)
+    /// is clamped to `d = 0`: the surest contact, likelihood `eta`, never
+    /// above it.
+    #[inline]
+    fn likelihood(&self, world_from_object: &Pose) -> Real {
+        let origin = world_from_object.inverse_transform_point(&self.origin);
+        let normal = world_from_object.inverse_transform_vector(&self.normal);
+        // Only the sign of <n_pad, n_surface> matters: the raw gradient
+        // saves normalising it.
+        match self
+            .object
+            .distance_and_gradient_within(&origin, self.d_max)
+        {
+            Some((d, gradient)) if normal.dot(&gradient) < 0.0 => {
+                self.eta * (-self.lambda * d.max(0.0)).exp()
+            }
+            _ => 0.0,
         }
     }
 }
