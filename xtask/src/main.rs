@@ -4,6 +4,7 @@
 
 mod mesh_topology;
 mod mug;
+mod trials;
 
 use std::path::PathBuf;
 
@@ -21,11 +22,14 @@ struct Cli {
 enum Task {
     /// Generate the mug mesh from its documented parameters (docs/mug.md).
     Mug(mug::MugArgs),
+    /// Build palpate in release and run the scenario's trials (Table I).
+    Trials(trials::TrialsArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
         Task::Mug(args) => mug::run(&args),
+        Task::Trials(args) => trials::run(&args),
     }
 }
 
