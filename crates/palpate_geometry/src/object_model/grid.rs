@@ -105,13 +105,13 @@ impl SdfGrid {
         let block_len = s as Real * cell;
         let diagonal = block_len * Real::sqrt(3.0);
         let band = diagonal + block_len;
-        // Per block: the search radius for its fine nodes if refined, else
-        // infinity (not refined). A block outside the band is refined too
+        // Per block: whether its fine nodes are evaluated exactly. A block
+        // outside the band is refined too
         // when the coarse field is not trilinear across it: the exact value
         // at its centre departs from the interpolated one by more than
         // `KINK_TOLERANCE` cells, the mark of a medial surface (a kink of
         // the distance, e.g. on the axis of a mug's cavity) passing through.
-        let block_bound: Vec<Real> = (0..blocks[0] * blocks[1] * blocks[2])
+        let refined: Vec<bool> = (0..blocks[0] * blocks[1] * blocks[2])
             .into_par_iter()
             .map(|b| {
                 let (i, j, k) = (
@@ -123,23 +123,18 @@ impl SdfGrid {
                     coarse_at(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2))
                 });
                 let nearest = corners.iter().fold(Real::INFINITY, |m, v| m.min(v.abs()));
-                // 1-Lipschitz: |d(p)| <= |d(corner)| + |p - corner|.
-                let bound = nearest + diagonal + 1e-9;
                 if nearest <= band {
-                    return bound;
+                    return true;
                 }
+                // 1-Lipschitz: |d(p)| <= |d(corner)| + |p - corner|.
                 let centre = node(i * s + s / 2, j * s + s / 2, k * s + s / 2);
                 let exact_centre = exact(&centre, nearest + 0.5 * diagonal + 1e-9);
                 let interpolated = corners.iter().sum::<Real>() / 8.0;
-                if (exact_centre - interpolated).abs() > KINK_TOLERANCE * cell {
-                    bound
-                } else {
-                    Real::INFINITY
-                }
+                (exact_centre - interpolated).abs() > KINK_TOLERANCE * cell
             })
             .collect();
-        let bound_at =
-            |i: usize, j: usize, k: usize| block_bound[i + blocks[0] * (j + blocks[1] * k)];
+        let refined_at =
+            |i: usize, j: usize, k: usize| refined[i + blocks[0] * (j + blocks[1] * k)];
 
         // The blocks a node belongs to along one axis: its own, and the one
         // below when it sits on a block face.
@@ -167,16 +162,27 @@ impl SdfGrid {
                                 let (oi, bi) = owners(i, 0);
                                 let (oj, bj) = owners(j, 1);
                                 let (ok, bk) = owners(k, 2);
-                                let mut bound = Real::INFINITY;
-                                for bx in std::iter::once(oi).chain(bi) {
-                                    for by in std::iter::once(oj).chain(bj) {
-                                        for bz in std::iter::once(ok).chain(bk) {
-                                            bound = bound.min(bound_at(bx, by, bz));
-                                        }
-                                    }
-                                }
-                                if bound.is_finite() {
-                                    exact(&node(i, j, k), bound)
+                                let exact_here = std::iter::once(oi).chain(bi).any(|bx| {
+                                    std::iter::once(oj).chain(bj).any(|by| {
+                                        std::iter::once(ok)
+                                            .chain(bk)
+                                            .any(|bz| refined_at(bx, by, bz))
+                                    })
+                                });
+                                if exact_here {
+                                    // The tightest Lipschitz bound from the
+                                    // owning block's corners: a small search
+                                    // radius lets the BVH prune early.
+                                    let p = node(i, j, k);
+                                    let bound = (0..8)
+                                        .map(|c| {
+                                            let (a, b, e) =
+                                                (oi + (c & 1), oj + ((c >> 1) & 1), ok + (c >> 2));
+                                            coarse_at(a, b, e).abs()
+                                                + (p - node(a * s, b * s, e * s)).norm()
+                                        })
+                                        .fold(Real::INFINITY, Real::min);
+                                    exact(&p, bound + 1e-9)
                                 } else {
                                     // Far field: trilinear in the owning block.
                                     let f = |n: usize, o: usize| (n - o * s) as Real / s as Real;
