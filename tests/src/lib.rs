@@ -1,0 +1,105 @@
+//! Helpers of palpate's end-to-end tests (the files under `tests/tests/`):
+//! where the shipped scenarios are, and scenario variants built by editing
+//! the reference file's TOML (a reduced setup that runs in seconds, broken
+//! files for the error paths) and written where a test wants them.
+
+use std::path::{Path, PathBuf};
+
+use palpate::scenario::{Scenario, ScenarioError};
+
+/// The workspace root (the parent of this crate's directory).
+#[must_use]
+pub fn workspace_root() -> PathBuf {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest.parent().unwrap_or(manifest).to_path_buf()
+}
+
+/// The shipped scenario files (`scenarios/*.toml`), sorted.
+pub fn scenario_files() -> std::io::Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(workspace_root().join("scenarios"))?
+        .map(|entry| entry.map(|e| e.path()))
+        .collect::<Result<_, _>>()?;
+    files.retain(|p| p.extension().is_some_and(|e| e == "toml"));
+    files.sort();
+    Ok(files)
+}
+
+/// The reference scenario, `scenarios/justin_mug.toml`.
+#[must_use]
+pub fn reference_scenario_path() -> PathBuf {
+    workspace_root().join("scenarios/justin_mug.toml")
+}
+
+/// The reference scenario's TOML as a table, with the paths it names made
+/// absolute so that the table can be written anywhere.
+///
+/// # Panics
+/// If the shipped file cannot be read or is not TOML: the tests cannot run
+/// without it.
+#[must_use]
+pub fn reference_table() -> toml::Table {
+    let path = reference_scenario_path();
+    let text = std::fs::read_to_string(&path).expect("the reference scenario is readable");
+    let mut table: toml::Table = text.parse().expect("the reference scenario is TOML");
+    let dir = path.parent().expect("a file has a directory").to_path_buf();
+    for (section, key) in [("robot", "urdf"), ("object", "mesh")] {
+        let value = table
+            .get_mut(section)
+            .and_then(|s| s.get_mut(key))
+            .expect("the reference scenario names its robot and object");
+        let relative = value.as_str().expect("a path is a string").to_owned();
+        *value = toml::Value::String(dir.join(relative).to_string_lossy().into_owned());
+    }
+    table
+}
+
+/// Sets `table[section][key] = value`, creating the section when the file
+/// leaves it to its defaults.
+///
+/// # Panics
+/// If `section` exists but is not a table.
+pub fn set(table: &mut toml::Table, section: &str, key: &str, value: impl Into<toml::Value>) {
+    let entry = table
+        .entry(section)
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    entry
+        .as_table_mut()
+        .expect("a scenario section is a table")
+        .insert(key.to_owned(), value.into());
+}
+
+/// The reduced setup of the end-to-end tests: the reference scenario with
+/// its first `trials` trials only and at most `max_iterations` iterations.
+///
+/// # Panics
+/// As [`reference_table`].
+#[must_use]
+pub fn reduced_table(trials: usize, max_iterations: usize) -> toml::Table {
+    let mut table = reference_table();
+    table.insert(
+        "max_iterations".into(),
+        toml::Value::Integer(i64::try_from(max_iterations).expect("a small count")),
+    );
+    if let Some(toml::Value::Array(list)) = table.get_mut("trials") {
+        list.truncate(trials);
+    }
+    table
+}
+
+/// Parses a scenario table as if it were the file `path` (which need not
+/// exist: it only names the scenario in errors).
+pub fn scenario_from_table(table: &toml::Table, path: &Path) -> Result<Scenario, ScenarioError> {
+    Scenario::from_toml_str(&table.to_string(), path)
+}
+
+/// Writes a scenario table to `dir/name`, returning the path.
+///
+/// # Panics
+/// If the file cannot be written.
+#[must_use]
+pub fn write_scenario(table: &toml::Table, dir: &Path, name: &str) -> PathBuf {
+    std::fs::create_dir_all(dir).expect("the test directory can be created");
+    let path = dir.join(name);
+    std::fs::write(&path, table.to_string()).expect("the scenario can be written");
+    path
+}

@@ -1,0 +1,32 @@
+//! Every shipped scenario (`scenarios/*.toml`) loads: the file parses and
+//! passes its value checks, its URDF loads with every joint it names, and
+//! its mesh loads.
+
+use palpate::scenario::Scenario;
+use palpate_tests::scenario_files;
+
+#[test]
+fn every_shipped_scenario_loads() {
+    let files = scenario_files().expect("scenarios/ is readable");
+    assert!(
+        files.iter().any(|f| f.ends_with("justin_mug.toml")),
+        "the reference scenario is among {files:?}"
+    );
+    for file in &files {
+        let scenario = Scenario::load(file).unwrap_or_else(|e| panic!("{e}"));
+        assert!(!scenario.trials.is_empty(), "{}", file.display());
+        scenario.robot_model().unwrap_or_else(|e| panic!("{e}"));
+        let mesh = scenario.object_mesh().unwrap_or_else(|e| panic!("{e}"));
+        assert!(!mesh.triangles.is_empty(), "{}", file.display());
+    }
+}
+
+#[test]
+fn the_reference_scenario_holds_table_one() {
+    let scenario =
+        Scenario::load(&palpate_tests::reference_scenario_path()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scenario.trials.len(), 12);
+    // Table I's first and last rows.
+    assert_eq!(scenario.trials[0].linear_m, 0.055909);
+    assert_eq!(scenario.trials[11].angular, 0.054883);
+}
