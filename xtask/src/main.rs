@@ -2,6 +2,7 @@
 //! artefacts (the mug mesh, the scenario's grasp). One module per task; each
 //! task is a plain function over a small argument struct.
 
+mod grasp;
 mod mesh_topology;
 mod mug;
 mod trials;
@@ -22,6 +23,8 @@ struct Cli {
 enum Task {
     /// Generate the mug mesh from its documented parameters (docs/mug.md).
     Mug(mug::MugArgs),
+    /// Compute the scenario's grasp and write it into the scenario file.
+    Grasp(grasp::GraspArgs),
     /// Build palpate in release and run the scenario's trials (Table I).
     Trials(trials::TrialsArgs),
 }
@@ -29,6 +32,7 @@ enum Task {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
         Task::Mug(args) => mug::run(&args),
+        Task::Grasp(args) => grasp::run(&args),
         Task::Trials(args) => trials::run(&args),
     }
 }
