@@ -458,6 +458,12 @@ mod tests {
     }
 
     #[test]
+    fn object_model_is_send_and_sync() {
+        fn shareable<T: Send + Sync>() {}
+        shareable::<ObjectModel>();
+    }
+
+    #[test]
     fn box_distances_and_normals_are_exact_where_analytic() {
         let model = box_model();
         // In front of the +x face, inside, and beyond the grid.
