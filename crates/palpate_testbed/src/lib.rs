@@ -1,1 +1,13 @@
 //! The physics testbed (rapier): executes trajectories with per-joint torque contact sensing, a depth camera, grasp execution.
+
+mod error;
+mod params;
+mod robot;
+mod robot_spec;
+mod sensing;
+mod testbed;
+
+pub use error::TestbedError;
+pub use params::{ObjectMode, PdGains, RobotGravity, TestbedParams};
+pub use sensing::SensedContact;
+pub use testbed::{ExecutionReport, TableBox, Testbed, TestbedSetup};

@@ -1,0 +1,215 @@
+//! Joint-torque contact sensing, measured from the simulation.
+//!
+//! After each physics step the contact impulses the solver applied to the
+//! robot's links are read from rapier's narrow phase (solver manifolds, normal
+//! and friction impulses of every contact point, divided by the step), and
+//! mapped to joint torques with the transpose of the geometric Jacobian at the
+//! simulated joint axes: `tau_j = a_j . ((p - o_j) x f)` for every moving
+//! joint between the touched link and the root. Contact forces are the only
+//! external forces on a gravity-compensated robot, so this is the external
+//! torque "measured minus what the motion alone needs", without modelling the
+//! motion's own torques. A coupled (mimic) joint's torque loads its leader's
+//! actuator through the coupling (virtual work): `tau_leader += m tau_mimic`.
+//!
+//! rapier 0.36 writes no motor impulse back for multibody joints (NOTES.md),
+//! which is why the torque is assembled from the contact impulses.
+
+use palpate_geometry::convert::{point_from_glam, pose_from_glam, vec_from_glam};
+use palpate_geometry::math::{Point3, Real, Vector3};
+use rapier3d_f64::prelude::{ColliderHandle, PhysicsWorld};
+use rapier3d_f64::utils::OrthonormalBasis;
+use serde::{Deserialize, Serialize};
+
+use crate::robot::RobotBodies;
+use crate::robot_spec::JointKind;
+
+/// One contact point's force on a robot link, as the solver applied it.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct ContactForce {
+    /// The touched robot link.
+    pub link: usize,
+    /// The collider on the other side.
+    pub other: ColliderHandle,
+    /// True when the other side is the object.
+    pub with_object: bool,
+    /// Contact point on the robot's surface (world frame).
+    pub point: Point3<Real>,
+    /// Unit contact normal pointing from the robot into the other body (world frame).
+    pub normal_into_other: Vector3<Real>,
+    /// Force on the robot (N), normal and friction (world frame).
+    pub force_on_robot: Vector3<Real>,
+}
+
+/// Reads every contact force on the robot from the last step's solver
+/// impulses. `dt` is the step that produced them.
+pub(crate) fn robot_contact_forces(
+    world: &PhysicsWorld,
+    robot: &RobotBodies,
+    object: ColliderHandle,
+    dt: Real,
+) -> Vec<ContactForce> {
+    let mut out = Vec::new();
+    for &(collider, link) in &robot.colliders {
+        for pair in world.narrow_phase.contact_pairs_with(collider) {
+            let robot_is_first = pair.collider1 == collider;
+            let other = if robot_is_first {
+                pair.collider2
+            } else {
+                pair.collider1
+            };
+            let (Some(c1), Some(c2)) = (
+                world.colliders.get(pair.collider1),
+                world.colliders.get(pair.collider2),
+            ) else {
+                continue;
+            };
+            let robot_pose = pose_from_glam(if robot_is_first {
+                c1.position()
+            } else {
+                c2.position()
+            });
+            for manifold in pair.solver_manifolds() {
+                // rapier's force direction on the first body is minus the
+                // manifold normal, and its friction basis is built from it
+                // (generic_contact_constraint.rs, compute_tangent_contact_directions).
+                let dir1 = -manifold.data.normal;
+                let t1 = dir1.orthonormal_vector();
+                let t2 = dir1.cross(t1);
+                let (dir1, t1, t2) = (vec_from_glam(dir1), vec_from_glam(t1), vec_from_glam(t2));
+                let sign = if robot_is_first { 1.0 } else { -1.0 };
+                for point in &manifold.points {
+                    let d = &point.data;
+                    if d.impulse == 0.0 && d.tangent_impulse.x == 0.0 && d.tangent_impulse.y == 0.0
+                    {
+                        continue;
+                    }
+                    let impulse_on_first =
+                        dir1 * d.impulse + t1 * d.tangent_impulse.x + t2 * d.tangent_impulse.y;
+                    let local = if robot_is_first {
+                        point.local_p1
+                    } else {
+                        point.local_p2
+                    };
+                    out.push(ContactForce {
+                        link,
+                        other,
+                        with_object: other == object,
+                        point: robot_pose * point_from_glam(local),
+                        normal_into_other: -dir1 * sign,
+                        force_on_robot: impulse_on_first * (sign / dt),
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// External torque on every actuated joint, with its contributions split by
+/// where they came from.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct JointTorques {
+    /// External torque per actuated joint (Nm, N for prismatic joints).
+    pub tau: Vec<Real>,
+    /// Per actuated joint, per source `(label, with_object)`: the part of
+    /// `tau` that source contributed. Index `2 * label + with_object`.
+    pub by_source: Vec<Vec<Real>>,
+}
+
+impl JointTorques {
+    /// All zero, for `n` joints and `n_labels` source labels.
+    pub fn zeros(n: usize, n_labels: usize) -> Self {
+        Self {
+            tau: vec![0.0; n],
+            by_source: vec![vec![0.0; 2 * n_labels]; n],
+        }
+    }
+
+    /// One step of a first-order low-pass filter towards `raw` with gain
+    /// `alpha` in (0, 1] (1 = no filtering).
+    pub fn low_pass(&mut self, raw: &Self, alpha: Real) {
+        for (f, r) in self.tau.iter_mut().zip(&raw.tau) {
+            *f += alpha * (r - *f);
+        }
+        for (fs, rs) in self.by_source.iter_mut().zip(&raw.by_source) {
+            for (f, r) in fs.iter_mut().zip(rs) {
+                *f += alpha * (r - *f);
+            }
+        }
+    }
+}
+
+/// `tau = J^T f` over the contact forces, at the simulated joint axes.
+/// `link_label[l]` is the source label index of link `l`; `n_labels` their count.
+pub(crate) fn external_torques(
+    world: &PhysicsWorld,
+    robot: &RobotBodies,
+    forces: &[ContactForce],
+    link_label: &[usize],
+    n_labels: usize,
+) -> JointTorques {
+    let JointTorques {
+        mut tau,
+        mut by_source,
+    } = JointTorques::zeros(robot.actuated.len(), n_labels);
+    for f in forces {
+        let source = 2 * link_label[f.link] + usize::from(f.with_object);
+        for &j in &robot.ancestors[f.link] {
+            let joint = &robot.spec.joints[j];
+            let (origin, axis) = robot.joint_axis_world(world, j);
+            let t = match joint.kind {
+                JointKind::Prismatic => axis.dot(&f.force_on_robot),
+                _ => axis.dot(&(f.point - origin).cross(&f.force_on_robot)),
+            };
+            let (i, weight) = match joint.mimic {
+                Some((leader, multiplier, _)) => (robot.actuated_index[leader], multiplier),
+                None => (robot.actuated_index[j], 1.0),
+            };
+            if let Some(i) = i {
+                tau[i] += weight * t;
+                by_source[i][source] += weight * t;
+            }
+        }
+    }
+    JointTorques { tau, by_source }
+}
+
+/// A joint whose external torque exceeded its guard.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SensedContact {
+    /// Where the touch was: `thumb`, `index`, `middle`, `ring`, `palm`, `arm`
+    /// or `torso` (the link that contributed most of this joint's torque).
+    pub chain: String,
+    /// The actuated joint whose guard fired.
+    pub joint: String,
+    /// Its external torque (Nm), signed about the joint axis.
+    pub torque_nm: Real,
+    /// True when the dominant contribution came from the object, false from
+    /// the environment (table). The paper assumes the robot tells them apart.
+    pub with_object: bool,
+}
+
+/// The joints whose external torque exceeds their guard.
+pub(crate) fn tripped_guards(
+    robot: &RobotBodies,
+    torques: &JointTorques,
+    labels: &[String],
+) -> Vec<SensedContact> {
+    let mut out = Vec::new();
+    for (i, a) in robot.actuated.iter().enumerate() {
+        if torques.tau[i].abs() <= a.guard_nm {
+            continue;
+        }
+        let sources = &torques.by_source[i];
+        let dominant = (0..sources.len())
+            .max_by(|&x, &y| sources[x].abs().total_cmp(&sources[y].abs()))
+            .unwrap_or(0);
+        out.push(SensedContact {
+            chain: labels[dominant / 2].clone(),
+            joint: robot.spec.joints[a.joint].name.clone(),
+            torque_nm: torques.tau[i],
+            with_object: dominant % 2 == 1,
+        });
+    }
+    out
+}

@@ -1,0 +1,532 @@
+//! The testbed world: the robot, the table and the object at its true pose,
+//! stepped at a fixed rate with the joint PD law and the torque guards.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use palpate_geometry::convert::{pose_from_glam, pose_to_glam, vec_to_glam};
+use palpate_geometry::math::{Point3, Pose, Real, Vector3, pose_is_finite};
+use palpate_geometry::mesh::TriangleMesh;
+use palpate_kinematics::Model;
+use palpate_kinematics::trajectory::JointTrajectory;
+use rapier3d_f64::parry::mass_properties::MassProperties;
+use rapier3d_f64::parry::shape::TriMesh;
+use rapier3d_f64::prelude::{
+    ColliderBuilder, ColliderHandle, FrictionModel, IntegrationParameters, PhysicsWorld,
+    RigidBodyBuilder, RigidBodyHandle, SharedShape, SpringCoefficients,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::error::TestbedError;
+use crate::params::{ObjectMode, TestbedParams};
+use crate::robot::RobotBodies;
+use crate::robot_spec::RobotSpec;
+use crate::sensing::{
+    ContactForce, JointTorques, SensedContact, external_torques, robot_contact_forces,
+    tripped_guards,
+};
+
+/// Standard gravity (m/s^2), along -z of the world (z up).
+const GRAVITY: Real = 9.81;
+
+/// rapier's length unit (m): its contact slop, prediction distance and
+/// corrective speeds scale with it. Hand-sized parts want 0.1 (0.5 mm slop,
+/// 2 mm prediction) rather than rapier's metre-sized default.
+const LENGTH_UNIT_M: Real = 0.1;
+
+/// Largest gap (rad or m, per joint) between the robot and the first waypoint
+/// of a trajectory it is asked to execute: a driver refuses to jump.
+const START_TOLERANCE: Real = 0.05;
+
+/// After a guard stops the motion, the robot holds still this long (s) so the
+/// contact relaxes before the next command.
+const STOP_HOLD_SECS: Real = 0.05;
+
+/// The table: a box.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TableBox {
+    /// Pose of the box centre in the world.
+    pub world_from_table: Pose,
+    /// Half extents along the box axes (m).
+    pub half_extents: Vector3<Real>,
+}
+
+/// Everything the testbed is built from.
+#[derive(Debug, Clone)]
+pub struct TestbedSetup {
+    /// The robot's kinematic model (the configuration order is checked against it).
+    pub model: Arc<Model>,
+    /// The URDF the model came from: the testbed reads inertials from it.
+    pub urdf_path: PathBuf,
+    /// Pose of the robot's root link in the world.
+    pub world_from_base: Pose,
+    /// The object's mesh, in the object frame.
+    pub object_mesh: TriangleMesh,
+    /// Where the object really is. Only the testbed knows it.
+    pub world_from_object_true: Pose,
+    /// The table.
+    pub table: TableBox,
+    /// Physics, control and sensing parameters.
+    pub params: TestbedParams,
+}
+
+/// What an execution did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExecutionReport {
+    /// True when the whole trajectory ran without a guard firing.
+    pub completed: bool,
+    /// Trajectory time at which the motion ended (s): the last waypoint's
+    /// time when completed, the moment a guard fired otherwise.
+    pub stopped_at_secs: Real,
+    /// Time-stamped configurations the robot actually reached (trajectory
+    /// time, measured `q`), every `trace_interval_secs` and at the end.
+    pub traversed: Vec<(Real, Vec<Real>)>,
+    /// The guards that fired at the stop (empty when completed).
+    pub contacts: Vec<SensedContact>,
+}
+
+/// The physics testbed.
+pub struct Testbed {
+    pub(crate) world: PhysicsWorld,
+    pub(crate) robot: RobotBodies,
+    pub(crate) model: Arc<Model>,
+    pub(crate) params: TestbedParams,
+    pub(crate) object_collider: ColliderHandle,
+    pub(crate) object_body: RigidBodyHandle,
+    /// The object's mesh in the object frame, for the camera.
+    pub(crate) object_shape: TriMesh,
+    /// Volume centroid of the object, object frame.
+    pub(crate) object_centroid: Point3<Real>,
+    /// Largest distance from the centroid to the mesh (m).
+    pub(crate) object_radius: Real,
+    pub(crate) table: TableBox,
+    /// Source label of each robot link (index into `labels`).
+    pub(crate) link_label: Vec<usize>,
+    /// Source labels: the chains, `palm`, `base`.
+    pub(crate) labels: Vec<String>,
+    /// The motor targets currently commanded.
+    pub(crate) target: Vec<Real>,
+    /// The low-pass filtered external torques: what the guards compare.
+    pub(crate) sensed: JointTorques,
+    pub(crate) time_secs: Real,
+}
+
+impl std::fmt::Debug for Testbed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Testbed")
+            .field("dof", &self.robot.actuated.len())
+            .field("time_secs", &self.time_secs)
+            .field("params", &self.params)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Testbed {
+    /// Builds the world: the robot at q = 0 (base fixed), the table, and the
+    /// object at its true pose.
+    pub fn new(setup: TestbedSetup) -> Result<Self, TestbedError> {
+        let TestbedSetup {
+            model,
+            urdf_path,
+            world_from_base,
+            object_mesh,
+            world_from_object_true,
+            table,
+            params,
+        } = setup;
+        params.validate()?;
+        for (name, pose) in [
+            ("world_from_base", &world_from_base),
+            ("world_from_object_true", &world_from_object_true),
+            ("table.world_from_table", &table.world_from_table),
+        ] {
+            if !pose_is_finite(pose) {
+                return Err(TestbedError::invalid(name, "pose is not finite"));
+            }
+        }
+        if !table.half_extents.iter().all(|h| h.is_finite() && *h > 0.0) {
+            return Err(TestbedError::invalid(
+                "table.half_extents",
+                "must be finite and > 0",
+            ));
+        }
+        let spec = RobotSpec::from_urdf_file(&urdf_path)?;
+        check_against_model(&spec, &model)?;
+
+        let mut world = PhysicsWorld::new();
+        world.gravity = vec_to_glam(&Vector3::new(0.0, 0.0, -GRAVITY));
+        world.integration_parameters = IntegrationParameters {
+            dt: params.time_step_secs,
+            num_solver_iterations: params.solver_iterations,
+            length_unit: LENGTH_UNIT_M,
+            contact_softness: SpringCoefficients::new(
+                params.contact_natural_frequency_hz,
+                params.contact_damping_ratio,
+            ),
+            static_contact_softness: SpringCoefficients::new(
+                params.contact_natural_frequency_hz,
+                params.contact_damping_ratio,
+            ),
+            // The simplified model writes no friction impulse back: the
+            // torque sensing needs every contact's friction force.
+            friction_model: FrictionModel::Coulomb,
+            warmstart_joints: true,
+            ..IntegrationParameters::default()
+        };
+
+        let robot = RobotBodies::build(spec, &mut world, &world_from_base, &params);
+
+        let table_body = world.insert_body(
+            RigidBodyBuilder::fixed()
+                .pose(pose_to_glam(&table.world_from_table))
+                .build(),
+        );
+        let h = table.half_extents;
+        world.insert_collider(
+            ColliderBuilder::cuboid(h.x, h.y, h.z)
+                .friction(params.friction)
+                .build(),
+            Some(table_body),
+        );
+
+        let mesh_path = std::path::Path::new("<object mesh>");
+        let object_shape =
+            object_mesh
+                .to_parry(mesh_path)
+                .map_err(|e| TestbedError::ObjectMesh {
+                    reason: e.to_string(),
+                })?;
+        let (object_centroid, object_radius) = centroid_and_radius(&object_mesh);
+        let object_builder = match params.object {
+            ObjectMode::Glued => RigidBodyBuilder::fixed(),
+            ObjectMode::Dynamic { mass_kg } => {
+                let mut mp = MassProperties::from_trimesh(
+                    1.0,
+                    object_shape.vertices(),
+                    object_shape.indices(),
+                );
+                mp.set_mass(mass_kg, true);
+                RigidBodyBuilder::dynamic()
+                    .additional_mass_properties(mp)
+                    .can_sleep(false)
+            }
+        };
+        let object_body = world.insert_body(
+            object_builder
+                .pose(pose_to_glam(&world_from_object_true))
+                .build(),
+        );
+        let object_collider = world.insert_collider(
+            ColliderBuilder::new(SharedShape::new(object_shape.clone()))
+                .density(0.0)
+                .friction(params.friction)
+                .build(),
+            Some(object_body),
+        );
+
+        let (labels, link_label) = source_labels(&robot);
+        let target = vec![0.0; robot.actuated.len()];
+        let sensed = JointTorques::zeros(robot.actuated.len(), labels.len());
+        Ok(Self {
+            world,
+            robot,
+            model,
+            params,
+            object_collider,
+            object_body,
+            object_shape,
+            object_centroid,
+            object_radius,
+            table,
+            link_label,
+            labels,
+            target,
+            sensed,
+            time_secs: 0.0,
+        })
+    }
+
+    /// The object's true pose in the world, for scoring a trial. Nothing the
+    /// robot perceives or plans with may read it.
+    #[must_use]
+    pub fn true_object_pose(&self) -> Pose {
+        pose_from_glam(self.world.bodies[self.object_body].position())
+    }
+
+    /// The parameters the testbed runs with.
+    #[must_use]
+    pub fn params(&self) -> &TestbedParams {
+        &self.params
+    }
+
+    /// The kinematic model of the robot.
+    #[must_use]
+    pub fn model(&self) -> &Arc<Model> {
+        &self.model
+    }
+
+    /// Number of actuated joints (length of `q`).
+    #[must_use]
+    pub fn dof(&self) -> usize {
+        self.robot.actuated.len()
+    }
+
+    /// Simulated time since the testbed was built (s).
+    #[must_use]
+    pub fn time_secs(&self) -> Real {
+        self.time_secs
+    }
+
+    /// The measured configuration.
+    #[must_use]
+    pub fn configuration(&self) -> Vec<Real> {
+        self.robot.configuration(&self.world)
+    }
+
+    /// The table the testbed was built with.
+    #[must_use]
+    pub fn table(&self) -> &TableBox {
+        &self.table
+    }
+
+    /// World pose of a robot link as simulated, `None` for an unknown name.
+    #[must_use]
+    pub fn link_pose(&self, link: &str) -> Option<Pose> {
+        let l = self.robot.spec.links.iter().position(|x| x.name == link)?;
+        Some(self.robot.world_from_link(&self.world, l))
+    }
+
+    /// Teleports the robot to `q` at rest and holds it there: for resets and
+    /// for the withdrawal to the start configuration between re-planning
+    /// steps (the paper's robot withdraws before re-planning). Collisions are
+    /// not checked on the way: the caller gives a collision-free `q`.
+    pub fn set_configuration(&mut self, q: &[Real]) -> Result<(), TestbedError> {
+        self.check_configuration("q", q)?;
+        self.robot.teleport(&mut self.world, q);
+        q.clone_into(&mut self.target);
+        self.sensed = JointTorques::zeros(self.dof(), self.labels.len());
+        Ok(())
+    }
+
+    fn check_configuration(&self, field: &str, q: &[Real]) -> Result<(), TestbedError> {
+        if q.len() != self.dof() {
+            return Err(TestbedError::invalid(
+                field,
+                format!("{} values for {} joints", q.len(), self.dof()),
+            ));
+        }
+        for (i, a) in self.robot.actuated.iter().enumerate() {
+            let joint = &self.robot.spec.joints[a.joint];
+            if !q[i].is_finite() {
+                return Err(TestbedError::invalid(
+                    field,
+                    format!("joint `{}` is not finite", joint.name),
+                ));
+            }
+            if let Some((lo, hi)) = joint.limits
+                && !(lo - 1e-9..=hi + 1e-9).contains(&q[i])
+            {
+                return Err(TestbedError::invalid(
+                    field,
+                    format!("joint `{}` = {} outside [{lo}, {hi}]", joint.name, q[i]),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// One physics step with the motors tracking `q` at speed `qd`; returns
+    /// the contact forces on the robot and the sensed (filtered) external
+    /// joint torques.
+    pub(crate) fn step_tracking(
+        &mut self,
+        q: &[Real],
+        qd: &[Real],
+        finger_torque_limit: Option<Real>,
+    ) -> (Vec<ContactForce>, JointTorques) {
+        self.robot
+            .set_motor_targets(&mut self.world, q, qd, finger_torque_limit);
+        q.clone_into(&mut self.target);
+        self.world.step();
+        self.time_secs += self.params.time_step_secs;
+        let forces = robot_contact_forces(
+            &self.world,
+            &self.robot,
+            self.object_collider,
+            self.params.time_step_secs,
+        );
+        let raw = external_torques(
+            &self.world,
+            &self.robot,
+            &forces,
+            &self.link_label,
+            self.labels.len(),
+        );
+        let dt = self.params.time_step_secs;
+        self.sensed
+            .low_pass(&raw, dt / (self.params.torque_filter_secs + dt));
+        (forces, self.sensed.clone())
+    }
+
+    /// Holds the measured configuration for `secs`.
+    pub(crate) fn hold(&mut self, secs: Real) {
+        let q = self.configuration();
+        let zeros = vec![0.0; q.len()];
+        let steps = (secs / self.params.time_step_secs).ceil() as usize;
+        for _ in 0..steps {
+            self.step_tracking(&q, &zeros, None);
+        }
+    }
+
+    /// Steps once holding the commanded configuration and returns the sensed
+    /// external torque of every actuated joint (Nm, low-pass filtered as the
+    /// guards see it): for tests, calibration and diagnostics.
+    pub fn external_joint_torques(&mut self) -> Vec<Real> {
+        let q = self.target.clone();
+        let zeros = vec![0.0; q.len()];
+        self.step_tracking(&q, &zeros, None).1.tau
+    }
+
+    /// Follows a time-parameterised trajectory the way a robot driver does:
+    /// at every step the joint PD law tracks the trajectory (position and its
+    /// velocity as feed-forward) and the external torque of every actuated
+    /// joint is compared with its guard; the first step where a guard fires
+    /// stops the motion, and the robot holds where it is.
+    ///
+    /// The trajectory must start within 0.05 rad of the current configuration.
+    pub fn execute(
+        &mut self,
+        trajectory: &JointTrajectory,
+    ) -> Result<ExecutionReport, TestbedError> {
+        let dof = self.dof();
+        trajectory
+            .validate(dof)
+            .map_err(|e| TestbedError::invalid("trajectory", e.to_string()))?;
+        let q_now = self.configuration();
+        for (i, (a, b)) in trajectory.configurations[0].iter().zip(&q_now).enumerate() {
+            if (a - b).abs() > START_TOLERANCE {
+                let name = &self.robot.spec.joints[self.robot.actuated[i].joint].name;
+                return Err(TestbedError::invalid(
+                    "trajectory",
+                    format!(
+                        "starts {:.3} away from the robot at joint `{name}`",
+                        (a - b).abs()
+                    ),
+                ));
+            }
+        }
+        for (k, q) in trajectory.configurations.iter().enumerate() {
+            self.check_configuration(&format!("trajectory waypoint {k}"), q)?;
+        }
+
+        let dt = self.params.time_step_secs;
+        let t0 = trajectory.times_secs[0];
+        let t_end = *trajectory.times_secs.last().unwrap_or(&t0);
+        let steps = ((t_end - t0) / dt).ceil() as usize;
+        let mut traversed = vec![(t0, q_now)];
+        let mut last_record = t0;
+        let mut q_prev = vec![0.0; dof];
+        trajectory.sample(t0, &mut q_prev);
+        let mut q_t = vec![0.0; dof];
+        let mut qd = vec![0.0; dof];
+        for k in 1..=steps {
+            let t = (t0 + k as Real * dt).min(t_end);
+            trajectory.sample(t, &mut q_t);
+            for i in 0..dof {
+                qd[i] = (q_t[i] - q_prev[i]) / dt;
+            }
+            let (_, torques) = self.step_tracking(&q_t, &qd, None);
+            let tripped = tripped_guards(&self.robot, &torques, &self.labels);
+            let reached = self.configuration();
+            if !tripped.is_empty() {
+                traversed.push((t, reached));
+                self.hold(STOP_HOLD_SECS);
+                return Ok(ExecutionReport {
+                    completed: false,
+                    stopped_at_secs: t,
+                    traversed,
+                    contacts: tripped,
+                });
+            }
+            if k == steps || t - last_record >= self.params.trace_interval_secs - 1e-12 {
+                traversed.push((t, reached));
+                last_record = t;
+            }
+            std::mem::swap(&mut q_prev, &mut q_t);
+        }
+        Ok(ExecutionReport {
+            completed: true,
+            stopped_at_secs: t_end,
+            traversed,
+            contacts: Vec::new(),
+        })
+    }
+}
+
+/// Checks that the URDF read here and the kinematic model agree on the
+/// configuration vector.
+fn check_against_model(spec: &RobotSpec, model: &Model) -> Result<(), TestbedError> {
+    let ours = spec.actuated_names();
+    let theirs = model.joint_names();
+    if ours.as_slice() != theirs {
+        return Err(TestbedError::ModelMismatch {
+            path: spec.path.clone(),
+            reason: format!("actuated joints {ours:?} vs the model's {theirs:?}"),
+        });
+    }
+    Ok(())
+}
+
+/// Labels of where a contact force came from: each link gets its chain's
+/// name (the chain of the nearest moving joint above it), `palm` for the
+/// palm link, `base` for links fixed to the root.
+fn source_labels(robot: &RobotBodies) -> (Vec<String>, Vec<usize>) {
+    let mut labels: Vec<String> = Vec::new();
+    let index = |name: &str, labels: &mut Vec<String>| {
+        labels.iter().position(|l| l == name).unwrap_or_else(|| {
+            labels.push(name.to_string());
+            labels.len() - 1
+        })
+    };
+    let link_label = (0..robot.spec.links.len())
+        .map(|l| {
+            let name = if robot.spec.links[l].name == "palm" {
+                "palm".to_string()
+            } else {
+                robot.ancestors[l].first().map_or("base".to_string(), |&j| {
+                    crate::robot::chain_of_joint(&robot.spec.joints[j].name).to_string()
+                })
+            };
+            index(&name, &mut labels)
+        })
+        .collect();
+    (labels, link_label)
+}
+
+/// The volume centroid of a closed mesh and the largest distance from it to
+/// a vertex (the torque scale GraspIt! uses).
+pub(crate) fn centroid_and_radius(mesh: &TriangleMesh) -> (Point3<Real>, Real) {
+    let mut volume = 0.0;
+    let mut moment = Vector3::zeros();
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| mesh.vertices[i as usize].coords);
+        let v = a.dot(&b.cross(&c)) / 6.0;
+        volume += v;
+        moment += (a + b + c) * (v / 4.0);
+    }
+    let centroid = if volume.abs() > 1e-15 {
+        Point3::from(moment / volume)
+    } else {
+        let sum = mesh
+            .vertices
+            .iter()
+            .fold(Vector3::zeros(), |s, p| s + p.coords);
+        Point3::from(sum / mesh.vertices.len().max(1) as Real)
+    };
+    let radius = mesh
+        .vertices
+        .iter()
+        .map(|p| (p - centroid).norm())
+        .fold(0.0, Real::max);
+    (centroid, radius)
+}
