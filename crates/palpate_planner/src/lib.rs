@@ -25,6 +25,7 @@ pub mod astar;
 pub mod objective;
 pub mod prm;
 pub mod problem;
+pub mod reach;
 pub mod space;
 pub mod validity;
 

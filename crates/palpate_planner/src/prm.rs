@@ -176,6 +176,14 @@ where
         self.objective = objective;
     }
 
+    /// Replaces the motion validator. The samples stay; the query and the
+    /// motion cache are dropped.
+    pub fn set_motion_validator(&mut self, motion: M) {
+        self.motion = motion;
+        self.clear_query();
+        self.motions.clear();
+    }
+
     /// Replaces the validity checker (the environment changed). The samples
     /// stay and are re-checked in parallel; the query and the motion cache
     /// are dropped.

@@ -1,0 +1,167 @@
+//! Collision checking of a robot configuration: joint limits, every link
+//! primitive against the table box and the object at `p1`, and the
+//! self-collision pairs.
+//!
+//! Each test has a cheap rejection first (the primitive's enclosing ball
+//! against the table box, against the object's bounding ball, and against
+//! the object's signed-distance grid) and an exact parry intersection test
+//! only when that fails. The grid's distance carries interpolation error, so
+//! the rejection keeps a margin of [`SDF_MARGIN_M`].
+
+use palpate_geometry::convert::{pose_to_glam, vec_to_glam};
+use palpate_geometry::math::{Point3, Pose, Real};
+use palpate_kinematics::FkScratch;
+use parry3d_f64::query::intersection_test;
+use parry3d_f64::shape::Cuboid;
+use std::sync::Arc;
+
+use super::environment::Environment;
+use super::robot::RobotGeometry;
+use crate::validity::ValidityChecker;
+
+/// Allowance for the signed-distance grid's interpolation error (m) in the
+/// cheap rejection against the object: a primitive is sent to the exact test
+/// unless the grid says it is clear by more than this.
+pub const SDF_MARGIN_M: Real = 0.003;
+
+/// Per-thread scratch of [`RobotChecker`]: forward kinematics and the world
+/// pose of every collision primitive.
+#[derive(Debug, Clone)]
+pub struct RobotScratch {
+    pub(crate) fk: FkScratch,
+    shape_poses: Vec<Pose>,
+}
+
+/// The validity checker of full robot configurations (see the module doc).
+#[derive(Debug, Clone)]
+pub struct RobotChecker {
+    geometry: Arc<RobotGeometry>,
+    environment: Environment,
+    table: Cuboid,
+    object_from_world: Pose,
+}
+
+impl RobotChecker {
+    /// A checker of `geometry`'s robot in `environment`.
+    #[must_use]
+    pub fn new(geometry: Arc<RobotGeometry>, environment: Environment) -> Self {
+        let table = Cuboid::new(vec_to_glam(&environment.table_half_extents));
+        let object_from_world = environment.world_from_object.inverse();
+        Self {
+            geometry,
+            environment,
+            table,
+            object_from_world,
+        }
+    }
+
+    /// The environment checked against.
+    #[must_use]
+    pub fn environment(&self) -> &Environment {
+        &self.environment
+    }
+
+    fn hits_table(&self, world_from_shape: &Pose, index: usize) -> bool {
+        let shape = &self.geometry.shapes[index];
+        let centre = self
+            .environment
+            .world_from_table
+            .inverse_transform_point(&Point3::from(world_from_shape.translation.vector));
+        let h = &self.environment.table_half_extents;
+        let outside = (centre.coords.abs() - h).map(|v| v.max(0.0));
+        if outside.norm() > shape.radius {
+            return false;
+        }
+        // An unsupported pair is reported as a collision: never claim free
+        // what was not checked.
+        intersection_test(
+            &pose_to_glam(&self.environment.world_from_table),
+            &self.table,
+            &pose_to_glam(world_from_shape),
+            shape.shape.as_ref(),
+        )
+        .map_or(true, |hit| hit.intersecting)
+    }
+
+    fn hits_object(&self, world_from_shape: &Pose, index: usize) -> bool {
+        let shape = &self.geometry.shapes[index];
+        let object = &self.environment.object;
+        let centre = self
+            .object_from_world
+            .transform_point(&Point3::from(world_from_shape.translation.vector));
+        if (centre - object.centroid()).norm() > shape.radius + object.bounding_radius() {
+            return false;
+        }
+        let distance = object.signed_distance(&centre);
+        if distance > shape.radius + SDF_MARGIN_M {
+            return false;
+        }
+        if distance < 0.0 {
+            return true; // The primitive's centre is inside the object.
+        }
+        intersection_test(
+            &pose_to_glam(&self.environment.world_from_object),
+            object.trimesh(),
+            &pose_to_glam(world_from_shape),
+            shape.shape.as_ref(),
+        )
+        .map_or(true, |hit| hit.intersecting)
+    }
+
+    fn hits_self(&self, poses: &[Pose], a: usize, b: usize) -> bool {
+        let (sa, sb) = (&self.geometry.shapes[a], &self.geometry.shapes[b]);
+        let gap = (poses[a].translation.vector - poses[b].translation.vector).norm();
+        if gap > sa.radius + sb.radius {
+            return false;
+        }
+        intersection_test(
+            &pose_to_glam(&poses[a]),
+            sa.shape.as_ref(),
+            &pose_to_glam(&poses[b]),
+            sb.shape.as_ref(),
+        )
+        .map_or(true, |hit| hit.intersecting)
+    }
+
+    /// What, if anything, `q` collides with (for diagnostics and tests).
+    pub fn first_collision(&self, q: &[f64], scratch: &mut RobotScratch) -> Option<String> {
+        let model = &self.geometry.model;
+        if q.len() != model.dof() || !model.within_limits(q) {
+            return Some("outside the joint limits".into());
+        }
+        if model.forward_kinematics(q, &mut scratch.fk).is_err() {
+            return Some("not finite".into());
+        }
+        let name = |i: usize| model.link_name(self.geometry.shapes[i].link).to_owned();
+        for (i, shape) in self.geometry.shapes.iter().enumerate() {
+            let pose = scratch.fk.world_from_link(shape.link) * shape.link_from_shape;
+            scratch.shape_poses[i] = pose;
+            if self.hits_table(&pose, i) {
+                return Some(format!("{} hits the table", name(i)));
+            }
+            if self.hits_object(&pose, i) {
+                return Some(format!("{} hits the object", name(i)));
+            }
+        }
+        self.geometry
+            .self_pairs
+            .iter()
+            .find(|&&(a, b)| self.hits_self(&scratch.shape_poses, a, b))
+            .map(|&(a, b)| format!("{} hits {}", name(a), name(b)))
+    }
+}
+
+impl ValidityChecker for RobotChecker {
+    type Scratch = RobotScratch;
+
+    fn new_scratch(&self) -> RobotScratch {
+        RobotScratch {
+            fk: self.geometry.model.new_scratch(),
+            shape_poses: vec![Pose::identity(); self.geometry.shapes.len()],
+        }
+    }
+
+    fn is_valid(&self, state: &[f64], scratch: &mut RobotScratch) -> bool {
+        self.first_collision(state, scratch).is_none()
+    }
+}

@@ -1,0 +1,321 @@
+//! The robot as the reach planner sees it: which joints the global planner
+//! moves, the collision shapes of every link, the self-collision pairs, and
+//! a bound on how far any point of the robot moves for a joint motion.
+
+use palpate_geometry::convert::vec_to_glam;
+use palpate_geometry::math::{Pose, Real, UnitQuaternion, Vector3};
+use palpate_kinematics::{CollisionGeometry, JointKind, JointMotion, LinkId, Model};
+use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SharedShape};
+use std::sync::Arc;
+
+use super::ReachError;
+
+/// One collision primitive of one link.
+#[derive(Clone)]
+pub(crate) struct RobotShape {
+    pub(crate) link: LinkId,
+    /// The parry shape's frame in the link frame (URDF cylinders, along z,
+    /// are turned onto parry's y axis here).
+    pub(crate) link_from_shape: Pose,
+    pub(crate) shape: SharedShape,
+    /// Radius of a ball about the shape frame's origin enclosing the shape.
+    pub(crate) radius: Real,
+}
+
+/// Everything about the robot that does not change between queries.
+pub struct RobotGeometry {
+    pub(crate) model: Arc<Model>,
+    pub(crate) palm: LinkId,
+    /// Indices in `q` of the joints the global planner moves (torso + arm).
+    pub(crate) global_joints: Vec<usize>,
+    /// The other indices (hand).
+    pub(crate) hand_joints: Vec<usize>,
+    pub(crate) shapes: Vec<RobotShape>,
+    /// Pairs of indices into `shapes` checked for self-collision.
+    pub(crate) self_pairs: Vec<(usize, usize)>,
+    /// Per joint of `q`: an upper bound on the distance any collision point
+    /// moves per radian (or metre) of that joint, whatever the other joints.
+    pub(crate) displacement_radii: Vec<Real>,
+}
+
+impl std::fmt::Debug for RobotGeometry {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RobotGeometry")
+            .field("model", &self.model.name())
+            .field("shapes", &self.shapes.len())
+            .field("self_pairs", &self.self_pairs.len())
+            .field("global_joints", &self.global_joints)
+            .finish_non_exhaustive()
+    }
+}
+
+impl RobotGeometry {
+    /// Reads the robot's collision shapes and joint layout.
+    ///
+    /// - `palm_link`: the link whose pose the goal gives; every link below it
+    ///   belongs to the hand, and pairs of hand links are not checked for
+    ///   self-collision (the fingers' pre-grasp comes from the grasp).
+    /// - `global_chains`: the chains (name prefixes, e.g. `torso`, `arm`)
+    ///   whose joints the global planner moves.
+    /// - `self_collision_min_joints`: two links are checked against each
+    ///   other only when at least this many joints separate them in the tree.
+    ///
+    /// # Errors
+    /// [`ReachError`] for an unknown link or chain, or a collision mesh that
+    /// does not load.
+    pub fn new(
+        model: Arc<Model>,
+        palm_link: &str,
+        global_chains: &[String],
+        self_collision_min_joints: usize,
+    ) -> Result<Self, ReachError> {
+        let palm = model.link_index(palm_link).ok_or_else(|| {
+            ReachError::Robot(format!("no link `{palm_link}` in the robot model"))
+        })?;
+        let mut global_joints = Vec::new();
+        for name in global_chains {
+            let chain = model
+                .chain_by_prefix(name)
+                .map_err(|e| ReachError::Robot(format!("chain `{name}`: {e}")))?;
+            global_joints.extend(chain.joints);
+        }
+        global_joints.sort_unstable();
+        global_joints.dedup();
+        let hand_joints = (0..model.dof())
+            .filter(|i| !global_joints.contains(i))
+            .collect();
+        let mut shapes = Vec::new();
+        for link in 0..model.link_count() {
+            let link = LinkId(link);
+            let link_shapes = model
+                .link_collision(link)
+                .map_err(|e| ReachError::Robot(e.to_string()))?;
+            for s in link_shapes {
+                shapes.push(robot_shape(link, &s.link_from_shape, &s.geometry)?);
+            }
+        }
+        let tree = Tree::new(&model);
+        let in_hand = |l: LinkId| tree.is_below(l, palm);
+        let mut self_pairs = Vec::new();
+        for i in 0..shapes.len() {
+            for j in i + 1..shapes.len() {
+                let (a, b) = (shapes[i].link, shapes[j].link);
+                if in_hand(a) && in_hand(b) {
+                    continue;
+                }
+                if tree.joints_between(a, b) >= self_collision_min_joints {
+                    self_pairs.push((i, j));
+                }
+            }
+        }
+        let displacement_radii = displacement_radii(&model, &tree, &shapes);
+        Ok(Self {
+            model,
+            palm,
+            global_joints,
+            hand_joints,
+            shapes,
+            self_pairs,
+            displacement_radii,
+        })
+    }
+
+    /// The robot model.
+    #[must_use]
+    pub fn model(&self) -> &Arc<Model> {
+        &self.model
+    }
+
+    /// The palm link.
+    #[must_use]
+    pub fn palm(&self) -> LinkId {
+        self.palm
+    }
+
+    /// Indices in `q` of the joints the global planner moves.
+    #[must_use]
+    pub fn global_joints(&self) -> &[usize] {
+        &self.global_joints
+    }
+
+    /// Indices in `q` of the hand joints (interpolated by the global planner).
+    #[must_use]
+    pub fn hand_joints(&self) -> &[usize] {
+        &self.hand_joints
+    }
+
+    /// Per joint of `q`, the bound on collision-point displacement per unit
+    /// of joint motion (m/rad): a straight joint motion `dq` moves no point
+    /// of any collision shape farther than `sum_i radii[i] |dq_i|`.
+    #[must_use]
+    pub fn displacement_radii(&self) -> &[Real] {
+        &self.displacement_radii
+    }
+
+    /// Number of collision primitives and of self-collision pairs checked.
+    #[must_use]
+    pub fn collision_counts(&self) -> (usize, usize) {
+        (self.shapes.len(), self.self_pairs.len())
+    }
+}
+
+/// The parry shape of a URDF primitive, and its enclosing radius.
+fn robot_shape(
+    link: LinkId,
+    link_from_shape: &Pose,
+    geometry: &CollisionGeometry,
+) -> Result<RobotShape, ReachError> {
+    // parry's cylinders and this capsule constructor run along y and z; URDF
+    // cylinders along z: turn y onto z.
+    let y_to_z = Pose::from_parts(
+        Default::default(),
+        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
+    );
+    let (frame, shape, radius) = match geometry {
+        CollisionGeometry::Box { half_extents } => (
+            *link_from_shape,
+            SharedShape::new(Cuboid::new(vec_to_glam(half_extents))),
+            half_extents.norm(),
+        ),
+        CollisionGeometry::Cylinder { radius, length } => (
+            link_from_shape * y_to_z,
+            SharedShape::new(Cylinder::new(length / 2.0, *radius)),
+            radius.hypot(length / 2.0),
+        ),
+        CollisionGeometry::Capsule { radius, length } => (
+            *link_from_shape,
+            SharedShape::new(Capsule::new_z(length / 2.0, *radius)),
+            length / 2.0 + radius,
+        ),
+        CollisionGeometry::Sphere { radius } => (
+            *link_from_shape,
+            SharedShape::new(Ball::new(*radius)),
+            *radius,
+        ),
+        CollisionGeometry::Mesh { file, mesh, .. } => {
+            let trimesh = mesh
+                .to_parry(file)
+                .map_err(|e| ReachError::Robot(e.to_string()))?;
+            let radius = mesh
+                .vertices
+                .iter()
+                .map(|v| v.coords.norm())
+                .fold(0.0, Real::max);
+            (*link_from_shape, SharedShape::new(trimesh), radius)
+        }
+    };
+    Ok(RobotShape {
+        link,
+        link_from_shape: frame,
+        shape,
+        radius,
+    })
+}
+
+/// Parent/child structure of the link tree.
+struct Tree {
+    /// Per link: the joints whose parent it is.
+    children: Vec<Vec<usize>>,
+    /// Per link: the chain of links up to the root (itself first).
+    ancestors: Vec<Vec<LinkId>>,
+}
+
+impl Tree {
+    fn new(model: &Model) -> Self {
+        let mut children = vec![Vec::new(); model.link_count()];
+        for (j, joint) in model.joints().iter().enumerate() {
+            children[joint.parent.0].push(j);
+        }
+        let ancestors = (0..model.link_count())
+            .map(|l| {
+                let mut chain = vec![LinkId(l)];
+                let mut at = LinkId(l);
+                while let Some(joint) = model.parent_joint(at) {
+                    at = joint.parent;
+                    chain.push(at);
+                }
+                chain
+            })
+            .collect();
+        Self {
+            children,
+            ancestors,
+        }
+    }
+
+    fn is_below(&self, link: LinkId, ancestor: LinkId) -> bool {
+        self.ancestors[link.0].contains(&ancestor)
+    }
+
+    /// Number of joints (fixed ones included) on the tree path from `a` to
+    /// `b`.
+    fn joints_between(&self, a: LinkId, b: LinkId) -> usize {
+        let (up_a, up_b) = (&self.ancestors[a.0], &self.ancestors[b.0]);
+        for (i, l) in up_a.iter().enumerate() {
+            if let Some(j) = up_b.iter().position(|m| m == l) {
+                return i + j;
+            }
+        }
+        usize::MAX
+    }
+}
+
+/// For each joint of `q`, the bound described at
+/// [`RobotGeometry::displacement_radii`].
+///
+/// A revolute joint moves a point at speed `|dq| * dist(point, axis)`; the
+/// distance from the joint's origin to any point of its subtree is at most
+/// the sum of the joint-origin offsets down to the point's link plus the
+/// point's distance from that link's origin, whatever the joint values
+/// (the triangle inequality across each rotation). A prismatic joint moves
+/// its subtree by exactly `|dq|`; a prismatic joint further down lengthens
+/// the lever by its largest travel. A mimic joint adds `|multiplier|` times
+/// its own radius to its leader's.
+fn displacement_radii(model: &Model, tree: &Tree, shapes: &[RobotShape]) -> Vec<Real> {
+    let joints = model.joints();
+    // Largest distance from a link's origin to any collision point at or
+    // below it, computed leaves first.
+    let mut reach = vec![0.0; model.link_count()];
+    fn below(
+        link: usize,
+        joints: &[palpate_kinematics::Joint],
+        tree: &Tree,
+        shapes: &[RobotShape],
+        reach: &mut [Real],
+    ) -> Real {
+        let own = shapes
+            .iter()
+            .filter(|s| s.link.0 == link)
+            .map(|s| s.link_from_shape.translation.vector.norm() + s.radius)
+            .fold(0.0, Real::max);
+        let mut best = own;
+        for &j in &tree.children[link] {
+            let joint = &joints[j];
+            let travel = match joint.kind {
+                JointKind::Prismatic => joint.limits.lower.abs().max(joint.limits.upper.abs()),
+                _ => 0.0,
+            };
+            let child = below(joint.child.0, joints, tree, shapes, reach);
+            best = best.max(joint.parent_from_joint.translation.vector.norm() + travel + child);
+        }
+        reach[link] = best;
+        best
+    }
+    below(model.root_link().0, joints, tree, shapes, &mut reach);
+    let mut radii = vec![0.0; model.dof()];
+    for joint in joints {
+        let own = match joint.kind {
+            JointKind::Fixed => continue,
+            JointKind::Prismatic => 1.0,
+            JointKind::Revolute | JointKind::Continuous => reach[joint.child.0],
+        };
+        match joint.motion {
+            JointMotion::Fixed => {}
+            JointMotion::Actuated { index } => radii[index] += own,
+            JointMotion::Mimic {
+                leader, multiplier, ..
+            } => radii[leader] += multiplier.abs() * own,
+        }
+    }
+    radii
+}

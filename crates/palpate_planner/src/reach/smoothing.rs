@@ -1,0 +1,98 @@
+//! Smoothing by shortcutting: replace a stretch of the path by the straight
+//! motion between two of its states when that motion is valid and costs no
+//! more under the planner's objective.
+//!
+//! palpate shortcuts rather than running the authors' simulated annealing:
+//! a shortcut is accepted only if collision-free (so the path stays valid
+//! by construction) and not more expensive, so the information-gain plan
+//! keeps the detours that make it informative.
+
+use palpate_geometry::rng::SeededRng;
+use rand::RngExt;
+
+use crate::objective::Objective;
+use crate::space::{euclidean, lerp};
+use crate::validity::{MotionValidator, ValidityChecker};
+
+/// What smoothing needs: the validity of motions and their cost.
+pub(crate) struct Smoother<'a, V: ValidityChecker, M, O: Objective> {
+    pub(crate) checker: &'a V,
+    pub(crate) motion: &'a M,
+    pub(crate) objective: &'a O,
+    /// Longest joint-space piece whose cost the objective is asked for
+    /// (costs of longer motions are summed over pieces, because the
+    /// objective's `d_bound` is infinite beyond its balls).
+    pub(crate) piece_rad: f64,
+}
+
+impl<V: ValidityChecker, M: MotionValidator, O: Objective> Smoother<'_, V, M, O> {
+    /// Cost of the straight motion from `a` to `b` as a sum over pieces no
+    /// longer than `piece_rad`, halving them (up to 64 pieces per `piece_rad`)
+    /// while a piece leaves the objective's balls.
+    pub(crate) fn segment_cost(&self, a: &[f64], b: &[f64], scratch: &mut O::Scratch) -> f64 {
+        let base = (euclidean(a, b) / self.piece_rad).ceil().max(1.0) as usize;
+        let (mut from, mut to) = (a.to_vec(), a.to_vec());
+        for refine in [1, 2, 4, 8, 16, 32, 64] {
+            let n = base * refine;
+            let mut total = 0.0;
+            from.copy_from_slice(a);
+            for k in 1..=n {
+                lerp(a, b, k as f64 / n as f64, &mut to);
+                total += self.objective.motion_cost(&from, &to, scratch);
+                if !total.is_finite() {
+                    break;
+                }
+                from.copy_from_slice(&to);
+            }
+            if total.is_finite() {
+                return total;
+            }
+        }
+        f64::INFINITY
+    }
+
+    /// Cost of a whole path.
+    pub(crate) fn path_cost(&self, path: &[Vec<f64>], scratch: &mut O::Scratch) -> f64 {
+        path.windows(2)
+            .map(|w| self.segment_cost(&w[0], &w[1], scratch))
+            .sum()
+    }
+
+    /// Shortcuts `path` with `iterations` random attempts. Returns the
+    /// smoothed path and its cost.
+    pub(crate) fn shortcut(
+        &self,
+        mut path: Vec<Vec<f64>>,
+        iterations: usize,
+        rng: &mut SeededRng,
+    ) -> (Vec<Vec<f64>>, f64) {
+        let mut cost_scratch = self.objective.new_scratch();
+        let mut check_scratch = self.checker.new_scratch();
+        let mut costs: Vec<f64> = path
+            .windows(2)
+            .map(|w| self.segment_cost(&w[0], &w[1], &mut cost_scratch))
+            .collect();
+        for _ in 0..iterations {
+            if path.len() < 3 {
+                break;
+            }
+            let i = rng.random_range(0..path.len() - 2);
+            let j = rng.random_range(i + 2..path.len());
+            let old: f64 = costs[i..j].iter().sum();
+            let new = self.segment_cost(&path[i], &path[j], &mut cost_scratch);
+            if new.is_nan() || new > old {
+                continue;
+            }
+            if !self
+                .motion
+                .check_motion(self.checker, &path[i], &path[j], &mut check_scratch)
+            {
+                continue;
+            }
+            path.drain(i + 1..j);
+            costs.splice(i..j, [new]);
+        }
+        let total = costs.iter().sum();
+        (path, total)
+    }
+}
