@@ -36,18 +36,33 @@ pub struct BeliefParams {
     /// update; `1.0` comes close (it resamples unless the weights are exactly
     /// uniform).
     pub resample_ess_fraction: f64,
-    /// Traversed configurations enter the update only when some observed
-    /// sensor pad or link sample has moved at least this far (m) since the
-    /// last configuration used; the stop configuration is always used.
-    /// Default 0.01 m: successive no-contact readings closer than that are
-    /// not independent evidence.
+    /// Traversed configurations contribute sensor readings (`1 - h`, `h`)
+    /// only when some sensor pad or link centre has moved at least this far
+    /// (m) since the last configuration used; the first and the stop are
+    /// always used. Default 0.02 m: readings closer than that are far from
+    /// independent evidence (and each costs a likelihood per particle).
     pub update_spacing_m: f64,
-    /// At most this many traversed configurations enter one update (evenly
-    /// thinned after the spacing rule; the stop is always kept). Default 100.
+    /// At most this many traversed configurations contribute readings
+    /// (evenly thinned after the spacing rule; the stop is always kept).
+    /// Default 100.
     pub update_max_configurations: usize,
-    /// A link sample point penetrates a particle's object when its signed
-    /// distance is below `-penetration_tolerance_m`. Default 0.003 m: a few
-    /// millimetres of slack for the sample spacing and the testbed's contact
+    /// The penetration test sweeps the robot through the traversed
+    /// configurations at this spacing (m, same rule as `update_spacing_m`;
+    /// the first and the stop always included). Default 0.005 m, a quarter
+    /// of a finger's thickness, so that a link cannot jump over an object
+    /// wall between two configurations.
+    pub sweep_spacing_m: f64,
+    /// Edge (m) of the voxels of the robot's swept volume (world frame,
+    /// covering every particle's object). Default 0.0025 m. Grown by 25 %
+    /// steps if the grid would exceed 8 million voxels (a very wide belief).
+    pub sweep_voxel_m: f64,
+    /// Spacing (m) of the object's surface samples tested against the swept
+    /// volume (area-uniform draws thinned to one per cell of this edge).
+    /// Default 0.005 m: about 2,000 samples on the mug.
+    pub object_sample_spacing_m: f64,
+    /// A robot link penetrates a particle's object when some surface sample
+    /// of the object lies deeper than this (m) inside the link. Default
+    /// 0.003 m: slack for the voxel size and the testbed's contact
     /// compliance.
     pub penetration_tolerance_m: f64,
     /// At the stop, the links of a chain that sensed contact touch the
@@ -62,10 +77,11 @@ pub struct BeliefParams {
     /// did (NOTES.md); values in between weaken the terms, which are far
     /// from independent along a trajectory.
     pub no_contact_exponent: f64,
-    /// Log-likelihood added for every used configuration at which some robot
-    /// link would penetrate the particle's object without a sensed contact.
+    /// Log-likelihood added per configuration at which some robot link
+    /// would penetrate the particle's object without a sensed contact
+    /// (counted at the object sample the most configurations cover).
     /// Default `ln(1e-6)` = -13.8: almost all weight lost, but finite, so
-    /// particles stay ranked by how many configurations they contradict.
+    /// particles stay ranked by how much they contradict.
     pub penetration_log_likelihood: f64,
     /// Every sensor probability (`h` or `1 - h`) is clamped from below to
     /// this value before its logarithm is taken, so that a single reading
@@ -101,8 +117,11 @@ impl Default for BeliefParams {
             jitter_min_rotation_rad: 0.005,
             collapse_jitter_factor: 4.0,
             resample_ess_fraction: 0.5,
-            update_spacing_m: 0.01,
+            update_spacing_m: 0.02,
             update_max_configurations: 100,
+            sweep_spacing_m: 0.005,
+            sweep_voxel_m: 0.0025,
+            object_sample_spacing_m: 0.005,
             penetration_tolerance_m: 0.003,
             contact_penetration_tolerance_m: 0.005,
             no_contact_exponent: 1.0,
@@ -176,6 +195,21 @@ impl BeliefParams {
         }
         if self.update_max_configurations == 0 {
             return bad("update_max_configurations", 0.0, "must be at least 1");
+        }
+        if !finite_nonneg(self.sweep_spacing_m) {
+            return bad(
+                "sweep_spacing_m",
+                self.sweep_spacing_m,
+                "must be finite and >= 0",
+            );
+        }
+        for (field, value) in [
+            ("sweep_voxel_m", self.sweep_voxel_m),
+            ("object_sample_spacing_m", self.object_sample_spacing_m),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return bad(field, value, "must be finite and > 0");
+            }
         }
         if !finite_nonneg(self.penetration_tolerance_m) {
             return bad(

@@ -28,8 +28,11 @@ pub struct UpdateReport {
     pub collapsed: bool,
     /// True when the set was resampled and roughened.
     pub resampled: bool,
-    /// Traversed configurations that entered the update (after subsampling).
+    /// Traversed configurations whose sensor readings entered the update
+    /// (after subsampling).
     pub configurations_used: usize,
+    /// Traversed configurations swept for the penetration test.
+    pub sweep_configurations_used: usize,
 }
 
 impl Belief {
@@ -90,6 +93,7 @@ impl Belief {
             collapsed,
             resampled,
             configurations_used: 0,
+            sweep_configurations_used: 0,
         }
     }
 }

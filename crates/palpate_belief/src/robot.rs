@@ -4,7 +4,7 @@
 
 use std::sync::Arc;
 
-use palpate_kinematics::{LinkId, Model};
+use palpate_kinematics::{CollisionShape, LinkId, Model};
 use palpate_observation::Sensor;
 
 use crate::error::BeliefError;
@@ -14,6 +14,9 @@ use crate::link_samples::LinkSamples;
 #[derive(Debug, Clone)]
 pub(crate) struct RobotLink {
     pub(crate) link: LinkId,
+    /// The link's collision primitives (link frame), for the swept volume.
+    pub(crate) shapes: Vec<CollisionShape>,
+    /// Surface samples, for the touch test and the motion of the link.
     pub(crate) samples: LinkSamples,
     /// Index into `ObservedRobot::contact_names`, `None` for links no chain
     /// covers (e.g. the base), which can never report a contact.
@@ -93,6 +96,7 @@ impl ObservedRobot {
             if let Some(samples) = LinkSamples::from_shapes(shapes, sample_spacing_m) {
                 links.push(RobotLink {
                     link,
+                    shapes: shapes.to_vec(),
                     samples,
                     group: group_of(link),
                 });

@@ -1,26 +1,29 @@
 //! The belief update of Section IV-D from what an execution reports.
 //!
 //! For each particle (the object at `world_from_object = p`):
-//! - at every used traversed configuration before the stop, every observed
-//!   sensor contributes `p(y = 0) = 1 - h` (it sensed nothing);
+//! - at every reading configuration before the stop, every observed sensor
+//!   contributes `p(y = 0) = 1 - h` (it sensed nothing);
 //! - at the stop, the sensors of chains that sensed contact contribute
 //!   `p(y = 1) = h`, the others `1 - h` (every `1 - h` raised to
 //!   `no_contact_exponent`, 1 by default);
-//! - every used configuration at which some robot link would penetrate the
-//!   object (a link sample with signed distance below
-//!   `-penetration_tolerance_m`) without a sensed contact adds
-//!   `penetration_log_likelihood`; at the stop, links of the chains that
-//!   sensed contact touch the object and may overlap it by up to
-//!   `contact_penetration_tolerance_m` (deeper is still a contradiction: the
-//!   object does not move);
-//! - at the stop, each chain that sensed contact must have a link sample
-//!   within `touch_tolerance_m` of the object, else the same penalty
-//!   (palpate's addition, see `BeliefParams::touch_tolerance_m`).
+//! - penetration: the robot is swept through the traversed configurations
+//!   (every `sweep_spacing_m`) into a world voxel grid that counts, per
+//!   voxel, the configurations at which it lies inside some link shrunk by
+//!   `penetration_tolerance_m` (see `occupancy`). A particle whose object
+//!   has a surface sample in a counted voxel would have been penetrated
+//!   without a sensed contact: it gets `penetration_log_likelihood` times
+//!   the largest count among its samples. At the stop, the links of the
+//!   chains that sensed contact touch the object and are shrunk by the
+//!   larger `contact_penetration_tolerance_m` instead (deeper is still a
+//!   contradiction: the object does not move);
+//! - touch: at the stop, each chain that sensed contact must have a link
+//!   sample within `touch_tolerance_m` of the object, else the same penalty
+//!   once (palpate's addition, see `BeliefParams::touch_tolerance_m`).
 //!
 //! Probabilities are floored at `likelihood_floor` before the logarithm.
-//! Used configurations: the first, then each one at which some sensor pad
-//! or link centre has moved `update_spacing_m` since the last one used, and
-//! always the stop; evenly thinned to `update_max_configurations`.
+//! Reading configurations: the first, then each one at which some sensor
+//! pad or link centre has moved `update_spacing_m` since the last one used,
+//! and always the stop; evenly thinned to `update_max_configurations`.
 //! Particles are scored in parallel with rayon; no randomness is involved
 //! there, so the result does not depend on the thread count.
 //!
@@ -29,14 +32,18 @@
 //! them. Deciding which contacts touched the object is the orchestrator's
 //! job (it knows which collider was hit).
 
+use std::collections::HashSet;
+
 use palpate_geometry::math::{Point3, Pose, Vector3};
 use palpate_geometry::object_model::ObjectModel;
+use palpate_geometry::rng::seeded_rng;
 use palpate_observation::ContactModel;
 use rand::Rng;
 use rayon::prelude::*;
 
 use crate::belief::Belief;
 use crate::error::BeliefError;
+use crate::occupancy::{PlacedShape, SweptOccupancy};
 use crate::params::BeliefParams;
 use crate::reweight::{ParticleScore, UpdateReport};
 use crate::robot::ObservedRobot;
@@ -60,27 +67,27 @@ struct Reading {
     contacted: bool,
 }
 
-/// A link's samples in world coordinates at one configuration.
+/// A link's samples in world coordinates at the stop.
 struct PlacedLink {
     points: Vec<Point3<f64>>,
     centre: Point3<f64>,
     radius: f64,
-    /// Penetration deeper than this (m) contradicts the evidence.
-    tolerance: f64,
 }
 
 /// Everything the per-particle score needs, computed once per update.
 struct Prepared<'a> {
-    object: &'a ObjectModel,
+    object_model: &'a ObjectModel,
     readings: Vec<Reading>,
-    /// Per used configuration: the links near enough to some particle's
-    /// object to penetrate it, each with its tolerance.
-    penetration: Vec<Vec<PlacedLink>>,
+    /// The robot's swept volume, and the object samples tested against it.
+    occupancy: SweptOccupancy,
+    object: ObjectSamples,
     /// Per contacted chain: its links at the stop near some particle.
     touch: Vec<Vec<PlacedLink>>,
     /// The contribution shared by every particle: contacted sensors too far
     /// from every particle's object have `h = 0`.
     shared: ParticleScore,
+    reading_configurations: usize,
+    sweep_configurations: usize,
 }
 
 /// The update of Section IV-D: scores every particle against `evidence`,
@@ -100,22 +107,56 @@ pub fn update<R: Rng + ?Sized>(
     params: &BeliefParams,
     rng: &mut R,
 ) -> Result<UpdateReport, BeliefError> {
+    let (scores, reading_configurations, sweep_configurations) =
+        score_all(belief, evidence, robot, contact_model, params)?;
+    let mut report = belief.apply_scores(&scores, params, rng);
+    report.configurations_used = reading_configurations;
+    report.sweep_configurations_used = sweep_configurations;
+    Ok(report)
+}
+
+/// The per-particle scores [`update`] would apply, without touching the
+/// belief: for diagnostics and logs (which particles contradict what).
+///
+/// # Errors
+/// As [`update`].
+pub fn score_particles(
+    belief: &Belief,
+    evidence: &Evidence,
+    robot: &ObservedRobot,
+    contact_model: &ContactModel,
+    params: &BeliefParams,
+) -> Result<Vec<ParticleScore>, BeliefError> {
+    Ok(score_all(belief, evidence, robot, contact_model, params)?.0)
+}
+
+/// Scores in particle order, and the numbers of reading and sweep
+/// configurations used.
+fn score_all(
+    belief: &Belief,
+    evidence: &Evidence,
+    robot: &ObservedRobot,
+    contact_model: &ContactModel,
+    params: &BeliefParams,
+) -> Result<(Vec<ParticleScore>, usize, usize), BeliefError> {
     params.validate()?;
     let prepared = prepare(belief, evidence, robot, contact_model, params)?;
-    let used = prepared.penetration.len();
-    let scores: Vec<ParticleScore> = belief
+    let scores = belief
         .poses()
         .par_iter()
         .map(|pose| score(pose, &prepared, contact_model, params))
         .collect();
-    let mut report = belief.apply_scores(&scores, params, rng);
-    report.configurations_used = used;
-    Ok(report)
+    Ok((
+        scores,
+        prepared.reading_configurations,
+        prepared.sweep_configurations,
+    ))
 }
 
-/// Indices of the traversed configurations the update uses (see the module
-/// doc), ascending, the last always included.
-fn select_configurations(markers: &[Vec<Point3<f64>>], params: &BeliefParams) -> Vec<usize> {
+/// Indices of the configurations whose markers moved at least `spacing`
+/// since the previous index kept, ascending, the first and the last always
+/// kept, then evenly thinned to `max`.
+fn select_configurations(markers: &[Vec<Point3<f64>>], spacing: f64, max: usize) -> Vec<usize> {
     let last = markers.len() - 1;
     let mut chosen = vec![0];
     for i in 1..last {
@@ -125,14 +166,13 @@ fn select_configurations(markers: &[Vec<Point3<f64>>], params: &BeliefParams) ->
             .zip(reference)
             .map(|(a, b)| (a - b).norm())
             .fold(0.0, f64::max);
-        if moved >= params.update_spacing_m {
+        if moved >= spacing {
             chosen.push(i);
         }
     }
     if last > 0 {
         chosen.push(last);
     }
-    let max = params.update_max_configurations;
     if chosen.len() > max {
         // Even thinning that keeps the stop (and the first when max > 1).
         let n = chosen.len();
@@ -149,6 +189,54 @@ fn select_configurations(markers: &[Vec<Point3<f64>>], params: &BeliefParams) ->
         chosen.dedup();
     }
     chosen
+}
+
+/// Surface samples of the object (object frame), grouped in clusters that
+/// each fit in a ball of radius `cluster_radius` around the cluster centre:
+/// a particle skips a cluster whose centre the swept volume's coarse mask
+/// calls far, and reads its points in memory order otherwise.
+#[derive(Default)]
+struct ObjectSamples {
+    centres: Vec<Point3<f64>>,
+    ranges: Vec<std::ops::Range<usize>>,
+    points: Vec<Point3<f64>>,
+}
+
+impl ObjectSamples {
+    /// Samples about `spacing` apart (area-uniform draws from a fixed seed,
+    /// thinned to one per cubic cell of that edge; deterministic), grouped
+    /// by cubic cells of edge `cluster_edge`.
+    fn new(object: &ObjectModel, spacing: f64, cluster_edge: f64) -> Self {
+        let target = (object.surface_area() / (spacing * spacing)).ceil() as usize;
+        let draws = object.sample_surface(4 * target.max(1), &mut seeded_rng(0x5EED));
+        let mut seen = HashSet::new();
+        let cell = |p: &Point3<f64>, edge: f64| p.coords.map(|v| (v / edge).floor() as i64);
+        let mut points: Vec<(Vector3<i64>, Point3<f64>)> = draws
+            .into_iter()
+            .map(|(p, _)| p)
+            .filter(|p| seen.insert(cell(p, spacing)))
+            .map(|p| (cell(&p, cluster_edge), p))
+            .collect();
+        // Stable sort by cluster cell: deterministic, and points of one
+        // cluster end up contiguous.
+        points.sort_by_key(|(c, _)| (c.z, c.y, c.x));
+        let mut out = Self::default();
+        let mut start = 0;
+        while start < points.len() {
+            let key = points[start].0;
+            let end = start
+                + points[start..]
+                    .iter()
+                    .take_while(|(c, _)| *c == key)
+                    .count();
+            out.centres
+                .push(Point3::from(key.map(|v| (v as f64 + 0.5) * cluster_edge)));
+            out.ranges.push(start..end);
+            start = end;
+        }
+        out.points = points.into_iter().map(|(_, p)| p).collect();
+        out
+    }
 }
 
 fn prepare<'a>(
@@ -177,7 +265,7 @@ fn prepare<'a>(
     }
 
     // Forward kinematics of every traversed configuration: the world poses
-    // of the sensor pads and of the links with samples.
+    // of the sensor pads and of the links with collision geometry.
     let model = &robot.model;
     let mut fk = model.new_scratch();
     let mut pads = Vec::with_capacity(evidence.traversed.len());
@@ -207,8 +295,13 @@ fn prepare<'a>(
         link_poses.push(l);
         markers.push(m);
     }
-    let chosen = select_configurations(&markers, params);
     let stop = evidence.traversed.len() - 1;
+    let reading_configs = select_configurations(
+        &markers,
+        params.update_spacing_m,
+        params.update_max_configurations,
+    );
+    let sweep_configs = select_configurations(&markers, params.sweep_spacing_m, usize::MAX);
 
     // The sphere holding every particle's object: readings and links outside
     // it (inflated by their reach) cannot matter to any particle.
@@ -226,39 +319,18 @@ fn prepare<'a>(
         .map(|c| (c - centre).norm())
         .fold(0.0, f64::max);
     let reach = spread + object.bounding_radius();
-    let link_slack = params
-        .penetration_tolerance_m
-        .max(params.touch_tolerance_m)
-        .max(0.0);
     let d_max = contact_model.params().d_max_m;
-
-    let place = |c: usize, k: usize| -> Option<PlacedLink> {
-        let link = &robot.links[k];
-        let pose = &link_poses[c][k];
-        let world_centre = pose * link.samples.centre;
-        let touching = c == stop && link.group.is_some_and(|g| contacted_groups.contains(&g));
-        let tolerance = if touching {
-            params.contact_penetration_tolerance_m
-        } else {
-            params.penetration_tolerance_m
-        };
-        ((world_centre - centre).norm() <= reach + link.samples.radius + link_slack).then(|| {
-            PlacedLink {
-                points: link.samples.points.iter().map(|p| pose * p).collect(),
-                centre: world_centre,
-                radius: link.samples.radius,
-                tolerance,
-            }
-        })
+    let touching = |k: usize| {
+        robot.links[k]
+            .group
+            .is_some_and(|g| contacted_groups.contains(&g))
     };
 
     let mut readings = Vec::new();
     let mut shared = ParticleScore::default();
-    let mut penetration = Vec::with_capacity(chosen.len());
-    for &c in &chosen {
-        let at_stop = c == stop;
+    for &c in &reading_configs {
         for (s, sensor) in robot.robot_sensors.iter().enumerate() {
-            let contacted = at_stop && contacted_groups.contains(&sensor.group);
+            let contacted = c == stop && contacted_groups.contains(&sensor.group);
             let pad = pads[c][s];
             let near = (pad.translation.vector - centre.coords).norm() <= reach + d_max;
             if near {
@@ -273,15 +345,59 @@ fn prepare<'a>(
             }
             // A far non-contacted sensor has 1 - h = 1: nothing to add.
         }
-        penetration.push((0..robot.links.len()).filter_map(|k| place(c, k)).collect());
     }
+
+    let mut occupancy =
+        SweptOccupancy::new(centre, reach + params.sweep_voxel_m, params.sweep_voxel_m);
+    for &c in &sweep_configs {
+        let mut shapes = Vec::new();
+        for (k, link) in robot.links.iter().enumerate() {
+            let world_from_link = &link_poses[c][k];
+            let world_centre = world_from_link * link.samples.centre;
+            if (world_centre - centre).norm() > reach + link.samples.radius {
+                continue;
+            }
+            let tolerance = if c == stop && touching(k) {
+                params.contact_penetration_tolerance_m
+            } else {
+                params.penetration_tolerance_m
+            };
+            shapes.extend(
+                link.shapes
+                    .iter()
+                    .map(|shape| PlacedShape::new(world_from_link, shape, tolerance)),
+            );
+        }
+        occupancy.add_configuration(c, &shapes);
+    }
+    occupancy.finish();
+    let samples = if occupancy.is_empty() {
+        ObjectSamples::default()
+    } else {
+        // Cubes of edge `block_m` fit in balls of radius 0.87 `block_m`,
+        // within the coarse mask's guarantee.
+        ObjectSamples::new(object, params.object_sample_spacing_m, occupancy.block_m())
+    };
+
+    let touch_slack = params.touch_tolerance_m.max(0.0);
     let touch = if params.touch_tolerance_m >= 0.0 {
         contacted_groups
             .iter()
             .map(|&g| {
                 (0..robot.links.len())
                     .filter(|&k| robot.links[k].group == Some(g))
-                    .filter_map(|k| place(stop, k))
+                    .filter_map(|k| {
+                        let link = &robot.links[k];
+                        let pose = &link_poses[stop][k];
+                        let world_centre = pose * link.samples.centre;
+                        ((world_centre - centre).norm()
+                            <= reach + link.samples.radius + touch_slack)
+                            .then(|| PlacedLink {
+                                points: link.samples.points.iter().map(|p| pose * p).collect(),
+                                centre: world_centre,
+                                radius: link.samples.radius,
+                            })
+                    })
                     .collect()
             })
             .collect()
@@ -289,56 +405,45 @@ fn prepare<'a>(
         Vec::new()
     };
     Ok(Prepared {
-        object,
+        object_model: object,
         readings,
-        penetration,
+        occupancy,
+        object: samples,
         touch,
         shared,
+        reading_configurations: reading_configs.len(),
+        sweep_configurations: sweep_configs.len(),
     })
 }
 
-/// The smallest signed distance of a placed link's samples to the object
-/// at `object_from_world`, or `None` when provably above `threshold`.
-/// Stops at the first sample below `stop_below`.
-fn min_distance_below(
+/// True when some sample of `link` lies within `tolerance` of the surface of
+/// the object at `object_from_world` (or inside it).
+fn touches(
     link: &PlacedLink,
     object: &ObjectModel,
     object_from_world: &Pose,
-    threshold: f64,
-    stop_below: f64,
-) -> Option<f64> {
-    let centroid = object.centroid();
+    tolerance: f64,
+) -> bool {
     let c = object_from_world * link.centre;
-    if (c - centroid).norm() > object.bounding_radius() + link.radius + threshold.max(0.0) {
-        return None;
+    if (c - object.centroid()).norm() > object.bounding_radius() + link.radius + tolerance {
+        return false;
     }
     // The signed distance is 1-Lipschitz: if the link's centre is further
     // than its radius (plus a grid cell of interpolation slack), no sample
-    // can be within `threshold`.
+    // can be within `tolerance`.
     if object.grid_contains(&c)
-        && object.signed_distance(&c) > link.radius + threshold + object.cell_size_m()
+        && object.signed_distance(&c) > link.radius + tolerance + object.cell_size_m()
     {
-        return None;
+        return false;
     }
     let (lo, hi) = object.mesh_bounds();
-    let slack = threshold.max(0.0);
-    let mut best: Option<f64> = None;
-    for p in &link.points {
+    link.points.iter().any(|p| {
         let q = object_from_world * p;
-        // Outside the mesh's box inflated by the threshold, the distance
-        // exceeds the threshold: no query needed.
-        if (0..3).any(|a| q[a] < lo[a] - slack || q[a] > hi[a] + slack) {
-            continue;
-        }
-        let d = object.signed_distance(&q);
-        if d <= threshold && best.is_none_or(|b| d < b) {
-            best = Some(d);
-            if d < stop_below {
-                break;
-            }
-        }
-    }
-    best
+        // Outside the mesh's box inflated by the tolerance, the distance
+        // exceeds the tolerance: no query needed.
+        (0..3).all(|a| q[a] >= lo[a] - tolerance && q[a] <= hi[a] + tolerance)
+            && object.signed_distance(&q) <= tolerance
+    })
 }
 
 fn score(
@@ -366,25 +471,31 @@ fn score(
             out.log_likelihood += exponent * p.ln();
         }
     }
-    let object_from_world = world_from_object.inverse();
-    let object = prepared.object;
-    for links in &prepared.penetration {
-        let penetrates = links.iter().any(|l| {
-            min_distance_below(l, object, &object_from_world, -l.tolerance, -l.tolerance).is_some()
-        });
-        if penetrates {
-            out.contradictions += 1;
-            out.log_likelihood += params.penetration_log_likelihood;
+    let samples = &prepared.object;
+    let mut penetrations = 0;
+    for (centre, range) in samples.centres.iter().zip(&samples.ranges) {
+        if !prepared.occupancy.is_near(&(world_from_object * centre)) {
+            continue;
+        }
+        for p in &samples.points[range.clone()] {
+            penetrations = penetrations.max(prepared.occupancy.count_at(&(world_from_object * p)));
         }
     }
+    if penetrations > 0 {
+        out.contradictions += u32::from(penetrations);
+        out.log_likelihood += f64::from(penetrations) * params.penetration_log_likelihood;
+    }
     let touch = params.touch_tolerance_m;
-    for links in &prepared.touch {
-        let touches = links
-            .iter()
-            .any(|l| min_distance_below(l, object, &object_from_world, touch, touch).is_some());
-        if !touches {
-            out.contradictions += 1;
-            out.log_likelihood += params.penetration_log_likelihood;
+    if !prepared.touch.is_empty() {
+        let object_from_world = world_from_object.inverse();
+        for links in &prepared.touch {
+            if !links
+                .iter()
+                .any(|l| touches(l, prepared.object_model, &object_from_world, touch))
+            {
+                out.contradictions += 1;
+                out.log_likelihood += params.penetration_log_likelihood;
+            }
         }
     }
     out
@@ -400,28 +511,19 @@ mod tests {
 
     #[test]
     fn selection_keeps_first_and_stop_and_respects_spacing() {
-        let params = BeliefParams {
-            update_spacing_m: 0.01,
-            ..BeliefParams::default()
-        };
         let xs: Vec<f64> = (0..=100).map(|i| i as f64 * 0.001).collect();
-        let chosen = select_configurations(&markers(&xs), &params);
+        let chosen = select_configurations(&markers(&xs), 0.01, 100);
         assert_eq!(chosen.first(), Some(&0));
         assert_eq!(chosen.last(), Some(&100));
         assert_eq!(chosen.len(), 11);
-        let one = select_configurations(&markers(&[0.0]), &params);
+        let one = select_configurations(&markers(&[0.0]), 0.01, 100);
         assert_eq!(one, vec![0]);
     }
 
     #[test]
     fn selection_thins_to_the_maximum() {
-        let params = BeliefParams {
-            update_spacing_m: 0.0,
-            update_max_configurations: 7,
-            ..BeliefParams::default()
-        };
         let xs: Vec<f64> = (0..200).map(|i| i as f64).collect();
-        let chosen = select_configurations(&markers(&xs), &params);
+        let chosen = select_configurations(&markers(&xs), 0.0, 7);
         assert_eq!(chosen.len(), 7);
         assert_eq!(chosen[0], 0);
         assert_eq!(chosen[6], 199);

@@ -4,6 +4,8 @@
 
 #![allow(dead_code, reason = "each test binary uses part of the fixture")]
 
+pub mod justin;
+
 use std::path::Path;
 use std::sync::{Arc, LazyLock};
 
