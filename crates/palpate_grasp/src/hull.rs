@@ -28,6 +28,8 @@
 //! from every horizon ridge).
 
 use nalgebra::DMatrix;
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// Relative tolerance of the "point above facet" test, times the largest
 /// absolute coordinate of the input.
@@ -193,12 +195,45 @@ struct OpenRidge<const D: usize> {
     slot: usize,
 }
 
+/// A multiply-rotate hash (as rustc's FxHash) for ridge keys: they are small
+/// vertex indices, not attacker-controlled, so SipHash's cost buys nothing.
+#[derive(Default)]
+struct RidgeHasher(u64);
+
+impl Hasher for RidgeHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
 struct Builder<'a, const D: usize> {
     points: &'a [[f64; D]],
     facets: Vec<WorkFacet<D>>,
     interior: [f64; D],
     tolerance: f64,
     stamp: u32,
+    // Buffers of one step, kept to avoid reallocating them every step.
+    visible: Vec<usize>,
+    horizon: Vec<(usize, usize)>,
+    created: Vec<usize>,
+    open: Vec<OpenRidge<D>>,
+    ridges: HashMap<[usize; D], (usize, usize), BuildHasherDefault<RidgeHasher>>,
 }
 
 impl<'a, const D: usize> Builder<'a, D> {
@@ -217,21 +252,25 @@ impl<'a, const D: usize> Builder<'a, D> {
             interior,
             tolerance,
             stamp: 0,
+            visible: Vec::new(),
+            horizon: Vec::new(),
+            created: Vec::new(),
+            open: Vec::new(),
+            ridges: HashMap::default(),
         };
         // Facet i omits simplex vertex i; its neighbour across the ridge
-        // opposite simplex vertex j is facet j.
+        // opposite simplex vertex j is facet j. Vertices are kept ascending.
         for omitted in 0..=D {
-            let mut vertices = [0; D];
-            let mut neighbours = [0; D];
-            let mut slot = 0;
-            for (j, &v) in simplex.iter().enumerate() {
-                if j != omitted {
-                    vertices[slot] = v;
-                    neighbours[slot] = j;
-                    slot += 1;
-                }
-            }
-            builder.push_facet(vertices, neighbours)?;
+            let mut pairs: Vec<(usize, usize)> = simplex
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != omitted)
+                .map(|(j, &v)| (v, j))
+                .collect();
+            pairs.sort_unstable();
+            let vertices = std::array::from_fn(|k| pairs[k].0);
+            let neighbours = std::array::from_fn(|k| pairs[k].1);
+            builder.push_facet(vertices, neighbours, None)?;
         }
         let all_facets: Vec<usize> = (0..builder.facets.len()).collect();
         let candidates: Vec<usize> = (0..points.len()).filter(|i| !simplex.contains(i)).collect();
@@ -242,15 +281,16 @@ impl<'a, const D: usize> Builder<'a, D> {
     /// Adds the farthest outside point of some facet until none is left.
     fn run(&mut self) -> Result<(), HullError> {
         let mut pending: Vec<usize> = (0..self.facets.len()).collect();
+        let mut orphans = Vec::new();
         while let Some(start) = pending.pop() {
             if !self.facets[start].alive || self.facets[start].outside.is_empty() {
                 continue;
             }
             let apex = self.farthest_outside(start);
-            let (visible, horizon) = self.visible_region(start, apex);
-            let created = self.cone_horizon(apex, &horizon)?;
-            let mut orphans = Vec::new();
-            for &f in &visible {
+            self.visible_region(start, apex);
+            self.cone_horizon(apex)?;
+            orphans.clear();
+            for &f in &self.visible {
                 self.facets[f].alive = false;
                 orphans.extend(
                     std::mem::take(&mut self.facets[f].outside)
@@ -258,12 +298,14 @@ impl<'a, const D: usize> Builder<'a, D> {
                         .filter(|&p| p != apex),
                 );
             }
+            let created = std::mem::take(&mut self.created);
             self.assign(&orphans, &created);
             pending.extend(
                 created
                     .iter()
                     .filter(|&&f| !self.facets[f].outside.is_empty()),
             );
+            self.created = created;
         }
         Ok(())
     }
@@ -287,18 +329,20 @@ impl<'a, const D: usize> Builder<'a, D> {
         best
     }
 
-    /// The facets `apex` sees (breadth first from `start`, which it sees) and
-    /// the horizon as (visible facet, slot of the ridge to a hidden facet).
-    fn visible_region(&mut self, start: usize, apex: usize) -> (Vec<usize>, Vec<(usize, usize)>) {
+    /// Fills `self.visible` with the facets `apex` sees (breadth first from
+    /// `start`, which it sees) and `self.horizon` with the horizon as
+    /// (visible facet, slot of the ridge to a hidden facet).
+    fn visible_region(&mut self, start: usize, apex: usize) {
         self.stamp += 1;
         let stamp = self.stamp;
         self.facets[start].seen = stamp;
         self.facets[start].visible = true;
-        let mut visible = vec![start];
-        let mut horizon = Vec::new();
+        self.visible.clear();
+        self.visible.push(start);
+        self.horizon.clear();
         let mut next = 0;
-        while next < visible.len() {
-            let f = visible[next];
+        while next < self.visible.len() {
+            let f = self.visible[next];
             next += 1;
             for slot in 0..D {
                 let nb = self.facets[f].neighbours[slot];
@@ -306,34 +350,44 @@ impl<'a, const D: usize> Builder<'a, D> {
                     self.facets[nb].seen = stamp;
                     self.facets[nb].visible = self.distance(nb, apex) > self.tolerance;
                     if self.facets[nb].visible {
-                        visible.push(nb);
+                        self.visible.push(nb);
                         continue;
                     }
                 }
                 if !self.facets[nb].visible {
-                    horizon.push((f, slot));
+                    self.horizon.push((f, slot));
                 }
             }
         }
-        (visible, horizon)
     }
 
     /// New facets joining `apex` to every horizon ridge, linked to the hidden
-    /// facets and to each other.
-    fn cone_horizon(
-        &mut self,
-        apex: usize,
-        horizon: &[(usize, usize)],
-    ) -> Result<Vec<usize>, HullError> {
-        let mut created = Vec::with_capacity(horizon.len());
-        let mut open: Vec<OpenRidge<D>> = Vec::with_capacity(horizon.len() * (D - 1));
-        for &(old, slot) in horizon {
+    /// facets and to each other; their ids are left in `self.created`.
+    fn cone_horizon(&mut self, apex: usize) -> Result<(), HullError> {
+        self.created.clear();
+        self.open.clear();
+        for h in 0..self.horizon.len() {
+            let (old, slot) = self.horizon[h];
             let hidden = self.facets[old].neighbours[slot];
             let mut vertices = self.facets[old].vertices;
-            vertices[slot] = apex;
             let mut neighbours = [usize::MAX; D];
+            vertices[slot] = apex;
             neighbours[slot] = hidden;
-            let id = self.push_facet(vertices, neighbours)?;
+            // Restore the ascending vertex order (only the apex is out of
+            // place), so that ridge keys need no sorting.
+            let mut pos = slot;
+            while pos > 0 && vertices[pos - 1] > vertices[pos] {
+                vertices.swap(pos - 1, pos);
+                neighbours.swap(pos - 1, pos);
+                pos -= 1;
+            }
+            while pos + 1 < D && vertices[pos + 1] < vertices[pos] {
+                vertices.swap(pos, pos + 1);
+                neighbours.swap(pos, pos + 1);
+                pos += 1;
+            }
+            let plane = self.plane_through_ridge(old, hidden, apex, &vertices);
+            let id = self.push_facet(vertices, neighbours, plane)?;
             let back = self.facets[hidden]
                 .neighbours
                 .iter()
@@ -342,31 +396,39 @@ impl<'a, const D: usize> Builder<'a, D> {
                     "hidden facet not linked to the horizon",
                 ))?;
             self.facets[hidden].neighbours[back] = id;
-            for other in (0..D).filter(|&s| s != slot) {
-                let mut key = vertices;
-                key[other] = usize::MAX;
-                key.sort_unstable();
-                open.push(OpenRidge {
+            for other in (0..D).filter(|&s| s != pos) {
+                // The ridge opposite vertex `other`: the sorted vertices
+                // without it, padded at the end.
+                let mut key = [usize::MAX; D];
+                key[..other].copy_from_slice(&vertices[..other]);
+                key[other..D - 1].copy_from_slice(&vertices[other + 1..]);
+                self.open.push(OpenRidge {
                     key,
                     facet: id,
                     slot: other,
                 });
             }
-            created.push(id);
+            self.created.push(id);
         }
-        // Each ridge through the apex is shared by exactly two new facets.
-        open.sort_unstable_by_key(|r| r.key);
-        if !open.len().is_multiple_of(2) {
+        // Each ridge through the apex is shared by exactly two new facets:
+        // pair them through a hash map of ridge keys (sorting the keys cost
+        // a third of the run time).
+        self.ridges.clear();
+        for r in &self.open {
+            match self.ridges.remove(&r.key) {
+                Some((facet, slot)) => {
+                    self.facets[facet].neighbours[slot] = r.facet;
+                    self.facets[r.facet].neighbours[r.slot] = facet;
+                }
+                None => {
+                    self.ridges.insert(r.key, (r.facet, r.slot));
+                }
+            }
+        }
+        if !self.ridges.is_empty() {
             return Err(HullError::Numerical("horizon is not a closed manifold"));
         }
-        for pair in open.chunks_exact(2) {
-            if pair[0].key != pair[1].key {
-                return Err(HullError::Numerical("horizon is not a closed manifold"));
-            }
-            self.facets[pair[0].facet].neighbours[pair[0].slot] = pair[1].facet;
-            self.facets[pair[1].facet].neighbours[pair[1].slot] = pair[0].facet;
-        }
-        Ok(created)
+        Ok(())
     }
 
     /// Gives each point to the first of `facets` it lies above; the others are
@@ -382,13 +444,51 @@ impl<'a, const D: usize> Builder<'a, D> {
         }
     }
 
+    /// The hyperplane of the new facet on the ridge between the visible
+    /// facet `seen` and the hidden facet `hidden`, from their normals: both
+    /// are orthogonal to the ridge, so `d_seen n_hidden - d_hidden n_seen`
+    /// (with `d` the apex's distances above them) is orthogonal to the ridge
+    /// and to the apex's offset from it. This costs O(D) instead of the
+    /// O(D^3) of Gram-Schmidt; it is kept only if every vertex lies within a
+    /// hundredth of the tolerance of the result and the interior point is
+    /// below it, otherwise `None` asks for the full computation.
+    fn plane_through_ridge(
+        &self,
+        seen: usize,
+        hidden: usize,
+        apex: usize,
+        vertices: &[usize; D],
+    ) -> Option<([f64; D], f64)> {
+        let d_seen = self.distance(seen, apex);
+        let d_hidden = self.distance(hidden, apex);
+        let (n_seen, n_hidden) = (&self.facets[seen].normal, &self.facets[hidden].normal);
+        let raw: [f64; D] = std::array::from_fn(|k| d_seen * n_hidden[k] - d_hidden * n_seen[k]);
+        let norm = dot(&raw, &raw).sqrt();
+        if norm == 0.0 {
+            return None;
+        }
+        let normal = scaled(&raw, 1.0 / norm);
+        let heights: [f64; D] = std::array::from_fn(|k| dot(&normal, &self.points[vertices[k]]));
+        let offset = heights.iter().sum::<f64>() / D as f64;
+        let spread = heights
+            .iter()
+            .fold(0.0_f64, |m, h| m.max((h - offset).abs()));
+        let below = dot(&normal, &self.interior) < offset;
+        (spread <= 0.01 * self.tolerance && below).then_some((normal, offset))
+    }
+
+    /// Appends a facet, computing its hyperplane unless `plane` is given.
     fn push_facet(
         &mut self,
         vertices: [usize; D],
         neighbours: [usize; D],
+        plane: Option<([f64; D], f64)>,
     ) -> Result<usize, HullError> {
-        let (normal, offset) = hyperplane(self.points, &vertices, &self.interior)
-            .ok_or(HullError::Numerical("facet of zero volume"))?;
+        let (normal, offset) = match plane {
+            Some(plane) => plane,
+            None => hyperplane(self.points, &vertices, &self.interior)
+                .ok_or(HullError::Numerical("facet of zero volume"))?,
+        };
         self.facets.push(WorkFacet {
             vertices,
             neighbours,
@@ -447,22 +547,22 @@ fn hyperplane<const D: usize>(
     interior: &[f64; D],
 ) -> Option<([f64; D], f64)> {
     let origin = &points[vertices[0]];
-    let mut basis: Vec<[f64; D]> = Vec::with_capacity(D - 1);
-    for &v in &vertices[1..] {
+    let mut basis = [[0.0; D]; D];
+    for (k, &v) in vertices[1..].iter().enumerate() {
         let edge = sub(&points[v], origin);
         let edge_norm = dot(&edge, &edge).sqrt();
-        let residual = orthogonal_residual(&edge, &basis);
+        let residual = orthogonal_residual(&edge, &basis[..k]);
         let norm = dot(&residual, &residual).sqrt();
         // A ridge that collapses relative to its own edge length means the
         // vertices are (numerically) affinely dependent.
         if norm <= 1e-12 * edge_norm || norm == 0.0 {
             return None;
         }
-        basis.push(scaled(&residual, 1.0 / norm));
+        basis[k] = scaled(&residual, 1.0 / norm);
     }
     // The component of (origin - interior) orthogonal to the facet points
     // outward; the interior point is well off every facet (module doc).
-    let outward = orthogonal_residual(&sub(origin, interior), &basis);
+    let outward = orthogonal_residual(&sub(origin, interior), &basis[..D - 1]);
     let norm = dot(&outward, &outward).sqrt();
     if norm == 0.0 {
         return None;
@@ -477,18 +577,25 @@ fn hyperplane<const D: usize>(
 }
 
 /// `x` minus its projection on the orthonormal `basis`, by modified
-/// Gram-Schmidt applied twice ("twice is enough" for orthogonality).
+/// Gram-Schmidt, repeated once when the first pass cancelled more than half
+/// of `x` (Kahan and Parlett's "twice is enough" criterion).
 fn orthogonal_residual<const D: usize>(x: &[f64; D], basis: &[[f64; D]]) -> [f64; D] {
     let mut r = *x;
-    for _ in 0..2 {
-        for q in basis {
-            let c = dot(&r, q);
-            for k in 0..D {
-                r[k] -= c * q[k];
-            }
-        }
+    let before = dot(&r, &r);
+    project_out(&mut r, basis);
+    if dot(&r, &r) < 0.25 * before {
+        project_out(&mut r, basis);
     }
     r
+}
+
+fn project_out<const D: usize>(r: &mut [f64; D], basis: &[[f64; D]]) {
+    for q in basis {
+        let c = dot(r, q);
+        for k in 0..D {
+            r[k] -= c * q[k];
+        }
+    }
 }
 
 fn dot<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
