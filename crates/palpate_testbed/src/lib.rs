@@ -1,5 +1,6 @@
 //! The physics testbed (rapier): executes trajectories with per-joint torque contact sensing, a depth camera, grasp execution.
 
+mod camera;
 mod error;
 mod params;
 mod robot;
@@ -7,6 +8,7 @@ mod robot_spec;
 mod sensing;
 mod testbed;
 
+pub use camera::{CameraParams, Capture};
 pub use error::TestbedError;
 pub use params::{ObjectMode, PdGains, RobotGravity, TestbedParams};
 pub use sensing::SensedContact;

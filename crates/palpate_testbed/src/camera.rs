@@ -1,0 +1,265 @@
+//! A simulated depth camera: rays through the (subsampled) pixels of a pinhole
+//! camera cast with parry against the object at its true pose and the table,
+//! with the robot's own links as occluders (their pixels are dropped, as a
+//! robot's self-filter does). Depth noise grows with the square of depth and
+//! pixels seen at grazing angles drop out, like a structured-light sensor.
+//!
+//! The caller gets the cloud in the camera frame and the camera pose the
+//! robot BELIEVES: `world_from_camera_believed = world_from_camera_error *
+//! world_from_camera`. The error is a world-frame transform applied on the
+//! left, so a cloud mapped into the world with the believed pose shows the
+//! scene moved by exactly `world_from_camera_error`: the object appears at
+//! `world_from_camera_error * world_from_object_true`. That is how a trial
+//! injects its initial pose error (see `palpate::calibration`).
+
+use palpate_geometry::convert::{pose_to_glam, vec_from_glam, vec_to_glam};
+use palpate_geometry::math::{Point3, Pose, Real, Translation3, UnitQuaternion, Vector3};
+use palpate_geometry::point_cloud::PointCloud;
+use palpate_geometry::rng::seeded_rng;
+use parry3d_f64::query::{Ray, RayCast};
+use parry3d_f64::shape::Cuboid;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+
+use crate::error::TestbedError;
+use crate::testbed::Testbed;
+
+/// A pinhole depth camera: pose, intrinsics, sampling and sensor noise.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CameraParams {
+    /// True pose of the camera in the world: optical axis +z, x right, y down.
+    /// Default: at (0, 0, 1.6) m looking at (0.7, 0, 0.7) m, above and behind
+    /// a table in front of the robot (set it in the scenario).
+    pub world_from_camera: Pose,
+    /// Focal length along x (pixels). Default 570.3 (Asus Xtion / Kinect at 640x480).
+    pub fx: Real,
+    /// Focal length along y (pixels). Default 570.3.
+    pub fy: Real,
+    /// Principal point x (pixels). Default 319.5.
+    pub cx: Real,
+    /// Principal point y (pixels). Default 239.5.
+    pub cy: Real,
+    /// Image width (pixels). Default 640.
+    pub width: u32,
+    /// Image height (pixels). Default 480.
+    pub height: u32,
+    /// Keep every `subsample`-th pixel along both axes. Default 2 (320x240 rays).
+    pub subsample: u32,
+    /// Depth noise: standard deviation `a * z^2` with `a` in 1/m. Default
+    /// 0.0015 (about 1.5 mm at 1 m, 4 cm at 5 m, as measured for Kinect-class
+    /// sensors by Khoshelham and Elberink, 2012).
+    pub depth_noise_per_m: Real,
+    /// Pixels whose ray meets the surface at more than this angle from the
+    /// surface normal return nothing (rad). Default 1.31 (75 degrees).
+    pub max_incidence_rad: Real,
+    /// Nearest measurable depth (m). Default 0.5.
+    pub min_range_m: Real,
+    /// Farthest measurable depth (m). Default 3.5 (the Xtion's range).
+    pub max_range_m: Real,
+    /// Seed of the depth noise. Default 0.
+    pub seed: u64,
+}
+
+impl Default for CameraParams {
+    fn default() -> Self {
+        Self {
+            world_from_camera: CameraParams::look_at(
+                &Point3::new(0.0, 0.0, 1.6),
+                &Point3::new(0.7, 0.0, 0.7),
+                &Vector3::z(),
+            ),
+            fx: 570.3,
+            fy: 570.3,
+            cx: 319.5,
+            cy: 239.5,
+            width: 640,
+            height: 480,
+            subsample: 2,
+            depth_noise_per_m: 0.0015,
+            max_incidence_rad: 75f64.to_radians(),
+            min_range_m: 0.5,
+            max_range_m: 3.5,
+            seed: 0,
+        }
+    }
+}
+
+impl CameraParams {
+    /// The pose of a camera at `eye` whose optical axis (+z) points at
+    /// `target`, with image "up" (-y) as close to `up` as possible.
+    #[must_use]
+    pub fn look_at(eye: &Point3<Real>, target: &Point3<Real>, up: &Vector3<Real>) -> Pose {
+        let z = (target - eye).normalize();
+        let x = z.cross(up).try_normalize(1e-12).unwrap_or_else(|| {
+            // Looking along `up`: any x orthogonal to z.
+            z.cross(&Vector3::x()).normalize()
+        });
+        let y = z.cross(&x);
+        let rotation = nalgebra::Rotation3::from_basis_unchecked(&[x, y, z]);
+        Pose::from_parts(
+            Translation3::from(eye.coords),
+            UnitQuaternion::from_rotation_matrix(&rotation),
+        )
+    }
+
+    /// Checks every value is in its domain; the error names the field.
+    pub fn validate(&self) -> Result<(), TestbedError> {
+        let positive = [
+            ("camera.fx", self.fx),
+            ("camera.fy", self.fy),
+            ("camera.max_range_m", self.max_range_m),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(TestbedError::invalid(name, format!("{v} is not > 0")));
+            }
+        }
+        let finite = [
+            ("camera.cx", self.cx),
+            ("camera.cy", self.cy),
+            ("camera.depth_noise_per_m", self.depth_noise_per_m),
+            ("camera.max_incidence_rad", self.max_incidence_rad),
+            ("camera.min_range_m", self.min_range_m),
+        ];
+        for (name, v) in finite {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(TestbedError::invalid(name, format!("{v} is not >= 0")));
+            }
+        }
+        if self.min_range_m >= self.max_range_m {
+            return Err(TestbedError::invalid(
+                "camera.min_range_m",
+                "must be below max_range_m",
+            ));
+        }
+        if self.width == 0 || self.height == 0 || self.subsample == 0 {
+            return Err(TestbedError::invalid(
+                "camera.width/height/subsample",
+                "must be >= 1",
+            ));
+        }
+        if !palpate_geometry::math::pose_is_finite(&self.world_from_camera) {
+            return Err(TestbedError::invalid(
+                "camera.world_from_camera",
+                "pose is not finite",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// What the camera returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Capture {
+    /// The measured points, in the camera frame (m).
+    pub cloud_in_camera: PointCloud,
+    /// The camera pose the robot believes (true pose with the calibration
+    /// error composed on the left, see the module doc).
+    pub world_from_camera_believed: Pose,
+}
+
+/// What a ray hit first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Hit {
+    Scene,
+    Robot,
+}
+
+impl Testbed {
+    /// A depth image of the scene as the camera `camera` sees it, with the
+    /// believed camera pose carrying `world_from_camera_error` (identity for
+    /// a perfectly calibrated camera).
+    pub fn capture(
+        &self,
+        camera: &CameraParams,
+        world_from_camera_error: &Pose,
+    ) -> Result<Capture, TestbedError> {
+        camera.validate()?;
+        if !palpate_geometry::math::pose_is_finite(world_from_camera_error) {
+            return Err(TestbedError::invalid(
+                "world_from_camera_error",
+                "pose is not finite",
+            ));
+        }
+        let object_pose = pose_to_glam(&self.true_object_pose());
+        let table_pose = pose_to_glam(&self.table.world_from_table);
+        let table = Cuboid::new(vec_to_glam(&self.table.half_extents));
+        // Robot shapes at their simulated poses (bodies may have moved since
+        // the last collision update, so poses come from the bodies).
+        let robot: Vec<_> = self
+            .robot
+            .colliders
+            .iter()
+            .filter_map(|(handle, _)| {
+                let collider = self.world.colliders.get(*handle)?;
+                let body = &self.world.bodies[collider.parent()?];
+                let pose = *body.position() * *collider.position_wrt_parent()?;
+                let aabb = collider.shape().compute_aabb(&pose);
+                Some((collider.shape(), pose, aabb))
+            })
+            .collect();
+
+        let world_from_camera = &camera.world_from_camera;
+        let origin = vec_to_glam(&world_from_camera.translation.vector);
+        let cos_max = camera.max_incidence_rad.cos();
+        let mut rng = seeded_rng(camera.seed);
+        let mut points = Vec::new();
+        let step = camera.subsample as usize;
+        for v in (0..camera.height).step_by(step) {
+            for u in (0..camera.width).step_by(step) {
+                // Direction with unit z in the camera frame: the time of impact is the depth.
+                let d_cam = Vector3::new(
+                    (Real::from(u) - camera.cx) / camera.fx,
+                    (Real::from(v) - camera.cy) / camera.fy,
+                    1.0,
+                );
+                let d_world = world_from_camera.rotation * d_cam;
+                let ray = Ray::new(origin, vec_to_glam(&d_world));
+                let mut best: Option<(Real, Vector3<Real>, Hit)> = None;
+                let max_toi = camera.max_range_m;
+                let mut consider = |hit: Option<parry3d_f64::query::RayIntersection>, what: Hit| {
+                    if let Some(h) = hit
+                        && best.is_none_or(|(t, _, _)| h.time_of_impact < t)
+                    {
+                        best = Some((h.time_of_impact, vec_from_glam(h.normal), what));
+                    }
+                };
+                consider(
+                    self.object_shape
+                        .cast_ray_and_get_normal(&object_pose, &ray, max_toi, true),
+                    Hit::Scene,
+                );
+                consider(
+                    table.cast_ray_and_get_normal(&table_pose, &ray, max_toi, true),
+                    Hit::Scene,
+                );
+                for (shape, pose, aabb) in &robot {
+                    if aabb.intersects_local_ray(&ray, max_toi) {
+                        consider(
+                            shape.cast_ray_and_get_normal(pose, &ray, max_toi, true),
+                            Hit::Robot,
+                        );
+                    }
+                }
+                let Some((depth, normal, Hit::Scene)) = best else {
+                    continue;
+                };
+                if depth < camera.min_range_m || depth > camera.max_range_m {
+                    continue;
+                }
+                let incidence = normal.dot(&d_world).abs() / d_world.norm();
+                if incidence < cos_max {
+                    continue;
+                }
+                let noise: Real = StandardNormal.sample(&mut rng);
+                let z = depth + camera.depth_noise_per_m * depth * depth * noise;
+                points.push(Point3::from(d_cam * z));
+            }
+        }
+        Ok(Capture {
+            cloud_in_camera: PointCloud::new(points),
+            world_from_camera_believed: world_from_camera_error * world_from_camera,
+        })
+    }
+}
