@@ -16,7 +16,7 @@ use palpate_geometry::object_model::{ObjectModel, SdfOptions};
 
 use super::{CliError, Outcome, read_input};
 use crate::scenario::Scenario;
-use crate::scenario::verify::{GraspCheckOptions, check_grasp};
+use crate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
 
 /// Runs the checks; returns the report text and the outcome.
 pub fn run(path: &Path) -> Result<(String, Outcome), CliError> {
@@ -89,6 +89,38 @@ pub fn run(path: &Path) -> Result<(String, Outcome), CliError> {
             "info: grasp {} tip {:+.5} m from the surface, pad alignment {:.3}",
             tip.finger, tip.distance_m, tip.pad_alignment
         );
+    }
+    match &check.ik {
+        palpate_kinematics::IkOutcome::Converged {
+            position_error_m,
+            angle_error_rad,
+            ..
+        } => {
+            let _ = writeln!(
+                report,
+                "info: IK reaches the grasp palm pose from the start ({position_error_m:.1e} m, {angle_error_rad:.1e} rad)"
+            );
+        }
+        palpate_kinematics::IkOutcome::Unreachable { .. } => {}
+    }
+    if let Some(c) = &check.grasp_clearance {
+        let _ = writeln!(
+            report,
+            "info: grasp hand clearance {:+.5} m ({})",
+            c.distance_m, c.link
+        );
+    }
+    match fingertip_quality(&check.grasp_tips, &object, scenario.object.friction) {
+        Ok(q) => {
+            let _ = writeln!(
+                report,
+                "info: fingertip grasp at the nominal pose: force closure {}, epsilon {:.6} (mu {})",
+                q.force_closure, q.epsilon, scenario.object.friction
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(report, "info: fingertip grasp quality not computed: {e}");
+        }
     }
     if let Some(c) = &check.pregrasp_clearance {
         let _ = writeln!(

@@ -22,6 +22,8 @@ use palpate_kinematics::{
     solve_ik,
 };
 
+use palpate_grasp::{Contact, GraspError, GraspQuality, QualityParams, evaluate};
+
 use super::{JointTable, Scenario, apply_joints};
 
 /// The fingers of the hand, in configuration order.
@@ -240,6 +242,10 @@ pub struct TipContact {
     /// the surface normal pointing into the object: 1 when the pad presses
     /// straight onto the surface.
     pub pad_alignment: Real,
+    /// The closest surface point to the tip (object frame).
+    pub surface_point: Point3<Real>,
+    /// The surface normal there, pointing into the object (object frame).
+    pub inward_normal: Vector3<Real>,
 }
 
 /// The fingertip frames `{finger}_tip` at the configuration in `fk`,
@@ -256,13 +262,15 @@ pub fn fingertip_contacts(
         .map(|&finger| {
             let tip = model.require_link(&format!("{finger}_tip"))?;
             let object_from_tip = object_from_world * fk.world_from_link(tip);
-            let (distance_m, outward) =
-                object.exact_distance_and_normal(&Point3::from(object_from_tip.translation.vector));
+            let tip_point = Point3::from(object_from_tip.translation.vector);
+            let (distance_m, outward) = object.exact_distance_and_normal(&tip_point);
             let pad_normal = object_from_tip.rotation * Vector3::z();
             Ok(TipContact {
                 finger: finger.to_owned(),
                 distance_m,
                 pad_alignment: -pad_normal.dot(&outward),
+                surface_point: tip_point - outward * distance_m,
+                inward_normal: -outward,
             })
         })
         .collect()
@@ -384,6 +392,27 @@ impl GraspCheck {
         }
         out
     }
+}
+
+/// Ferrari-Canny quality of point contacts with friction `mu` at the
+/// surface points nearest the fingertips, torques about the object's
+/// centroid scaled by its bounding radius (palpate_grasp's convention).
+pub fn fingertip_quality(
+    tips: &[TipContact],
+    object: &ObjectModel,
+    mu: Real,
+) -> Result<GraspQuality, GraspError> {
+    let contacts: Vec<Contact> = tips
+        .iter()
+        .map(|t| Contact::new(t.surface_point, t.inward_normal))
+        .collect();
+    let params = QualityParams {
+        mu,
+        center: object.centroid(),
+        torque_scale: object.bounding_radius(),
+        ..QualityParams::default()
+    };
+    evaluate(&contacts, &params)
 }
 
 /// The configuration `base` with `fingers` applied.
