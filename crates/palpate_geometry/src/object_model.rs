@@ -12,10 +12,13 @@
 //! # Limitations
 //! - Inside the grid, distances carry the trilinear interpolation error: at
 //!   most about half a cell near edges and creases of the mesh, far less on
-//!   smooth parts; further than one coarse block from the surface (see
-//!   `grid.rs`) the nodes themselves are interpolated, which adds error near
-//!   the medial axis (where the distance has a kink) only. The tests measure
-//!   both on the mug.
+//!   smooth parts; in coarse blocks the surface does not cross (see
+//!   `grid.rs`) the nodes themselves are interpolated where that looks
+//!   harmless (within 0.5 mm at the block's centre). The tests measure both
+//!   on the mug (`tests/object_model_grid_error.rs`).
+//! - Building costs about 0.5 s of CPU for the 5,148-triangle mug at the
+//!   default options (release; more in an unoptimised build): build once
+//!   per object and share the model.
 //! - The grid's normal is the gradient of the interpolant, so it turns
 //!   piecewise-linearly across a cell rather than jumping at the medial axis.
 //! - The grid costs `4 bytes` per node; [`SdfOptions::max_grid_nodes`]

@@ -4,10 +4,11 @@
 //! The grid is built coarse-to-fine so that it costs a fraction of one exact
 //! mesh query per node: the exact signed distance is evaluated on a lattice
 //! [`COARSE_STRIDE`] times coarser, then exactly again at every fine node of
-//! the coarse blocks that lie within a band of the surface (with the
-//! Lipschitz bound of the coarse values as the query's search radius, which
-//! lets the mesh's BVH prune early), and by trilinear interpolation of the
-//! coarse values in the far field, where the distance field is smooth.
+//! the coarse blocks the surface may cross, or across which the coarse field
+//! is visibly not trilinear (a medial surface, strong curvature), with the
+//! Lipschitz bound of the coarse values as the query's search radius (which
+//! lets the mesh's BVH prune early); elsewhere by trilinear interpolation of
+//! the coarse values, where the distance field is smooth.
 
 use rayon::prelude::*;
 
@@ -19,7 +20,7 @@ pub(crate) const COARSE_STRIDE: usize = 4;
 /// A coarse block whose centre value departs from the trilinear
 /// interpolation of its corners by more than this many fine cells is
 /// evaluated exactly at every node.
-const KINK_TOLERANCE: Real = 0.1;
+const KINK_TOLERANCE: Real = 0.25;
 
 /// Bytes per stored node value.
 pub(crate) const BYTES_PER_NODE: usize = std::mem::size_of::<f32>();
@@ -98,13 +99,12 @@ impl SdfGrid {
             .collect();
         let coarse_at = |i: usize, j: usize, k: usize| coarse[i + cdims[0] * (j + cdims[1] * k)];
 
-        // A block is refined when a corner lies within the band: every block
-        // the surface passes through has a corner within its diagonal, and
-        // the extra block width refines its neighbours too, so the nodes
-        // within one block width of the surface are all exact.
+        // A block is refined when a corner lies within its diagonal of the
+        // surface: every block the surface passes through has such a corner,
+        // so the nodes of every cell the surface crosses are exact.
         let block_len = s as Real * cell;
         let diagonal = block_len * Real::sqrt(3.0);
-        let band = diagonal + block_len;
+        let band = diagonal;
         // Per block: whether its fine nodes are evaluated exactly. A block
         // outside the band is refined too
         // when the coarse field is not trilinear across it: the exact value
