@@ -151,47 +151,65 @@ fn same_seed_same_particles() {
     assert_ne!(a, run(78));
 }
 
+/// Yaw errors (rad, wrapped) of the particles about the truth's yaw.
+fn yaw_errors(particles: &[Pose], yaw: Real) -> Vec<Real> {
+    particles.iter().map(|p| wrap(yaw_of(p) - yaw)).collect()
+}
+
 #[test]
 fn hidden_handle_spreads_the_yaw() {
     let model = mug();
     let yaw = 0.4;
     let truth = mug_on_table(0.6, 0.0, yaw);
-    let spreads: Vec<(Real, Real)> = [
-        yaw + std::f64::consts::FRAC_PI_2,
-        yaw + std::f64::consts::PI,
-    ]
-    .iter()
-    .enumerate()
-    .map(|(k, &azimuth)| {
-        let (cloud, eye) = render(model, &truth, azimuth, 40 + k as u64);
-        let outcome = fit(model, &cloud, &eye, 50 + k as u64);
-        let errors: Vec<Real> = outcome
-            .particles
-            .iter()
-            .map(|p| wrap(yaw_of(p) - yaw))
-            .collect();
-        let far = errors
-            .iter()
-            .filter(|e| e.abs() > 30.0_f64.to_radians())
-            .count();
-        (circular_std(&errors), far as Real / errors.len() as Real)
-    })
-    .collect();
-    let (visible_std, visible_far) = spreads[0];
-    let (hidden_std, hidden_far) = spreads[1];
-    eprintln!(
-        "yaw spread: handle visible {visible_std} rad ({visible_far} beyond 30 deg), hidden {hidden_std} rad ({hidden_far})"
+    let deg = |d: Real| d.to_radians();
+    // Handle side-on: the data pin the yaw.
+    let (cloud, eye) = render(model, &truth, yaw + std::f64::consts::FRAC_PI_2, 40);
+    let visible = circular_std(&yaw_errors(&fit(model, &cloud, &eye, 50).particles, yaw));
+    // Handle behind the mug: any yaw that keeps it hidden fits the cloud.
+    let (cloud, eye) = render(model, &truth, yaw + std::f64::consts::PI, 41);
+    let hidden = circular_std(&yaw_errors(&fit(model, &cloud, &eye, 51).particles, yaw));
+    assert!(
+        visible < deg(5.0),
+        "visible handle: yaw std {} deg",
+        visible.to_degrees()
     );
     assert!(
-        visible_std < 5.0_f64.to_radians(),
-        "visible handle: yaw std {visible_std}"
+        hidden > 5.0 * visible && hidden > deg(20.0),
+        "hidden handle: yaw std {} deg vs {} deg visible",
+        hidden.to_degrees(),
+        visible.to_degrees()
     );
+    // The fits themselves (no jitter): spread over the yaws that hide the
+    // handle, none with the handle towards the camera (the free-space check
+    // rejects a handle the camera would have seen).
+    let unjittered = FitParams {
+        jitter_scale: 0.0,
+        min_jitter_translation_m: 0.0,
+        min_jitter_rotation_rad: 0.0,
+        ..params()
+    };
+    let fits = fit_particles(
+        &cloud,
+        &eye,
+        model,
+        PARTICLES,
+        &unjittered,
+        &mut seeded_rng(51),
+    )
+    .expect("fit")
+    .particles;
+    let errors = yaw_errors(&fits, yaw);
+    let beyond = |limit: Real| {
+        errors.iter().filter(|e| e.abs() > limit).count() as Real / errors.len() as Real
+    };
     assert!(
-        hidden_std > 5.0 * visible_std,
-        "hidden handle: yaw std {hidden_std} vs {visible_std}"
+        beyond(deg(30.0)) > 0.2,
+        "only {} of the fits beyond 30 deg",
+        beyond(deg(30.0))
     );
-    assert!(
-        hidden_far > 0.25,
-        "hidden handle: only {hidden_far} of the particles beyond 30 deg"
+    assert_eq!(
+        beyond(deg(120.0)),
+        0.0,
+        "a fit turned the handle towards the camera"
     );
 }

@@ -19,6 +19,15 @@ use super::surface::{Oriented, SurfaceModel};
 const MAX_STEP_TRANSLATION: Real = 0.02;
 /// Largest rotation step per iteration (rad).
 const MAX_STEP_ROTATION: Real = 0.2;
+/// A step shorter than this (m) ends the iterations.
+const CONVERGED_TRANSLATION: Real = 1e-5;
+/// A rotation step smaller than this (rad) ends the iterations (0.006 deg,
+/// 10 um at the mug's rim).
+const CONVERGED_ROTATION: Real = 1e-4;
+/// The free-space march runs on at most this many of the points: the hidden
+/// fraction of 100 points is known to a few percent, and a march costs up to
+/// [`MAX_MARCH_STEPS`] distance queries.
+const FREE_SPACE_SAMPLES: usize = 100;
 /// Levenberg damping, relative to a well-constrained direction's curvature:
 /// a direction the data do not constrain (a cylinder's spin about its axis)
 /// keeps its start value instead of drifting on noise.
@@ -45,6 +54,8 @@ pub(crate) struct IcpSettings {
     /// Free space: a point whose line of sight passes deeper than this inside
     /// the model contradicts the pose (m).
     pub free_space_tolerance: Real,
+    /// Run the free-space check (else the hidden fraction is reported as 0).
+    pub check_free_space: bool,
 }
 
 /// The refined pose and how well it explains the points.
@@ -58,6 +69,9 @@ pub(crate) struct IcpResult {
     /// Fraction of the points whose line of sight from the viewpoint passes
     /// through the model: the camera could not have seen them.
     pub occluded_fraction: Real,
+    /// The same fraction of the context points (the surroundings seen past
+    /// the object): the model would cover what the camera saw beyond it.
+    pub context_occluded_fraction: Real,
 }
 
 /// Refines `world_from_object` so that `points` (world frame) lie on the
@@ -66,9 +80,12 @@ pub(crate) struct IcpResult {
 /// disagree: a point of a mug's rim that falls inside the wall of a pose
 /// slid along the axis is near the wall's faces, but not on them. `None`
 /// when the result is not finite or too few points had a correspondence.
+/// With the free-space check on, `context` (points seen past the object,
+/// world frame) must stay visible too.
 pub(crate) fn refine<M: SurfaceModel + ?Sized>(
     model: &M,
     points: &[Oriented],
+    context: &[Point3<Real>],
     viewpoint: &Point3<Real>,
     start: &Pose,
     settings: &IcpSettings,
@@ -81,7 +98,9 @@ pub(crate) fn refine<M: SurfaceModel + ?Sized>(
         let mut used = 0usize;
         for o in points {
             let x = object_from_world * o.point;
-            let (d, n) = model.distance_and_normal(&x);
+            let Some((d, n)) = model.distance_and_normal_within(&x, settings.max_distance) else {
+                continue;
+            };
             if !d.is_finite()
                 || d.abs() > settings.max_distance
                 || n.dot(&(x - eye)) > 0.0
@@ -120,7 +139,8 @@ pub(crate) fn refine<M: SurfaceModel + ?Sized>(
         }
         let delta = Pose::from_parts(Translation3::from(v), UnitQuaternion::from_scaled_axis(w));
         object_from_world = delta * object_from_world;
-        if v.norm() < 1e-7 && w.norm() < 1e-6 {
+        // Converged: the step moves the surface by well under the noise.
+        if v.norm() < CONVERGED_TRANSLATION && w.norm() < CONVERGED_ROTATION {
             break;
         }
     }
@@ -129,25 +149,38 @@ pub(crate) fn refine<M: SurfaceModel + ?Sized>(
         return None;
     }
     let eye = object_from_world * viewpoint;
+    let stride = points.len().div_ceil(FREE_SPACE_SAMPLES).max(1);
     let mut inliers = 0usize;
-    let mut occluded = 0usize;
-    for o in points {
+    let (mut marched, mut occluded) = (0usize, 0usize);
+    for (i, o) in points.iter().enumerate() {
         let x = object_from_world * o.point;
-        let (d, n) = model.distance_and_normal(&x);
-        if d.abs() <= settings.accept_distance
+        let near = model.distance_and_normal_within(&x, settings.accept_distance);
+        if let Some((d, n)) = near
+            && d.abs() <= settings.accept_distance
             && n.dot(&(object_from_world.rotation * o.normal)) >= settings.min_normal_cos
         {
             inliers += 1;
         }
-        if line_of_sight_blocked(model, &x, &eye, settings) {
-            occluded += 1;
+        if settings.check_free_space && i % stride == 0 {
+            marched += 1;
+            if line_of_sight_blocked(model, &x, &eye, settings) {
+                occluded += 1;
+            }
         }
     }
-    let n = points.len().max(1) as Real;
+    let context_hidden = if settings.check_free_space {
+        context
+            .iter()
+            .filter(|p| line_of_sight_blocked(model, &(object_from_world * *p), &eye, settings))
+            .count()
+    } else {
+        0
+    };
     Some(IcpResult {
         pose,
-        inlier_fraction: inliers as Real / n,
-        occluded_fraction: occluded as Real / n,
+        inlier_fraction: inliers as Real / points.len().max(1) as Real,
+        occluded_fraction: occluded as Real / marched.max(1) as Real,
+        context_occluded_fraction: context_hidden as Real / context.len().max(1) as Real,
     })
 }
 
@@ -158,9 +191,10 @@ const MAX_MARCH_STEPS: usize = 48;
 /// True when the segment from `x` (a seen point, object frame) towards
 /// `eye` enters the model deeper than the tolerance, i.e. the model at this
 /// pose would hide the point. Sphere tracing: a step of the distance to the
-/// surface cannot jump over it; the walk starts two accept distances off the
-/// point (the point itself is on the surface) and ends where the segment
-/// leaves the model's bounding sphere (or reaches the eye).
+/// surface cannot jump over it; the walk starts where the segment enters the
+/// model's bounding sphere, at least two accept distances off the point (a
+/// seen point is on the surface), and ends where it leaves the sphere (or
+/// reaches the eye).
 fn line_of_sight_blocked<M: SurfaceModel + ?Sized>(
     model: &M,
     x: &Point3<Real>,
@@ -182,13 +216,18 @@ fn line_of_sight_blocked<M: SurfaceModel + ?Sized>(
         return false;
     }
     let exit = (-b + disc.sqrt()).min(length);
+    let entry = -b - disc.sqrt();
     let min_step = 0.5 * settings.free_space_tolerance;
-    let mut s = 2.0 * settings.accept_distance;
+    let mut s = entry.max(2.0 * settings.accept_distance);
     for _ in 0..MAX_MARCH_STEPS {
         if s > exit {
             return false;
         }
-        let (d, _) = model.distance_and_normal(&(x + s * u));
+        // Inside the bounding sphere; a model may skip points further than
+        // its radius from the surface, and then the step is that radius.
+        let d = model
+            .distance_and_normal_within(&(x + s * u), settings.radius)
+            .map_or(settings.radius, |(d, _)| d);
         if d < -settings.free_space_tolerance {
             return true;
         }
@@ -266,8 +305,9 @@ mod tests {
             radius: 0.07,
             min_normal_cos: 0.5,
             free_space_tolerance: 0.001,
+            check_free_space: true,
         };
-        let result = refine(&model, &points, &viewpoint, &start, &settings).unwrap();
+        let result = refine(&model, &points, &[], &viewpoint, &start, &settings).unwrap();
         let error = result.pose.inverse() * truth;
         assert!(error.translation.vector.norm() < 1e-4, "{error}");
         assert!(error.rotation.angle() < 2e-3, "{error}");
@@ -275,9 +315,12 @@ mod tests {
         assert_eq!(result.occluded_fraction, 0.0);
         // Seen from behind the box, every point would be hidden by it.
         let behind = truth * Point3::new(-1.0, -1.0, -1.0);
+        // A point beyond the box, on the line of sight through it.
+        let beyond = [truth * Point3::new(2.0, 2.0, 2.0)];
         let hidden = refine(
             &model,
             &points,
+            &beyond,
             &behind,
             &truth,
             &IcpSettings {
@@ -285,6 +328,15 @@ mod tests {
                 ..settings
             },
         );
-        assert!(hidden.unwrap().occluded_fraction > 0.9);
+        let hidden = hidden.unwrap();
+        // Near an edge the line of sight leaves through the next face less
+        // than the tolerance deep: those few are not counted.
+        assert!(hidden.occluded_fraction > 0.8, "{hidden:?}");
+        assert_eq!(hidden.context_occluded_fraction, 1.0);
+        let front = refine(&model, &points, &beyond, &viewpoint, &truth, &settings).unwrap();
+        assert_eq!(front.context_occluded_fraction, 0.0);
+        let covered = [truth * Point3::new(-1.0, -1.0, -1.0)];
+        let through = refine(&model, &points, &covered, &viewpoint, &truth, &settings).unwrap();
+        assert_eq!(through.context_occluded_fraction, 1.0);
     }
 }

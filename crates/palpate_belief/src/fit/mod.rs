@@ -133,6 +133,9 @@ pub struct FitOutcome {
     pub refits_accepted: usize,
     /// Object points left after table and clutter removal.
     pub scene_points: usize,
+    /// Points of the surroundings seen past the object (the free-space
+    /// check's context, before each fit's subsample).
+    pub context_points: usize,
     /// Subsampled scene points the votes used.
     pub sampled_scene_points: usize,
     /// Model points of the PPF table, and its pairs.
@@ -190,6 +193,7 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
         });
     }
     let scene_points = &scene.oriented;
+    let context = context_points(&scene, viewpoint, diameter / 2.0);
     let icp_full = IcpSettings {
         iterations: params.icp_iterations,
         max_distance: params.icp_max_distance_m,
@@ -199,6 +203,7 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
         radius: diameter / 2.0,
         min_normal_cos: params.icp_normal_max_angle_rad.cos(),
         free_space_tolerance: params.free_space_tolerance_m,
+        check_free_space: true,
     };
 
     let full_fits = n_particles.min(params.max_full_fits);
@@ -212,6 +217,7 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
                 ppf: ppf_model,
                 sampled: &sampled,
                 scene_points,
+                context: &context,
                 viewpoint,
                 params,
                 diameter,
@@ -245,9 +251,17 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
         });
     }
 
+    // A refit starts a few millimetres from a fit that passed the free-space
+    // check and returns near it: the march, most of a refit's cost, is not
+    // repeated, and the refit is held to the inlier part of the score.
     let icp_refit = IcpSettings {
         iterations: params.refit_iterations,
+        check_free_space: false,
         ..icp_full
+    };
+    let icp_evaluate = IcpSettings {
+        iterations: 0,
+        ..icp_refit
     };
     let refit_seed = derive_seed(base, 3);
     let refits: Vec<(Pose, bool)> = (0..n_particles - accepted.len())
@@ -262,8 +276,20 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
                 &mut rng,
             );
             let points = random_subset(scene_points, params.refit_points, &mut rng);
-            match refine(model, &points, viewpoint, &start, &icp_refit) {
-                Some(r) if acceptable(&r, params) && good_enough(&r) => (r.pose, true),
+            // Kept when it explains its points about as well as its source
+            // explains the same points (the same points, so the comparison
+            // is free of the subset's sampling noise).
+            let source_fit = refine(model, &points, &[], viewpoint, &source, &icp_evaluate);
+            match (
+                refine(model, &points, &[], viewpoint, &start, &icp_refit),
+                source_fit,
+            ) {
+                (Some(r), Some(s))
+                    if acceptable(&r, params)
+                        && r.inlier_fraction >= s.inlier_fraction - params.score_margin =>
+                {
+                    (r.pose, true)
+                }
                 _ => (source, false),
             }
         })
@@ -292,6 +318,7 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
         refits_tried,
         refits_accepted,
         scene_points: scene_points.len(),
+        context_points: context.len(),
         sampled_scene_points: sampled.len(),
         model_points: built.points,
         model_pairs: ppf_model.pair_count(),
@@ -374,6 +401,7 @@ struct FitContext<'a, M: SurfaceModel + ?Sized> {
     ppf: &'a PpfModel,
     sampled: &'a [Oriented],
     scene_points: &'a [Oriented],
+    context: &'a [Point3<Real>],
     viewpoint: &'a Point3<Real>,
     params: &'a FitParams,
     diameter: Real,
@@ -397,25 +425,61 @@ impl<M: SurfaceModel + ?Sized> FitContext<'_, M> {
             self.params.cluster_rotation_rad,
         );
         let points = random_subset(self.scene_points, self.params.icp_points, rng);
+        let context = random_subset(self.context, self.params.free_space_context_points, rng);
         clusters
             .iter()
             .take(REFINED_CLUSTERS)
-            .filter_map(|c| refine(self.model, &points, self.viewpoint, &c.pose, self.icp))
+            .filter_map(|c| {
+                refine(
+                    self.model,
+                    &points,
+                    &context,
+                    self.viewpoint,
+                    &c.pose,
+                    self.icp,
+                )
+            })
             .filter(|r| acceptable(r, self.params))
             .max_by(|a, b| score(a).total_cmp(&score(b)))
     }
 }
 
 /// How well a refined pose explains the cloud: points on the surface, less
-/// points it would hide.
+/// points it would hide, less surroundings it would cover.
 fn score(r: &IcpResult) -> Real {
-    r.inlier_fraction - r.occluded_fraction
+    r.inlier_fraction - r.occluded_fraction - r.context_occluded_fraction
 }
 
 /// The acceptance test of a fit or refit.
 fn acceptable(r: &IcpResult, params: &FitParams) -> bool {
     r.inlier_fraction >= params.min_inlier_fraction
         && r.occluded_fraction <= params.max_occluded_fraction
+        && r.context_occluded_fraction <= params.max_occluded_fraction
+}
+
+/// The removed points (table, floor, clutter) whose line of sight passes
+/// within `radius` of the object's centroid before reaching them: the
+/// surroundings seen past the object, which a fitted pose must not cover.
+/// A sideways handle that the camera would have seen in front of the table
+/// covers some of them.
+fn context_points(scene: &scene::Scene, eye: &Point3<Real>, radius: Real) -> Vec<Point3<Real>> {
+    let n = scene.oriented.len().max(1) as Real;
+    let centroid = scene
+        .oriented
+        .iter()
+        .fold(Vector3::zeros(), |s, o| s + o.point.coords)
+        / n;
+    let to_centre = centroid - eye.coords;
+    scene
+        .removed
+        .iter()
+        .copied()
+        .filter(|p| {
+            let ray = p - eye;
+            let t = to_centre.dot(&ray) / ray.norm_squared().max(Real::MIN_POSITIVE);
+            t > 0.0 && t < 1.0 && (eye.coords + t * ray - centroid).norm() < radius
+        })
+        .collect()
 }
 
 /// `count` distinct elements drawn uniformly (all of them, shuffled, when

@@ -56,10 +56,10 @@ pub struct FitParams {
     /// does not lose the vote. Default `true`.
     pub spread_votes: bool,
     /// Scene points (of the subsampled scene) each fit draws at random: the
-    /// paired points of the votes. Default 120.
+    /// paired points of the votes. Default 100.
     pub scene_subset_points: usize,
     /// Scene reference points each fit votes for, drawn from its subset.
-    /// Default 16.
+    /// Default 12.
     pub reference_points: usize,
     /// Poses closer than this in translation join one cluster. Default
     /// 0.1 model diameters, stated as a fraction.
@@ -70,9 +70,10 @@ pub struct FitParams {
 
     // --- ICP -----------------------------------------------------------
     /// Scene points (of the full-resolution object cloud) each ICP draws at
-    /// random. Default 300.
+    /// random. Default 200.
     pub icp_points: usize,
-    /// Gauss-Newton iterations of a full fit's ICP. Default 20.
+    /// Gauss-Newton iterations of a full fit's ICP (it stops earlier once
+    /// converged). Default 10.
     pub icp_iterations: usize,
     /// A correspondence farther than this from the model surface is an
     /// outlier. Default 0.01 m.
@@ -97,11 +98,17 @@ pub struct FitParams {
     pub min_inlier_fraction: f64,
     /// A fit is rejected when more than this fraction of its points would
     /// be hidden by the fitted model (an upside-down mug's bottom would hide
-    /// the inside the camera saw). Default 0.05.
+    /// the inside the camera saw), or more than this fraction of the context
+    /// points covered. Default 0.05.
     pub max_occluded_fraction: f64,
+    /// Context points per fit: points of the surroundings (table, floor)
+    /// seen past the object, which the fitted model must not cover (a
+    /// handle turned sideways would). Drawn at random per fit; 0 disables.
+    /// Default 100.
+    pub free_space_context_points: usize,
     /// A fit's score is its inlier fraction less its hidden fraction; fits
     /// scoring more than this below the best fit of the call are rejected.
-    /// Default 0.05 (four binomial standard deviations of a 300-point
+    /// Default 0.05 (three binomial standard deviations of a 200-point
     /// fraction near 0.95).
     pub score_margin: f64,
     /// The fit fails when fewer than this fraction of the full fits are
@@ -114,9 +121,9 @@ pub struct FitParams {
     /// particle. The other particles come from ICP-only refits of perturbed
     /// full-fit results. Default 200.
     pub max_full_fits: usize,
-    /// Gauss-Newton iterations of a refit's ICP. Default 8.
+    /// Gauss-Newton iterations of a refit's ICP. Default 4.
     pub refit_iterations: usize,
-    /// Scene points of a refit's ICP. Default 150.
+    /// Scene points of a refit's ICP. Default 60.
     pub refit_points: usize,
     /// Standard deviation of a refit's start perturbation, translation (per
     /// axis). Default 0.003 m.
@@ -151,12 +158,12 @@ impl Default for FitParams {
             distance_step_fraction: 0.05,
             angle_bins: 30,
             spread_votes: true,
-            scene_subset_points: 120,
-            reference_points: 16,
+            scene_subset_points: 100,
+            reference_points: 12,
             cluster_translation_fraction: 0.1,
             cluster_rotation_rad: 0.21,
-            icp_points: 300,
-            icp_iterations: 20,
+            icp_points: 200,
+            icp_iterations: 10,
             icp_max_distance_m: 0.01,
             icp_huber_m: 0.002,
             icp_normal_max_angle_rad: 1.05,
@@ -164,11 +171,12 @@ impl Default for FitParams {
             accept_distance_m: 0.004,
             min_inlier_fraction: 0.7,
             max_occluded_fraction: 0.05,
+            free_space_context_points: 100,
             score_margin: 0.05,
             min_success_fraction: 0.2,
             max_full_fits: 200,
-            refit_iterations: 8,
-            refit_points: 150,
+            refit_iterations: 4,
+            refit_points: 60,
             refit_translation_sigma_m: 0.003,
             refit_rotation_sigma_rad: 0.05,
             jitter_scale: 1.0,

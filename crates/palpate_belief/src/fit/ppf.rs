@@ -121,9 +121,15 @@ impl Quantiser {
         }
     }
 
-    /// The alpha bin of an angle difference.
+    /// The alpha bin of a difference of two phases in (-pi, pi] (so in
+    /// (-2 pi, 2 pi)); one branch instead of `rem_euclid`, which showed in
+    /// profiles.
     fn alpha_bin(&self, alpha: Real) -> usize {
-        let wrapped = alpha.rem_euclid(std::f64::consts::TAU);
+        let wrapped = if alpha < 0.0 {
+            alpha + std::f64::consts::TAU
+        } else {
+            alpha
+        };
         ((wrapped / self.angle_step) as usize).min(self.alpha_bins - 1)
     }
 

@@ -40,6 +40,9 @@ pub(crate) struct Scene {
     pub oriented: Vec<Oriented>,
     /// The table plane that was removed, if one was found.
     pub table: Option<Plane>,
+    /// The finite points that are not the object (table, floor, clutter):
+    /// the camera saw through the object's surroundings to them.
+    pub removed: Vec<Point3<Real>>,
 }
 
 /// Removes the table, keeps the object's cluster and estimates normals.
@@ -60,14 +63,25 @@ pub(crate) fn prepare(
     } else {
         None
     };
+    let mut removed = Vec::new();
     if let Some(plane) = table {
-        points.retain(|p| plane.height(p) > params.table_inlier_m);
+        let (above, below): (Vec<_>, Vec<_>) = points
+            .into_iter()
+            .partition(|p| plane.height(p) > params.table_inlier_m);
+        points = above;
+        removed = below;
     }
     if params.keep_largest_cluster {
-        points = largest_cluster(&points, params.cluster_radius_m);
+        let (cluster, rest) = largest_cluster(&points, params.cluster_radius_m);
+        points = cluster;
+        removed.extend(rest);
     }
     let oriented = estimate_normals(&points, viewpoint, params.normal_neighbours);
-    Scene { oriented, table }
+    Scene {
+        oriented,
+        table,
+        removed,
+    }
 }
 
 /// RANSAC for the dominant plane whose normal lies within the allowed tilt of
@@ -150,11 +164,14 @@ fn pca_plane(points: &[Point3<Real>]) -> Option<(Point3<Real>, Vector3<Real>)> {
     Some((Point3::from(centroid), normal))
 }
 
-/// The largest set of points connected by steps shorter than `radius`, in
-/// input order.
-fn largest_cluster(points: &[Point3<Real>], radius: Real) -> Vec<Point3<Real>> {
+/// The largest set of points connected by steps shorter than `radius`, and
+/// the other points, both in input order.
+fn largest_cluster(
+    points: &[Point3<Real>],
+    radius: Real,
+) -> (Vec<Point3<Real>>, Vec<Point3<Real>>) {
     let Some(index) = PointIndex::new(points) else {
-        return Vec::new();
+        return (Vec::new(), Vec::new());
     };
     let mut label = vec![usize::MAX; points.len()];
     let mut sizes = Vec::new();
@@ -179,14 +196,14 @@ fn largest_cluster(points: &[Point3<Real>], radius: Real) -> Vec<Point3<Real>> {
     }
     // The first largest cluster in label order, so ties break deterministically.
     let Some(biggest) = (0..sizes.len()).max_by_key(|&i| (sizes[i], usize::MAX - i)) else {
-        return Vec::new();
+        return (Vec::new(), Vec::new());
     };
-    points
-        .iter()
-        .zip(&label)
-        .filter(|&(_, &l)| l == biggest)
-        .map(|(p, _)| *p)
-        .collect()
+    let (kept, rest): (Vec<_>, Vec<_>) =
+        points.iter().zip(&label).partition(|&(_, &l)| l == biggest);
+    (
+        kept.into_iter().map(|(p, _)| *p).collect(),
+        rest.into_iter().map(|(p, _)| *p).collect(),
+    )
 }
 
 /// The PCA normal of each point over its `k` nearest neighbours, flipped to
@@ -258,6 +275,7 @@ mod tests {
         assert!((table.offset - 0.7).abs() < 1e-6);
         assert!(table.normal.z > 0.999);
         assert_eq!(scene.oriented.len(), 100);
+        assert_eq!(scene.removed.len(), 2 * 3600);
         for o in &scene.oriented {
             // The blob is the plane x = 0.3; normals face the camera at x = 1.
             assert!(o.normal.x > 0.99, "{:?}", o.normal);

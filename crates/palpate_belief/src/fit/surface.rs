@@ -16,6 +16,18 @@ pub trait SurfaceModel: Sync {
     /// gradient).
     fn distance_and_normal(&self, p: &Point3<Real>) -> (Real, Vector3<Real>);
 
+    /// Like [`Self::distance_and_normal`], but may answer `None` when `p` is
+    /// known to be further than `max_dist` from the surface, which lets a
+    /// model skip an expensive far-field query. The default always answers.
+    fn distance_and_normal_within(
+        &self,
+        p: &Point3<Real>,
+        max_dist: Real,
+    ) -> Option<(Real, Vector3<Real>)> {
+        let _ = max_dist;
+        Some(self.distance_and_normal(p))
+    }
+
     /// `n` points on the surface, area-weighted, with their outward unit
     /// normals, in the object frame.
     fn sample_surface(&self, n: usize, rng: &mut SeededRng) -> Vec<(Point3<Real>, Vector3<Real>)>;
@@ -24,6 +36,14 @@ pub trait SurfaceModel: Sync {
 impl SurfaceModel for ObjectModel {
     fn distance_and_normal(&self, p: &Point3<Real>) -> (Real, Vector3<Real>) {
         ObjectModel::distance_and_normal(self, p)
+    }
+
+    fn distance_and_normal_within(
+        &self,
+        p: &Point3<Real>,
+        max_dist: Real,
+    ) -> Option<(Real, Vector3<Real>)> {
+        ObjectModel::distance_and_normal_within(self, p, max_dist)
     }
 
     fn sample_surface(&self, n: usize, rng: &mut SeededRng) -> Vec<(Point3<Real>, Vector3<Real>)> {
