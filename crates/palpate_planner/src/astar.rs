@@ -1,9 +1,17 @@
-//! A* over any graph that can list a node's successors on demand.
+//! Lazy A* over any graph that can list a node's successors on demand.
 //!
-//! The graph is asked for successors only when A* expands a node, which is
-//! what lets the PRM connect and validate its edges lazily during the query
-//! (Section IV-B: "we incrementally build connections between neighbouring
-//! nodes during the query phase").
+//! The graph is asked for successors (with edge costs) only when A* expands a
+//! node, and an edge is validated only when A* selects the node it leads to
+//! for expansion (lazy weighted A*: an edge found invalid is dropped and the
+//! node is reached through another parent, if any). This is what lets the
+//! PRM connect and validate its edges lazily during the query (Section IV-B:
+//! "we incrementally build connections between neighbouring nodes during the
+//! query phase") and check far fewer motions than it connects.
+//!
+//! The [`SPECULATION`] best open entries after the selected one are
+//! validated in the same call, so that a graph can check them in parallel;
+//! the number is a constant, not the thread count, so the search is the same
+//! whatever the number of threads.
 
 use crate::problem::Termination;
 use std::cmp::Ordering;
@@ -18,7 +26,19 @@ pub trait Graph {
     /// Estimated cost from `node` to the goal (0 for the goal). A* returns a
     /// minimum-cost path when this never overestimates.
     fn heuristic(&mut self, node: usize) -> f64;
+
+    /// Writes into `valid` whether each edge `(from, to)` of `edges` is
+    /// valid. The default accepts every edge (a graph whose successors are
+    /// valid by construction).
+    fn validate_edges(&mut self, edges: &[(usize, usize)], valid: &mut Vec<bool>) {
+        valid.clear();
+        valid.resize(edges.len(), true);
+    }
 }
+
+/// Open entries validated together with the selected one (see the module
+/// documentation).
+pub const SPECULATION: usize = 3;
 
 /// How an A* search ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,13 +64,15 @@ pub struct SearchResult {
     pub status: SearchStatus,
     /// Number of node expansions.
     pub expansions: usize,
-    /// Best known parent and cost-to-come of every reached node.
+    /// Parent and cost-to-come of every expanded node (reached through a
+    /// validated edge).
     tree: HashMap<usize, (usize, f64)>,
     start: usize,
 }
 
 impl SearchResult {
-    /// The nodes the search reached (start included), in ascending id order.
+    /// The nodes the search expanded or selected (start included), in
+    /// ascending id order.
     #[must_use]
     pub fn reached(&self) -> Vec<usize> {
         let mut nodes: Vec<usize> = self.tree.keys().copied().collect();
@@ -58,7 +80,8 @@ impl SearchResult {
         nodes
     }
 
-    /// The best known path from the start to `node`, if it was reached.
+    /// The path from the start to `node` through validated edges, if `node`
+    /// was reached.
     #[must_use]
     pub fn path_to(&self, node: usize) -> Option<Vec<usize>> {
         self.tree.get(&node)?;
@@ -80,12 +103,14 @@ impl SearchResult {
 }
 
 /// An open-list entry ordered by smallest `f`, then largest `g` (deeper
-/// first), then smallest id, so that the search order is fully determined.
+/// first), then smallest id and parent, so that the search order is fully
+/// determined.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Entry {
     f: f64,
     g: f64,
     node: usize,
+    parent: usize,
 }
 
 impl Eq for Entry {}
@@ -97,6 +122,7 @@ impl Ord for Entry {
             .total_cmp(&self.f)
             .then(self.g.total_cmp(&other.g))
             .then(other.node.cmp(&self.node))
+            .then(other.parent.cmp(&self.parent))
     }
 }
 
@@ -106,13 +132,15 @@ impl PartialOrd for Entry {
     }
 }
 
-/// A* from `start` to `goal` over `graph`, stopping when `termination` is
-/// reached (counting node expansions as iterations, starting from
-/// `iterations_spent`).
+/// Lazy A* from `start` to `goal` over `graph`, stopping when
+/// `termination` is reached (counting node expansions as iterations,
+/// starting from `iterations_spent`).
 ///
-/// Nodes may be expanded again when a cheaper path to them is found later
-/// (needed when the heuristic is admissible but not consistent), so the
-/// returned path is of minimum cost whenever the heuristic is admissible.
+/// A node is expanded once, through the cheapest entry whose edge is valid
+/// when it is selected; with a consistent heuristic the returned path is of
+/// minimum cost among valid paths, with an admissible but inconsistent one it
+/// may not be (closing nodes on first expansion keeps lazy validation
+/// cheap).
 pub fn astar<G: Graph + ?Sized>(
     graph: &mut G,
     start: usize,
@@ -120,25 +148,51 @@ pub fn astar<G: Graph + ?Sized>(
     termination: &Termination,
     iterations_spent: usize,
 ) -> SearchResult {
-    let mut tree: HashMap<usize, (usize, f64)> = HashMap::from([(start, (start, 0.0))]);
+    let mut tree: HashMap<usize, (usize, f64)> = HashMap::new();
     let mut open = BinaryHeap::from([Entry {
         f: graph.heuristic(start),
         g: 0.0,
         node: start,
+        parent: start,
     }]);
     let mut successors = Vec::new();
+    let mut batch: Vec<Entry> = Vec::with_capacity(SPECULATION + 1);
+    let mut edges = Vec::with_capacity(SPECULATION + 1);
+    let mut valid = Vec::with_capacity(SPECULATION + 1);
     let mut expansions = 0;
     let status = loop {
-        let Some(Entry { g, node, .. }) = open.pop() else {
+        // The best entry for a node not yet expanded, and the next few.
+        batch.clear();
+        while batch.len() <= SPECULATION {
+            match open.pop() {
+                Some(e) if tree.contains_key(&e.node) => {}
+                Some(e) => batch.push(e),
+                None => break,
+            }
+        }
+        let Some(&entry) = batch.first() else {
             break SearchStatus::Exhausted;
         };
-        if g > tree[&node].1 {
-            continue; // A stale entry: a cheaper path to `node` was found.
+        edges.clear();
+        edges.extend(
+            batch
+                .iter()
+                .filter(|e| e.node != start)
+                .map(|e| (e.parent, e.node)),
+        );
+        graph.validate_edges(&edges, &mut valid);
+        let entry_valid = entry.node == start || valid[0];
+        // The speculated entries go back; their validity is the graph's to
+        // remember.
+        open.extend(batch.drain(1..));
+        if !entry_valid {
+            continue;
         }
-        if node == goal {
+        tree.insert(entry.node, (entry.parent, entry.g));
+        if entry.node == goal {
             break SearchStatus::Found {
                 path: Vec::new(),
-                cost: g,
+                cost: entry.g,
             };
         }
         if termination.reached(iterations_spent + expansions) {
@@ -146,18 +200,18 @@ pub fn astar<G: Graph + ?Sized>(
         }
         expansions += 1;
         successors.clear();
-        graph.successors(node, &mut successors);
+        graph.successors(entry.node, &mut successors);
         for &(next, cost) in &successors {
             debug_assert!(cost >= 0.0 && cost.is_finite(), "edge cost {cost}");
-            let g_next = g + cost;
-            if tree.get(&next).is_some_and(|&(_, known)| known <= g_next) {
+            if tree.contains_key(&next) {
                 continue;
             }
-            tree.insert(next, (node, g_next));
+            let g = entry.g + cost;
             open.push(Entry {
-                f: g_next + graph.heuristic(next),
-                g: g_next,
+                f: g + graph.heuristic(next),
+                g,
                 node: next,
+                parent: entry.node,
             });
         }
     };
@@ -227,6 +281,56 @@ mod tests {
                 cost: 2.5
             }
         );
+    }
+
+    /// Rejects the edges listed.
+    struct Blocked {
+        inner: Explicit,
+        blocked: Vec<(usize, usize)>,
+        validated: usize,
+    }
+
+    impl Graph for Blocked {
+        fn successors(&mut self, node: usize, out: &mut Vec<(usize, f64)>) {
+            self.inner.successors(node, out);
+        }
+        fn heuristic(&mut self, node: usize) -> f64 {
+            self.inner.heuristic(node)
+        }
+        fn validate_edges(&mut self, edges: &[(usize, usize)], valid: &mut Vec<bool>) {
+            self.validated += edges.len();
+            valid.clear();
+            valid.extend(edges.iter().map(|e| !self.blocked.contains(e)));
+        }
+    }
+
+    #[test]
+    fn an_invalid_edge_is_routed_around_lazily() {
+        let edges = vec![
+            vec![(1, 2.0), (2, 1.0)],
+            vec![(3, 2.0)],
+            vec![(3, 1.5)],
+            vec![],
+        ];
+        let mut graph = Blocked {
+            inner: Explicit {
+                edges,
+                h: vec![0.0; 4],
+            },
+            blocked: vec![(2, 3)],
+            validated: 0,
+        };
+        let result = astar(&mut graph, 0, 3, &Termination::none(), 0);
+        assert_eq!(
+            result.status,
+            SearchStatus::Found {
+                path: vec![0, 1, 3],
+                cost: 4.0
+            }
+        );
+        // Node 2 is reached through 0 but cannot reach 3.
+        assert_eq!(result.path_to(2), Some(vec![0, 2]));
+        assert!(graph.validated > 0);
     }
 
     #[test]

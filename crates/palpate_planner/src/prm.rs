@@ -2,11 +2,13 @@
 //!
 //! - **Learning** ([`Prm::grow_roadmap`]) only samples states and checks
 //!   their validity, in parallel. No edge is built.
-//! - **Query** ([`Prm::solve`]) adds the start and goal, then runs [`astar`]
-//!   over the roadmap's k-nearest-neighbour graph. A node's neighbours are
-//!   found, their motion costs computed and their motions validated only
-//!   when A* expands the node (in parallel over the neighbours); validated
-//!   motions are cached. This is the incremental connection of Section IV-B.
+//! - **Query** ([`Prm::solve`]) adds the start and goal, then runs lazy
+//!   [`astar`] over the roadmap's k-nearest-neighbour graph. A node's
+//!   neighbours are found and their motion costs computed (in parallel) only
+//!   when A* expands the node, and a motion is validated only when A* selects
+//!   the node it leads to (with a few speculative ones, in parallel);
+//!   validated motions are cached. This is the incremental connection of
+//!   Section IV-B.
 //! - **Reuse**: [`Prm::clear_query`] drops the start and goal but keeps the
 //!   samples and the validated motions, so the next query (re-planning after a
 //!   touch) starts from the same roadmap. [`Prm::set_validity_checker`]
@@ -299,8 +301,9 @@ where
         }
     }
 
-    /// Successors of `node`: neighbours with a finite motion cost and a valid
-    /// motion, validated in parallel. Also returns the heuristic of each.
+    /// Successors of `node`: neighbours with a finite motion cost (computed
+    /// in parallel), without validating the motions; motions already known
+    /// to be invalid are left out. Also records the heuristic of each.
     fn expand(&mut self, node: usize, heuristics: &mut HashMap<usize, f64>) -> Vec<(usize, f64)> {
         if !self.neighbours.contains_key(&node) {
             let mut list = self.nearest(self.state(node), node);
@@ -312,53 +315,69 @@ where
             self.neighbours.insert(node, list);
         }
         let list = &self.neighbours[&node];
-        let (checker, motion, objective) = (&self.checker, &self.motion, &self.objective);
+        let objective = &self.objective;
         let motions = &self.motions;
         let from = self.state(node);
         let goal = self.state(GOAL);
         let this = &*self;
-        let results: Vec<(usize, f64, Option<bool>, Option<f64>)> = list
+        let results: Vec<(usize, f64, Option<f64>)> = list
             .par_iter()
             .map_init(
-                || (checker.new_scratch(), objective.new_scratch()),
-                |(check_scratch, cost_scratch), &next| {
-                    let to = this.state(next);
-                    let cost = objective.motion_cost(from, to, cost_scratch);
-                    if !(cost.is_finite() && cost >= 0.0) {
-                        return (next, f64::INFINITY, None, None);
-                    }
+                || objective.new_scratch(),
+                |scratch, &next| {
                     let key = (node.min(next), node.max(next));
-                    let fresh = match motions.get(&key) {
-                        Some(_) => None,
-                        None => Some(motion.check_motion(checker, from, to, check_scratch)),
-                    };
-                    let h = if heuristics.contains_key(&next) {
-                        None
-                    } else {
-                        Some(objective.heuristic(to, goal, cost_scratch))
-                    };
-                    (next, cost, fresh, h)
+                    if motions.get(&key) == Some(&false) {
+                        return (next, f64::INFINITY, None);
+                    }
+                    let to = this.state(next);
+                    let cost = objective.motion_cost(from, to, scratch);
+                    if !(cost.is_finite() && cost >= 0.0) {
+                        return (next, f64::INFINITY, None);
+                    }
+                    let h = (!heuristics.contains_key(&next))
+                        .then(|| objective.heuristic(to, goal, scratch));
+                    (next, cost, h)
                 },
             )
             .collect();
         let mut out = Vec::with_capacity(results.len());
-        for (next, cost, fresh, h) in results {
-            if !cost.is_finite() {
-                continue;
-            }
-            let key = (node.min(next), node.max(next));
-            if let Some(valid) = fresh {
-                self.stats.motion_checks += 1;
-                self.motions.insert(key, valid);
-            }
+        for (next, cost, h) in results {
             if let Some(h) = h {
                 heuristics.insert(next, h);
             }
-            if self.motions[&key] {
+            if cost.is_finite() {
                 out.push((next, cost));
             }
         }
         out
+    }
+
+    /// Validity of the motions `edges`, from the cache or checked in parallel
+    /// (and cached).
+    fn validate(&mut self, edges: &[(usize, usize)], valid: &mut Vec<bool>) {
+        let (checker, motion, motions) = (&self.checker, &self.motion, &self.motions);
+        let this = &*self;
+        let results: Vec<(bool, bool)> = edges
+            .par_iter()
+            .map_init(
+                || checker.new_scratch(),
+                |scratch, &(a, b)| match motions.get(&(a.min(b), a.max(b))) {
+                    Some(&known) => (known, false),
+                    None => (
+                        motion.check_motion(checker, this.state(a), this.state(b), scratch),
+                        true,
+                    ),
+                },
+            )
+            .collect();
+        valid.clear();
+        for (&(a, b), (ok, fresh)) in edges.iter().zip(results) {
+            if fresh {
+                self.stats.motion_checks += 1;
+                self.motions.insert((a.min(b), a.max(b)), ok);
+            }
+            valid.push(ok);
+        }
     }
 
     fn valid_query_state(&self, state: &[f64]) -> bool {
@@ -384,6 +403,10 @@ where
 {
     fn successors(&mut self, node: usize, out: &mut Vec<(usize, f64)>) {
         out.extend(self.prm.expand(node, &mut self.heuristics));
+    }
+
+    fn validate_edges(&mut self, edges: &[(usize, usize)], valid: &mut Vec<bool>) {
+        self.prm.validate(edges, valid);
     }
 
     fn heuristic(&mut self, node: usize) -> f64 {

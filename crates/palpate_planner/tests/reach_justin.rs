@@ -229,12 +229,9 @@ fn plan_reaches_the_pregrasp_collision_free_within_limits() {
         .windows(2)
         .zip(trajectory.configurations.windows(2))
     {
-        for i in 0..model.dof() {
+        for (i, limit) in model.velocity_limits().iter().enumerate() {
             let speed = (q[1][i] - q[0][i]).abs() / (t[1] - t[0]);
-            assert!(
-                speed <= scale * model.velocity_limits()[i] * (1.0 + 1e-9),
-                "joint {i}: {speed}"
-            );
+            assert!(speed <= scale * limit * (1.0 + 1e-9), "joint {i}: {speed}");
         }
     }
 }

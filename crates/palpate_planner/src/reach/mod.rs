@@ -16,8 +16,9 @@
 //!    path ([`TubeSpace`]), `local_passes` times with the tube's half-width
 //!    multiplied by `local_shrink` each pass; the current path's states are
 //!    in each local roadmap, so a pass never loses the path it refines.
-//! 4. **Smoothing** by shortcutting (see [`smoothing`](self) in the source):
-//!    collision-free shortcuts that do not raise the cost.
+//! 4. **Smoothing**: collision-free shortcuts that do not raise the cost,
+//!    then simulated annealing of the subdivided path's waypoints under the
+//!    plan's objective (every accepted move checked).
 //! 5. **Timing**: trapezoidal, synchronised, rest-to-rest per segment
 //!    ([`time_parameterise`]).
 //!
@@ -385,7 +386,17 @@ impl ReachPlanner {
 
         // 4. Smoothing.
         let phase = Instant::now();
-        let (path, cost) = smoother.shortcut(path, self.params.smoothing_iterations, rng);
+        let (path, _) = smoother.shortcut(path, self.params.smoothing_iterations, rng);
+        let full = self.full_space();
+        let (path, cost) = smoother.anneal(
+            path,
+            self.params.annealing_iterations,
+            self.params.annealing_segment_rad,
+            self.params.annealing_step_rad,
+            self.params.annealing_temperature,
+            |q| full.clamp(q),
+            rng,
+        );
         stats.costs[2] = cost;
         stats.phase_secs[3] = phase.elapsed().as_secs_f64();
 

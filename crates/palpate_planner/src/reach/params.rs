@@ -88,6 +88,18 @@ pub struct PlannerParams {
     /// Shortcut attempts of the smoothing pass. Default 40 (authors: 500
     /// iterations of simulated annealing).
     pub smoothing_iterations: usize,
+    /// Simulated-annealing iterations after shortcutting. Default 150
+    /// (authors: 500).
+    pub annealing_iterations: usize,
+    /// Longest segment of the path annealing works on (rad): the path is
+    /// subdivided to this first. Default 0.25.
+    pub annealing_segment_rad: Real,
+    /// Largest perturbation per joint of one annealing move (rad). Default
+    /// 0.05.
+    pub annealing_step_rad: Real,
+    /// Initial annealing temperature (cost units), falling linearly to 0.
+    /// Default 0.002.
+    pub annealing_temperature: Real,
     /// Fraction of each joint's URDF velocity limit the trajectory may use.
     /// Default 0.5.
     pub velocity_scale: Real,
@@ -132,6 +144,10 @@ impl Default for PlannerParams {
             self_collision_min_joints: 3,
             cost_piece_rad: 0.1,
             smoothing_iterations: 40,
+            annealing_iterations: 150,
+            annealing_segment_rad: 0.25,
+            annealing_step_rad: 0.05,
+            annealing_temperature: 0.002,
             velocity_scale: 0.5,
             acceleration_per_velocity: 2.0,
             samples_per_segment: 8,
@@ -156,6 +172,7 @@ impl PlannerParams {
             ("gamma", self.gamma),
             ("rotation_weight_m", self.rotation_weight_m),
             ("global_margin_rad", self.global_margin_rad),
+            ("annealing_temperature", self.annealing_temperature),
         ];
         for (field, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
@@ -168,6 +185,8 @@ impl PlannerParams {
             ("joint_limit_margin", self.joint_limit_margin),
             ("local_radius_rad", self.local_radius_rad),
             ("cost_piece_rad", self.cost_piece_rad),
+            ("annealing_segment_rad", self.annealing_segment_rad),
+            ("annealing_step_rad", self.annealing_step_rad),
             ("collision_resolution_m", self.collision_resolution_m),
             ("velocity_scale", self.velocity_scale),
             ("acceleration_per_velocity", self.acceleration_per_velocity),

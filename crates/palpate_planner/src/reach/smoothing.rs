@@ -1,11 +1,15 @@
-//! Smoothing by shortcutting: replace a stretch of the path by the straight
-//! motion between two of its states when that motion is valid and costs no
-//! more under the planner's objective.
+//! Smoothing in two steps, both keeping the path collision-free by
+//! construction (every change is checked before it is made):
 //!
-//! palpate shortcuts rather than running the authors' simulated annealing:
-//! a shortcut is accepted only if collision-free (so the path stays valid
-//! by construction) and not more expensive, so the information-gain plan
-//! keeps the detours that make it informative.
+//! 1. **Shortcutting**: replace a stretch of the path by the straight motion
+//!    between two of its states when that motion is valid and costs no more
+//!    under the planner's objective.
+//! 2. **Simulated annealing** of the waypoints (the authors' optimiser,
+//!    NOTES.md): the path is subdivided, then random perturbations of one
+//!    waypoint are accepted when they lower the cost, or raise it by `d` with
+//!    probability `exp(-d / T)` with `T` falling linearly to 0. Under the
+//!    information-gain objective this bends the path towards where touching
+//!    is informative; under the plain one it straightens it.
 
 use palpate_geometry::rng::SeededRng;
 use rand::RngExt;
@@ -91,6 +95,83 @@ impl<V: ValidityChecker, M: MotionValidator, O: Objective> Smoother<'_, V, M, O>
             }
             path.drain(i + 1..j);
             costs.splice(i..j, [new]);
+        }
+        let total = costs.iter().sum();
+        (path, total)
+    }
+
+    /// Simulated annealing of `path` (see the module documentation): the
+    /// path is first subdivided into segments of at most `segment_rad`, then
+    /// `iterations` perturbations of up to `step_rad` per joint are tried on
+    /// random interior waypoints, starting at temperature `temperature`.
+    /// `clamp` keeps a perturbed state within the joint limits. Returns the
+    /// path and its cost.
+    #[allow(clippy::too_many_arguments)] // Each argument is one knob of the annealing.
+    pub(crate) fn anneal(
+        &self,
+        path: Vec<Vec<f64>>,
+        iterations: usize,
+        segment_rad: f64,
+        step_rad: f64,
+        temperature: f64,
+        clamp: impl Fn(&mut [f64]),
+        rng: &mut SeededRng,
+    ) -> (Vec<Vec<f64>>, f64) {
+        let mut cost_scratch = self.objective.new_scratch();
+        let mut check_scratch = self.checker.new_scratch();
+        let mut fine = vec![path[0].clone()];
+        for w in path.windows(2) {
+            let n = (euclidean(&w[0], &w[1]) / segment_rad).ceil().max(1.0) as usize;
+            for k in 1..=n {
+                let mut state = w[0].clone();
+                lerp(&w[0], &w[1], k as f64 / n as f64, &mut state);
+                fine.push(state);
+            }
+        }
+        let mut path = fine;
+        let mut costs: Vec<f64> = path
+            .windows(2)
+            .map(|w| self.segment_cost(&w[0], &w[1], &mut cost_scratch))
+            .collect();
+        if path.len() < 3 {
+            let total = costs.iter().sum();
+            return (path, total);
+        }
+        let mut candidate = path[0].clone();
+        for it in 0..iterations {
+            let t = temperature * (1.0 - it as f64 / iterations as f64);
+            let i = rng.random_range(1..path.len() - 1);
+            candidate.copy_from_slice(&path[i]);
+            for v in candidate.iter_mut() {
+                *v += rng.random_range(-step_rad..=step_rad);
+            }
+            clamp(&mut candidate);
+            let before = self.segment_cost(&path[i - 1], &candidate, &mut cost_scratch);
+            let after = self.segment_cost(&candidate, &path[i + 1], &mut cost_scratch);
+            let delta = before + after - costs[i - 1] - costs[i];
+            let threshold: f64 = rng.random();
+            let accept = delta < 0.0 || (t > 0.0 && threshold < (-delta / t).exp());
+            if !(accept && delta.is_finite()) {
+                continue;
+            }
+            let valid = self.checker.is_valid(&candidate, &mut check_scratch)
+                && self.motion.check_motion(
+                    self.checker,
+                    &path[i - 1],
+                    &candidate,
+                    &mut check_scratch,
+                )
+                && self.motion.check_motion(
+                    self.checker,
+                    &candidate,
+                    &path[i + 1],
+                    &mut check_scratch,
+                );
+            if valid {
+                path[i].copy_from_slice(&candidate);
+                costs[i - 1] = before;
+                costs[i] = after;
+            }
         }
         let total = costs.iter().sum();
         (path, total)
