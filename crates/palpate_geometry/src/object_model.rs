@@ -590,6 +590,13 @@ mod tests {
         let err = ObjectModel::from_mesh(primitives::cuboid([0.1; 3]), Path::new("b.obj"), &huge)
             .unwrap_err();
         assert!(err.to_string().contains("max_grid_nodes"), "{err}");
+        let tiny = SdfOptions {
+            cell_size_m: 1e-300,
+            ..SdfOptions::default()
+        };
+        let err = ObjectModel::from_mesh(primitives::cuboid([0.1; 3]), Path::new("d.obj"), &tiny)
+            .unwrap_err();
+        assert!(err.to_string().contains("max_grid_nodes"), "{err}");
         let mut open = primitives::cuboid([0.1; 3]);
         open.triangles.pop();
         assert!(ObjectModel::from_mesh(open, Path::new("c.obj"), &SdfOptions::default()).is_err());

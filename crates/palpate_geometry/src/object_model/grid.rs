@@ -55,7 +55,9 @@ impl SdfGrid {
         let block = cell * COARSE_STRIDE as Real;
         std::array::from_fn(|a| {
             let extent = hi[a] - lo[a] + 2.0 * margin;
-            let blocks = ((extent / block).ceil() as usize).max(1);
+            // Saturated so the arithmetic cannot overflow: a grid anywhere
+            // near 2^20 blocks per axis is refused by the node cap anyway.
+            let blocks = ((extent / block).ceil() as usize).clamp(1, 1 << 20);
             COARSE_STRIDE * blocks + 1
         })
     }
