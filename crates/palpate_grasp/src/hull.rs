@@ -16,7 +16,11 @@
 //!    is never ambiguous.
 //! 3. Every remaining point is assigned to one facet it lies above; the
 //!    farthest point of a facet is added, the facets it sees are removed and
-//!    the horizon is coned to the new point.
+//!    the horizon is coned to the new point. A new facet's hyperplane comes
+//!    in O(D) from the two normals at its horizon ridge, checked against its
+//!    vertices (Gram-Schmidt when the check fails); facets keep their
+//!    vertices in ascending order so that ridges pair up through a hash map
+//!    of vertex lists without sorting.
 //!
 //! Degenerate input (many points on one hyperplane, as symmetric grasps give)
 //! is handled by "thick" facets: a point is above a facet only when its
@@ -74,7 +78,7 @@ impl<const D: usize> Hull<D> {
         &self.facets
     }
 
-    /// Distance within which a point counted as on (not above) a facet.
+    /// Distance within which a point counts as on (not above) a facet.
     #[must_use]
     pub fn tolerance(&self) -> f64 {
         self.tolerance
