@@ -13,15 +13,19 @@
 //!    dominant plane within [`FitParams::table_max_tilt_rad`] of up) together
 //!    with every point below it; keep the largest Euclidean cluster; estimate
 //!    each point's normal by PCA over its k nearest neighbours, oriented
-//!    towards the viewpoint; subsample on a voxel grid.
+//!    towards the viewpoint; subsample on a voxel grid. The removed points
+//!    whose line of sight passes near the object are kept as *context*.
 //! 2. **Model.** Sample the surface, subsample it on the same grid to at most
 //!    [`FitParams::model_max_points`] points, hash all their ordered pairs.
 //! 3. **Full fits** (`min(n_particles, max_full_fits)`, in parallel, fit `i`
 //!    drawing from its own stream `derive_seed(base, i)`): a random subset
 //!    of the subsampled scene, a few reference points from it, one vote each,
 //!    greedy pose clustering, ICP of the best clusters on a random subset of
-//!    the full-resolution points; accepted when enough points end on the
-//!    surface.
+//!    the full-resolution points, then a free-space check (sphere tracing
+//!    along lines of sight in the signed distance): a pose that would hide
+//!    seen points, or cover the context seen past the object, is penalised.
+//!    A fit is accepted when it explains the cloud nearly as well as the
+//!    best fit of the call ([`FitParams::score_margin`]).
 //! 4. **Refits** for the remaining particles: an accepted fit drawn at random,
 //!    perturbed, re-refined by a short ICP on a fresh random subset. A refit
 //!    costs a fraction of a full fit (see `docs/decisions.md`).
@@ -29,15 +33,23 @@
 //!    own diagonal standard deviations ([`PoseSpread`]).
 //!
 //! The randomness of the result comes only from the subsets, so where the
-//! data pin the pose the particles agree to a few millimetres, and where they
-//! do not (a mug seen from the side opposite its handle) the fits scatter
-//! over the poses the data allow.
+//! data pin the pose the particles agree to a fraction of a millimetre, and
+//! where they do not (a mug seen from the side opposite its handle) the fits
+//! scatter over the poses the data allow: the yaws that keep the handle out
+//! of sight.
 //!
 //! # Limitations
-//! - Free space is not used: a fit that puts a part of the object where the
-//!   camera saw through (the handle towards the camera) is not penalised.
-//! - The cloud must hold one object; clutter beside it is removed only when
-//!   it is not connected to the object's cluster.
+//! - Free space is checked along the lines of sight of a subset of the
+//!   object's points and of the context, not over the whole image: a part of
+//!   the object placed where the camera saw nothing at all (no return) is
+//!   not penalised.
+//! - The cloud must hold one object; clutter is removed only when it is not
+//!   connected to the object's cluster (steps under
+//!   [`FitParams::cluster_radius_m`]).
+//! - Refits re-use the free-space verdict of their source fit.
+//! - The jitter's Gaussian, with the particles' own spread, smooths a
+//!   multimodal set (the hidden handle) into a broader one; lower
+//!   [`FitParams::jitter_scale`] keeps the modes sharper.
 
 mod icp;
 mod neighbours;

@@ -427,6 +427,43 @@ mod tests {
         assert!(error.rotation.angle() < 0.15, "{error}");
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig {
+            cases: 64,
+            rng_seed: proptest::test_runner::RngSeed::Fixed(11),
+            ..proptest::prelude::ProptestConfig::default()
+        })]
+
+        /// The feature is invariant under rigid motion, and the canonical
+        /// frame takes the point to the origin and its normal onto +x: the
+        /// two laws the voting rests on.
+        #[test]
+        fn feature_is_rigid_invariant(
+            a in proptest::array::uniform3(-0.1..0.1f64),
+            b in proptest::array::uniform3(-0.1..0.1f64),
+            na in proptest::array::uniform3(-1.0..1.0f64),
+            nb in proptest::array::uniform3(-1.0..1.0f64),
+            xyz in proptest::array::uniform3(-1.0..1.0f64),
+            rpy in proptest::array::uniform3(-3.0..3.0f64),
+        ) {
+            let (Some(na), Some(nb)) = (Vector3::from(na).try_normalize(1e-3), Vector3::from(nb).try_normalize(1e-3)) else {
+                return Ok(());
+            };
+            let p = Oriented { point: Point3::from(a), normal: na };
+            let q = Oriented { point: Point3::from(b), normal: nb };
+            let motion = pose_from_xyz_rpy(xyz, rpy);
+            let moved = |o: &Oriented| Oriented { point: motion * o.point, normal: motion * o.normal };
+            if let (Some(f), Some(g)) = (feature(&p, &q), feature(&moved(&p), &moved(&q))) {
+                for k in 0..4 {
+                    proptest::prop_assert!((f[k] - g[k]).abs() < 1e-9);
+                }
+            }
+            let frame = canonical(&p);
+            proptest::prop_assert!((frame * p.point).coords.norm() < 1e-12);
+            proptest::prop_assert!((frame * p.normal - Vector3::x()).norm() < 1e-9);
+        }
+    }
+
     #[test]
     fn spread_keys_include_own_bin() {
         let q = Quantiser::new(0.01, 0.1, 30);
