@@ -207,3 +207,33 @@ proptest! {
         prop_assert!((before - after).abs() < 1e-9, "{before} vs {after}");
     }
 }
+
+#[test]
+fn a_grid_narrower_than_d_max_falls_back_to_the_exact_distance() {
+    let options = SdfOptions {
+        cell_size_m: 0.004,
+        margin_m: 0.01,
+        ..SdfOptions::default()
+    };
+    let object =
+        ObjectModel::from_mesh(primitives::cuboid([0.05; 3]), Path::new("<cube>"), &options)
+            .unwrap();
+    let m = ContactModel::new(
+        Arc::new(object),
+        ObservationParams {
+            lambda: 10.0,
+            ..ObservationParams::default()
+        },
+    )
+    .unwrap();
+    let p = m.contact_likelihood(&pad_facing_down(0.05 + 0.06), &Pose::identity());
+    assert!(
+        !m.object()
+            .grid_contains(&pad_facing_down(0.11).translation.vector.into())
+    );
+    assert!((p - (-0.6f64).exp()).abs() < 1e-12, "{p}");
+    assert_eq!(
+        m.contact_likelihood(&pad_facing_down(0.05 + 0.11), &Pose::identity()),
+        0.0
+    );
+}
