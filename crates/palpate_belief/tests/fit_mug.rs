@@ -53,28 +53,6 @@ fn fit(model: &ObjectModel, cloud: &PointCloud, eye: &Point3<Real>, seed: u64) -
     .expect("fit")
 }
 
-/// Mean pose of the particles: translation mean and quaternion average.
-fn mean_pose(particles: &[Pose]) -> Pose {
-    let n = particles.len() as Real;
-    let t = particles
-        .iter()
-        .fold(palpate_geometry::Vector3::zeros(), |s, p| {
-            s + p.translation.vector
-        })
-        / n;
-    let q0 = particles[0].rotation.coords;
-    let q = particles
-        .iter()
-        .fold(palpate_geometry::nalgebra::Vector4::zeros(), |s, p| {
-            let c = p.rotation.coords;
-            if c.dot(&q0) < 0.0 { s - c } else { s + c }
-        });
-    Pose::from_parts(
-        t.into(),
-        palpate_geometry::UnitQuaternion::from_quaternion(palpate_geometry::Quaternion::from(q)),
-    )
-}
-
 /// Translation (m) and rotation (rad) between two poses.
 fn error(a: &Pose, b: &Pose) -> (Real, Real) {
     (
@@ -98,7 +76,9 @@ fn belief_mean_is_within_1cm_5deg_without_calibration_error() {
         let outcome = fit(model, &cloud, &eye, 20 + k as u64);
         assert_eq!(outcome.particles.len(), PARTICLES);
         assert!(outcome.table.is_some());
-        let (dt, dr) = error(&mean_pose(&outcome.particles), &truth);
+        let belief = outcome.into_belief().expect("belief");
+        assert_eq!(belief.len(), PARTICLES);
+        let (dt, dr) = error(&belief.mean_pose(), &truth);
         assert!(dt < 0.01, "yaw {yaw}: mean {dt} m from the truth");
         assert!(
             dr < 5.0_f64.to_radians(),
@@ -118,7 +98,7 @@ fn belief_follows_an_injected_calibration_error() {
     let error_pose = pose_from_xyz_rpy([0.03, -0.04, 0.015], [0.06, -0.08, 0.2]);
     let wrong = cloud.transformed(&error_pose);
     let outcome = fit(model, &wrong, &(error_pose * eye), 4);
-    let mean = mean_pose(&outcome.particles);
+    let mean = outcome.into_belief().expect("belief").mean_pose();
     let (dt, dr) = error(&mean, &(error_pose * truth));
     assert!(
         dt < 0.01 && dr < 5.0_f64.to_radians(),

@@ -161,6 +161,17 @@ pub struct FitOutcome {
     pub spread_before_jitter: PoseSpread,
 }
 
+impl FitOutcome {
+    /// The particles as an equally weighted [`crate::Belief`].
+    ///
+    /// # Errors
+    /// As [`crate::Belief::from_particles`]; a fit's particles are never
+    /// empty nor non-finite, so this fails only on a bug.
+    pub fn into_belief(self) -> Result<crate::Belief, crate::BeliefError> {
+        crate::Belief::from_particles(self.particles)
+    }
+}
+
 /// Builds `n_particles` pose particles (`world_from_object`) of `model` from
 /// the partial cloud `cloud_world` seen from `viewpoint` (the camera's
 /// position in the world frame, used to orient normals and to ignore
