@@ -24,6 +24,34 @@ use serde::{Deserialize, Serialize};
 use crate::error::TestbedError;
 use crate::testbed::Testbed;
 
+/// The depth sensor's error model: noise, grazing dropout and range.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DepthNoise {
+    /// Depth noise: standard deviation `a * z^2` with `a` in 1/m. Default
+    /// 0.0015 (about 1.5 mm at 1 m, 4 cm at 5 m, as measured for Kinect-class
+    /// sensors by Khoshelham and Elberink, 2012).
+    pub depth_noise_per_m: Real,
+    /// Pixels whose ray meets the surface at more than this angle from the
+    /// surface normal return nothing (rad). Default 1.31 (75 degrees).
+    pub max_incidence_rad: Real,
+    /// Nearest measurable depth (m). Default 0.5.
+    pub min_range_m: Real,
+    /// Farthest measurable depth (m). Default 3.5 (the Xtion's range).
+    pub max_range_m: Real,
+}
+
+impl Default for DepthNoise {
+    fn default() -> Self {
+        Self {
+            depth_noise_per_m: 0.0015,
+            max_incidence_rad: 75f64.to_radians(),
+            min_range_m: 0.5,
+            max_range_m: 3.5,
+        }
+    }
+}
+
 /// A pinhole depth camera: pose, intrinsics, sampling and sensor noise.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
@@ -46,17 +74,8 @@ pub struct CameraParams {
     pub height: u32,
     /// Keep every `subsample`-th pixel along both axes. Default 2 (320x240 rays).
     pub subsample: u32,
-    /// Depth noise: standard deviation `a * z^2` with `a` in 1/m. Default
-    /// 0.0015 (about 1.5 mm at 1 m, 4 cm at 5 m, as measured for Kinect-class
-    /// sensors by Khoshelham and Elberink, 2012).
-    pub depth_noise_per_m: Real,
-    /// Pixels whose ray meets the surface at more than this angle from the
-    /// surface normal return nothing (rad). Default 1.31 (75 degrees).
-    pub max_incidence_rad: Real,
-    /// Nearest measurable depth (m). Default 0.5.
-    pub min_range_m: Real,
-    /// Farthest measurable depth (m). Default 3.5 (the Xtion's range).
-    pub max_range_m: Real,
+    /// Sensor noise, dropout and range.
+    pub noise: DepthNoise,
     /// Seed of the depth noise. Default 0.
     pub seed: u64,
 }
@@ -76,10 +95,7 @@ impl Default for CameraParams {
             width: 640,
             height: 480,
             subsample: 2,
-            depth_noise_per_m: 0.0015,
-            max_incidence_rad: 75f64.to_radians(),
-            min_range_m: 0.5,
-            max_range_m: 3.5,
+            noise: DepthNoise::default(),
             seed: 0,
         }
     }
@@ -108,7 +124,7 @@ impl CameraParams {
         let positive = [
             ("camera.fx", self.fx),
             ("camera.fy", self.fy),
-            ("camera.max_range_m", self.max_range_m),
+            ("camera.noise.max_range_m", self.noise.max_range_m),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
@@ -118,18 +134,24 @@ impl CameraParams {
         let finite = [
             ("camera.cx", self.cx),
             ("camera.cy", self.cy),
-            ("camera.depth_noise_per_m", self.depth_noise_per_m),
-            ("camera.max_incidence_rad", self.max_incidence_rad),
-            ("camera.min_range_m", self.min_range_m),
+            (
+                "camera.noise.depth_noise_per_m",
+                self.noise.depth_noise_per_m,
+            ),
+            (
+                "camera.noise.max_incidence_rad",
+                self.noise.max_incidence_rad,
+            ),
+            ("camera.noise.min_range_m", self.noise.min_range_m),
         ];
         for (name, v) in finite {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(TestbedError::invalid(name, format!("{v} is not >= 0")));
             }
         }
-        if self.min_range_m >= self.max_range_m {
+        if self.noise.min_range_m >= self.noise.max_range_m {
             return Err(TestbedError::invalid(
-                "camera.min_range_m",
+                "camera.noise.min_range_m",
                 "must be below max_range_m",
             ));
         }
@@ -202,7 +224,8 @@ impl Testbed {
 
         let world_from_camera = &camera.world_from_camera;
         let origin = vec_to_glam(&world_from_camera.translation.vector);
-        let cos_max = camera.max_incidence_rad.cos();
+        let noise = &camera.noise;
+        let cos_max = noise.max_incidence_rad.cos();
         let mut rng = seeded_rng(camera.seed);
         let mut points = Vec::new();
         let step = camera.subsample as usize;
@@ -217,7 +240,7 @@ impl Testbed {
                 let d_world = world_from_camera.rotation * d_cam;
                 let ray = Ray::new(origin, vec_to_glam(&d_world));
                 let mut best: Option<(Real, Vector3<Real>, Hit)> = None;
-                let max_toi = camera.max_range_m;
+                let max_toi = noise.max_range_m;
                 let mut consider = |hit: Option<parry3d_f64::query::RayIntersection>, what: Hit| {
                     if let Some(h) = hit
                         && best.is_none_or(|(t, _, _)| h.time_of_impact < t)
@@ -245,15 +268,15 @@ impl Testbed {
                 let Some((depth, normal, Hit::Scene)) = best else {
                     continue;
                 };
-                if depth < camera.min_range_m || depth > camera.max_range_m {
+                if depth < noise.min_range_m || depth > noise.max_range_m {
                     continue;
                 }
                 let incidence = normal.dot(&d_world).abs() / d_world.norm();
                 if incidence < cos_max {
                     continue;
                 }
-                let noise: Real = StandardNormal.sample(&mut rng);
-                let z = depth + camera.depth_noise_per_m * depth * depth * noise;
+                let gaussian: Real = StandardNormal.sample(&mut rng);
+                let z = depth + noise.depth_noise_per_m * depth * depth * gaussian;
                 points.push(Point3::from(d_cam * z));
             }
         }

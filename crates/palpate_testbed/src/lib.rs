@@ -2,14 +2,17 @@
 
 mod camera;
 mod error;
+mod grasp;
 mod params;
 mod robot;
 mod robot_spec;
 mod sensing;
 mod testbed;
 
-pub use camera::{CameraParams, Capture};
+pub use camera::{CameraParams, Capture, DepthNoise};
 pub use error::TestbedError;
+pub use grasp::{GraspContact, GraspOutcome, GraspReport};
+pub use palpate_grasp::GraspQuality;
 pub use params::{ObjectMode, PdGains, RobotGravity, TestbedParams};
 pub use sensing::SensedContact;
 pub use testbed::{ExecutionReport, TableBox, Testbed, TestbedSetup};

@@ -84,6 +84,9 @@ pub struct TestbedParams {
     pub grasp_torque_limit_nm: f64,
     /// Speed of the finger targets while closing a grasp (rad/s). Default 0.5.
     pub grasp_closing_speed_rad_per_sec: f64,
+    /// How far past the grasp configuration the finger targets go (rad), so
+    /// that fingers that reach the surface press on it. Default 0.15.
+    pub grasp_squeeze_rad: f64,
     /// Longest grasp closure before giving up waiting for the fingers to stop (s).
     /// Default 3.0.
     pub grasp_timeout_secs: f64,
@@ -137,6 +140,7 @@ impl Default for TestbedParams {
             friction: 0.4,
             grasp_torque_limit_nm: 1.0,
             grasp_closing_speed_rad_per_sec: 0.5,
+            grasp_squeeze_rad: 0.15,
             grasp_timeout_secs: 3.0,
             grasp_stall_speed_rad_per_sec: 0.02,
             grasp_settle_secs: 0.1,
@@ -180,6 +184,9 @@ impl TestbedParams {
             if !(v.is_finite() && v > 0.0) {
                 return Err(TestbedError::invalid(name, format!("{v} is not > 0")));
             }
+        }
+        if !(self.grasp_squeeze_rad.is_finite() && self.grasp_squeeze_rad >= 0.0) {
+            return Err(TestbedError::invalid("grasp_squeeze_rad", "must be >= 0"));
         }
         if !(self.friction.is_finite() && self.friction >= 0.0) {
             return Err(TestbedError::invalid("friction", "must be >= 0"));

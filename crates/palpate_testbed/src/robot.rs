@@ -9,9 +9,7 @@
 //! factorising its dense mass matrix (measured, see docs/decisions.md),
 //! twenty times over the budget; impulse joints cost linear in the joints.
 
-use palpate_geometry::convert::{
-    pose_from_glam, pose_to_glam, rotation_to_glam, vec_from_glam, vec_to_glam,
-};
+use palpate_geometry::convert::{pose_from_glam, pose_to_glam, rotation_to_glam, vec_to_glam};
 use palpate_geometry::math::{Matrix3, Point3, Pose, Real, UnitQuaternion, Vector3};
 use rapier3d_f64::parry::mass_properties::MassProperties;
 use rapier3d_f64::prelude::{
@@ -167,9 +165,8 @@ impl RobotBodies {
 
         // Mass properties per body, summed over its merged links.
         let mut mprops = vec![MassProperties::default(); body_links.len()];
-        for l in 0..n_links {
-            if let Some(inertial) = &spec.links[l].inertial {
-                let (b, body_from_link) = &body_of_link[l];
+        for (link, (b, body_from_link)) in spec.links.iter().zip(&body_of_link) {
+            if let Some(inertial) = &link.inertial {
                 let body_from_inertial = body_from_link * inertial.link_from_inertial;
                 mprops[*b] +=
                     mass_properties(inertial.mass, &body_from_inertial, &inertial.inertia);
@@ -206,9 +203,8 @@ impl RobotBodies {
         // only add internal forces.
         let groups = InteractionGroups::new(ROBOT_GROUP, !ROBOT_GROUP, InteractionTestMode::And);
         let mut colliders = Vec::new();
-        for l in 0..n_links {
-            let (b, body_from_link) = &body_of_link[l];
-            for c in &spec.links[l].collisions {
+        for (l, (link, (b, body_from_link))) in spec.links.iter().zip(&body_of_link).enumerate() {
+            for c in &link.collisions {
                 let (builder, shape_from_rapier) = match c.primitive {
                     Primitive::Cuboid { half_extents: h } => {
                         (ColliderBuilder::cuboid(h.x, h.y, h.z), Pose::identity())
@@ -347,7 +343,9 @@ impl RobotBodies {
             let Some(i) = self.actuated_index[leader] else {
                 continue;
             };
-            let (q_leader, qd_leader) = self.joint_state(world, leader);
+            // Follow the leader's measured position at its commanded speed.
+            let q_leader = self.joint_coordinate(world, leader);
+            let qd_leader = qd[i];
             let g = self.actuated[i].gains;
             let gains = PdGains {
                 stiffness: g.stiffness * MIMIC_GAIN_FACTOR,
@@ -376,35 +374,29 @@ impl RobotBodies {
         }
     }
 
-    /// The coordinate and speed of moving joint `j`, from the simulated poses
-    /// and velocities of its two bodies.
-    pub fn joint_state(&self, world: &PhysicsWorld, j: usize) -> (Real, Real) {
+    /// The coordinate of moving joint `j`, from the simulated poses of its
+    /// two bodies (the twist of their relative rotation about the joint axis,
+    /// or the offset along it).
+    pub fn joint_coordinate(&self, world: &PhysicsWorld, j: usize) -> Real {
         let Some(jb) = &self.joint_bodies[j] else {
-            return (0.0, 0.0);
+            return 0.0;
         };
         let (parent, child) = (&world.bodies[jb.parent], &world.bodies[jb.child]);
         let frame1 = pose_from_glam(parent.position()) * jb.parent_from_frame;
         let frame2 = pose_from_glam(child.position()) * jb.child_from_frame;
         let relative = frame1.inverse() * frame2;
-        let axis = frame1.rotation * Vector3::x();
         match self.spec.joints[j].kind {
-            JointKind::Prismatic => {
-                let v = vec_from_glam(child.linvel()) - vec_from_glam(parent.linvel());
-                (relative.translation.vector.x, axis.dot(&v))
-            }
+            JointKind::Prismatic => relative.translation.vector.x,
             _ => {
                 let r = relative.rotation.quaternion();
-                // The twist of the relative rotation about the joint's x axis.
                 let angle = 2.0 * r.i.atan2(r.w);
-                let angle = if angle > std::f64::consts::PI {
+                if angle > std::f64::consts::PI {
                     angle - std::f64::consts::TAU
                 } else if angle <= -std::f64::consts::PI {
                     angle + std::f64::consts::TAU
                 } else {
                     angle
-                };
-                let w = vec_from_glam(child.angvel()) - vec_from_glam(parent.angvel());
-                (angle, axis.dot(&w))
+                }
             }
         }
     }
@@ -413,15 +405,7 @@ impl RobotBodies {
     pub fn configuration(&self, world: &PhysicsWorld) -> Vec<Real> {
         self.actuated
             .iter()
-            .map(|a| self.joint_state(world, a.joint).0)
-            .collect()
-    }
-
-    /// The measured actuated joint speeds.
-    pub fn velocities(&self, world: &PhysicsWorld) -> Vec<Real> {
-        self.actuated
-            .iter()
-            .map(|a| self.joint_state(world, a.joint).1)
+            .map(|a| self.joint_coordinate(world, a.joint))
             .collect()
     }
 

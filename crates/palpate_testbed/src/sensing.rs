@@ -38,6 +38,8 @@ pub(crate) struct ContactForce {
     pub normal_into_other: Vector3<Real>,
     /// Force on the robot (N), normal and friction (world frame).
     pub force_on_robot: Vector3<Real>,
+    /// Magnitude of the normal part of that force (N).
+    pub normal_force: Real,
 }
 
 /// Reads every contact force on the robot from the last step's solver
@@ -97,6 +99,7 @@ pub(crate) fn robot_contact_forces(
                         point: robot_pose * point_from_glam(local),
                         normal_into_other: -dir1 * sign,
                         force_on_robot: impulse_on_first * (sign / dt),
+                        normal_force: d.impulse / dt,
                     });
                 }
             }

@@ -6,7 +6,7 @@ mod common;
 
 use palpate_geometry::convert::{point_to_glam, pose_to_glam};
 use palpate_geometry::math::{Point3, Pose, Vector3, pose_from_xyz_rpy};
-use palpate_testbed::{CameraParams, TableBox, Testbed, TestbedParams};
+use palpate_testbed::{CameraParams, DepthNoise, TableBox, Testbed, TestbedParams};
 use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::Cuboid;
 
@@ -38,7 +38,10 @@ fn camera_above(height: f64, noise: f64) -> CameraParams {
             &Point3::new(3.0, 0.0, TABLE_TOP),
             &Vector3::x(),
         ),
-        depth_noise_per_m: noise,
+        noise: DepthNoise {
+            depth_noise_per_m: noise,
+            ..DepthNoise::default()
+        },
         subsample: 4,
         ..CameraParams::default()
     }
@@ -125,7 +128,10 @@ fn grazing_pixels_drop_out() {
             &Point3::new(3.3, 0.0, TABLE_TOP),
             &Vector3::z(),
         ),
-        max_incidence_rad,
+        noise: DepthNoise {
+            max_incidence_rad,
+            ..DepthNoise::default()
+        },
         subsample: 4,
         ..CameraParams::default()
     };
