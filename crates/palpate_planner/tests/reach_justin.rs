@@ -203,6 +203,32 @@ fn palm(q: &[f64]) -> Pose {
         .unwrap()
 }
 
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 24,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(12),
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+    /// The workspace bound behind the 1 cm motion resolution: no surface
+    /// point of any collision primitive moves farther than `sum_i R_i |dq_i|`.
+    #[test]
+    fn displacement_radii_bound_every_point(seed in 0u64..1000, scale in 0.01..0.4f64) {
+        use rand::RngExt;
+        let model = &scenario().model;
+        let mut rng = seeded_rng(seed);
+        let mut a = vec![0.0; model.dof()];
+        model.random_configuration(&mut rng, &mut a);
+        let b: Vec<f64> = a.iter().map(|v| v + scale * rng.random_range(-1.0..1.0)).collect();
+        let points = surface_points();
+        let mut fk = model.new_scratch();
+        let (pa, pb) = (world_points(&a, &points, &mut fk), world_points(&b, &points, &mut fk));
+        let moved = pa.iter().zip(&pb).map(|(p, q)| (p - q).norm()).fold(0.0, f64::max);
+        let radii = planner().geometry().displacement_radii().to_vec();
+        let bound: f64 = radii.iter().zip(a.iter().zip(&b)).map(|(r, (x, y))| r * (y - x).abs()).sum();
+        proptest::prop_assert!(moved <= bound + 1e-12, "moved {} > bound {}", moved, bound);
+    }
+}
+
 #[test]
 fn plan_reaches_the_pregrasp_collision_free_within_limits() {
     let query = nominal_query(false);

@@ -126,29 +126,49 @@ impl RobotChecker {
     /// What, if anything, `q` collides with (for diagnostics and tests).
     pub fn first_collision(&self, q: &[f64], scratch: &mut RobotScratch) -> Option<String> {
         let model = &self.geometry.model;
-        if q.len() != model.dof() || !model.within_limits(q) {
-            return Some("outside the joint limits".into());
-        }
-        if model.forward_kinematics(q, &mut scratch.fk).is_err() {
-            return Some("not finite".into());
-        }
         let name = |i: usize| model.link_name(self.geometry.shapes[i].link).to_owned();
+        self.collision(q, scratch).map(|hit| match hit {
+            Hit::Limits => "outside the joint limits or not finite".to_owned(),
+            Hit::Table(i) => format!("{} hits the table", name(i)),
+            Hit::Object(i) => format!("{} hits the object", name(i)),
+            Hit::SelfCollision(a, b) => format!("{} hits {}", name(a), name(b)),
+        })
+    }
+
+    /// The first collision of `q`, without allocating.
+    fn collision(&self, q: &[f64], scratch: &mut RobotScratch) -> Option<Hit> {
+        let model = &self.geometry.model;
+        if q.len() != model.dof()
+            || !model.within_limits(q)
+            || model.forward_kinematics(q, &mut scratch.fk).is_err()
+        {
+            return Some(Hit::Limits);
+        }
         for (i, shape) in self.geometry.shapes.iter().enumerate() {
             let pose = scratch.fk.world_from_link(shape.link) * shape.link_from_shape;
             scratch.shape_poses[i] = pose;
             if self.hits_table(&pose, i) {
-                return Some(format!("{} hits the table", name(i)));
+                return Some(Hit::Table(i));
             }
             if self.hits_object(&pose, i) {
-                return Some(format!("{} hits the object", name(i)));
+                return Some(Hit::Object(i));
             }
         }
         self.geometry
             .self_pairs
             .iter()
             .find(|&&(a, b)| self.hits_self(&scratch.shape_poses, a, b))
-            .map(|&(a, b)| format!("{} hits {}", name(a), name(b)))
+            .map(|&(a, b)| Hit::SelfCollision(a, b))
     }
+}
+
+/// What a configuration collides with (indices into the robot's shapes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Hit {
+    Limits,
+    Table(usize),
+    Object(usize),
+    SelfCollision(usize, usize),
 }
 
 impl ValidityChecker for RobotChecker {
@@ -162,6 +182,6 @@ impl ValidityChecker for RobotChecker {
     }
 
     fn is_valid(&self, state: &[f64], scratch: &mut RobotScratch) -> bool {
-        self.first_collision(state, scratch).is_none()
+        self.collision(state, scratch).is_none()
     }
 }

@@ -638,7 +638,15 @@ impl ReachPlanner {
         stats.motion_checks += after.motion_checks - before.motion_checks;
         stats.global_samples = (global.prm.roadmap_len(), global.prm.valid_len());
         match outcome {
-            PlanOutcome::Found { path, .. } => Ok(lift.lift_path(&path)),
+            PlanOutcome::Found { path, .. } => {
+                // The lifted ends equal start and goal up to rounding of the
+                // progress; use the exact configurations.
+                let mut full = lift.lift_path(&path);
+                let last = full.len() - 1;
+                full[0] = start.to_vec();
+                full[last] = goal.to_vec();
+                Ok(full)
+            }
             PlanOutcome::NoPath => Err(ReachOutcome::NoPath),
             PlanOutcome::Timeout | PlanOutcome::Approximate { .. } => Err(ReachOutcome::Timeout),
             // Start and goal were checked as full configurations already;

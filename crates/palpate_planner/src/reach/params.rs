@@ -240,4 +240,13 @@ mod tests {
         let err = p.validate().unwrap_err().to_string();
         assert!(err.contains("zeta"), "{err}");
     }
+
+    #[test]
+    fn unknown_fields_are_rejected_and_missing_ones_default() {
+        let p: PlannerParams =
+            serde_json::from_str(r#"{"alpha": 2.0, "global_nodes": 300}"#).unwrap();
+        assert_eq!((p.alpha, p.global_nodes, p.beta), (2.0, 300, 1.0));
+        let err = serde_json::from_str::<PlannerParams>(r#"{"alpah": 2.0}"#).unwrap_err();
+        assert!(err.to_string().contains("alpah"), "{err}");
+    }
 }
