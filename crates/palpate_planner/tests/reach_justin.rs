@@ -378,3 +378,21 @@ fn bad_queries_are_errors_and_a_colliding_start_an_outcome() {
         "{outcome:?}"
     );
 }
+
+#[test]
+fn a_start_at_the_pregrasp_gives_a_trivial_plan() {
+    let mut planner = planner();
+    let first = plan(&mut planner, &nominal_query(false), 8);
+    let mut query = nominal_query(false);
+    query.start = first.goal_configuration.clone();
+    let again = plan(&mut planner, &query, 9);
+    let end = again.trajectory.configurations.last().unwrap();
+    let reached = palm(end);
+    assert!(translation_distance(&reached, &query.world_from_palm_goal) < 1e-3);
+    again.trajectory.validate(scenario().model.dof()).unwrap();
+    assert!(
+        again.trajectory.duration_secs() < 1.0,
+        "{}",
+        again.trajectory.duration_secs()
+    );
+}

@@ -85,8 +85,8 @@ pub struct PlannerParams {
     /// comparison) is summed over pieces this long, so that J is read densely
     /// along it rather than only at its end. Default 0.1.
     pub cost_piece_rad: Real,
-    /// Shortcut attempts of the smoothing pass. Default 40 (authors: 500
-    /// iterations of simulated annealing).
+    /// Shortcut attempts of the smoothing pass, before the annealing.
+    /// Default 40.
     pub smoothing_iterations: usize,
     /// Simulated-annealing iterations after shortcutting. Default 150
     /// (authors: 500).
