@@ -95,21 +95,20 @@ impl TableSpec {
     pub fn top_z(&self) -> Real {
         self.centre[2] + self.half_extents[2]
     }
-}
 
-/// Noise of the simulated depth camera.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct CameraNoise {
-    /// Standard deviation of the Gaussian noise added to each depth (m).
-    pub depth_stddev_m: Real,
-    /// Probability that a pixel returns no depth.
-    pub dropout_probability: Real,
+    /// The testbed's table box.
+    #[must_use]
+    pub fn testbed_box(&self) -> palpate_testbed::TableBox {
+        palpate_testbed::TableBox {
+            world_from_table: Pose::translation(self.centre[0], self.centre[1], self.centre[2]),
+            half_extents: self.half_extents.into(),
+        }
+    }
 }
 
 /// A pinhole depth camera. Optical frame: `z` along the optical axis,
 /// `x` to the right of the image, `y` down.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct CameraSpec {
     /// Pose of the optical frame in the world.
@@ -129,8 +128,30 @@ pub struct CameraSpec {
     /// Only every `subsample`-th pixel along each image axis is cast (1:
     /// every pixel).
     pub subsample: u32,
-    /// Depth noise.
-    pub noise: CameraNoise,
+    /// The sensor model: depth noise `a * z^2`, grazing dropout and range
+    /// (`palpate_testbed::DepthNoise`; missing fields take its defaults).
+    #[serde(default)]
+    pub noise: palpate_testbed::DepthNoise,
+}
+
+impl CameraSpec {
+    /// The testbed's camera with this pose, intrinsics and sensor model;
+    /// `seed` seeds the depth noise.
+    #[must_use]
+    pub fn testbed_params(&self, seed: u64) -> palpate_testbed::CameraParams {
+        palpate_testbed::CameraParams {
+            world_from_camera: self.world_from_camera.pose(),
+            fx: self.fx,
+            fy: self.fy,
+            cx: self.cx,
+            cy: self.cy,
+            width: self.width,
+            height: self.height,
+            subsample: self.subsample,
+            noise: self.noise.clone(),
+            seed,
+        }
+    }
 }
 
 /// The precomputed grasp, in the object frame (see `cargo xtask grasp`).
@@ -183,6 +204,23 @@ pub struct Scenario {
     pub grasp: GraspSpec,
     /// The trials (Table I's initial errors).
     pub trials: Vec<TrialSpec>,
+    /// The contact observation model (Section IV-A) and J (eq. 7).
+    /// Missing: its defaults (the authors' values).
+    #[serde(default)]
+    pub observation: palpate_observation::ObservationParams,
+    /// The particle belief. Missing: its defaults.
+    #[serde(default)]
+    pub belief: palpate_belief::BeliefParams,
+    /// The reach-to-grasp planner. Missing: its defaults.
+    #[serde(default)]
+    pub planner: palpate_planner::reach::PlannerParams,
+    /// The physics testbed. Missing: its defaults.
+    #[serde(default)]
+    pub testbed: palpate_testbed::TestbedParams,
+    /// The initial fit of the belief from the point cloud. Missing: its
+    /// defaults.
+    #[serde(default)]
+    pub fit: palpate_belief::fit::FitParams,
     /// Where the scenario was loaded from (set by [`Scenario::load`]).
     #[serde(skip)]
     pub source: PathBuf,
@@ -291,10 +329,36 @@ impl Scenario {
                 return invalid(field, "must be at least 1");
             }
         }
-        non_negative("camera.noise.depth_stddev_m", c.noise.depth_stddev_m)?;
-        if !(0.0..1.0).contains(&c.noise.dropout_probability) {
-            return invalid("camera.noise.dropout_probability", "must lie in [0, 1)");
+        let n = &c.noise;
+        non_negative("camera.noise.depth_noise_per_m", n.depth_noise_per_m)?;
+        if !(n.max_incidence_rad > 0.0 && n.max_incidence_rad <= std::f64::consts::FRAC_PI_2) {
+            return invalid("camera.noise.max_incidence_rad", "must lie in (0, pi/2]");
         }
+        non_negative("camera.noise.min_range_m", n.min_range_m)?;
+        if !(n.max_range_m.is_finite() && n.max_range_m > n.min_range_m) {
+            return invalid(
+                "camera.noise.max_range_m",
+                "must be finite and > min_range_m",
+            );
+        }
+        // The sections of the other crates check themselves; their errors
+        // name the field inside the section.
+        let section = |name: &str, result: Result<(), String>| {
+            result.map_err(|reason| ScenarioError::invalid(path, name, reason))
+        };
+        section(
+            "observation",
+            self.observation.validate().map_err(|e| e.to_string()),
+        )?;
+        section("belief", self.belief.validate().map_err(|e| e.to_string()))?;
+        section(
+            "planner",
+            self.planner.validate().map_err(|e| e.to_string()),
+        )?;
+        section(
+            "testbed",
+            self.testbed.validate().map_err(|e| e.to_string()),
+        )?;
         if self.trials.is_empty() {
             return invalid("trials", "at least one trial is needed");
         }

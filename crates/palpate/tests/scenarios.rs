@@ -56,7 +56,7 @@ fn the_reference_scenario_holds_table_one() {
 
 #[test]
 fn an_unknown_field_names_file_line_and_field() {
-    let text = reference_text().replace("fx = 525.0", "fx = 525.0\nfocal = 1.0");
+    let text = reference_text().replace("fx = 570.3", "fx = 570.3\nfocal = 1.0");
     let err = parse(&text).unwrap_err();
     let message = err.to_string();
     assert!(message.contains("mutated.toml"), "{message}");
@@ -100,7 +100,7 @@ fn a_missing_field_names_its_table() {
 fn out_of_domain_values_name_the_field() {
     let cases = [
         ("mass_kg = 0.35", "mass_kg = -1.0", "object.mass_kg"),
-        ("fx = 525.0", "fx = 0.0", "camera.fx"),
+        ("fx = 570.3", "fx = 0.0", "camera.fx"),
         ("angular = 0.054883", "angular = 1.5", "trials[11].angular"),
         (
             "max_iterations = 10",
@@ -113,9 +113,9 @@ fn out_of_domain_values_name_the_field() {
             "table.half_extents[1]",
         ),
         (
-            "dropout_probability = 0.0",
-            "dropout_probability = 1.0",
-            "camera.noise.dropout_probability",
+            "max_range_m = 3.5",
+            "max_range_m = 0.1",
+            "camera.noise.max_range_m",
         ),
         (
             "arm_joint_4 = 2.0",
@@ -125,7 +125,7 @@ fn out_of_domain_values_name_the_field() {
     ];
     for (from, to, field) in cases {
         let text = reference_text().replacen(from, to, 1);
-        assert_ne!(text, reference_text(), "{from} not in the reference file");
+        assert!(text != reference_text(), "{from} not in the reference file");
         let err = parse(&text).unwrap_err();
         assert!(
             matches!(&err, ScenarioError::Invalid { field: f, .. } if f == field),
@@ -174,4 +174,48 @@ fn a_file_that_does_not_exist_is_a_read_error() {
     let err = Scenario::load(Path::new("/nonexistent/scenario.toml")).unwrap_err();
     assert!(matches!(err, ScenarioError::Read { .. }));
     assert!(err.to_string().contains("/nonexistent/scenario.toml"));
+}
+
+#[test]
+fn the_parameter_sections_reject_unknown_and_bad_fields() {
+    let text = reference_text().replace("hypotheses = 5", "hypotheses = 5\nhypothesis = 3");
+    let message = parse(&text).unwrap_err().to_string();
+    assert!(
+        message.contains("mutated.toml") && message.contains("belief.hypothesis"),
+        "{message}"
+    );
+
+    let text = reference_text().replace("particles = 10000", "particles = 0");
+    let err = parse(&text).unwrap_err();
+    assert!(
+        matches!(&err, ScenarioError::Invalid { field, .. } if field == "belief"),
+        "{err}"
+    );
+    assert!(err.to_string().contains("particles"), "{err}");
+
+    let text = reference_text().replace("d_max_m = 0.10", "d_max_m = -0.1");
+    let err = parse(&text).unwrap_err();
+    assert!(
+        err.to_string().contains("observation") && err.to_string().contains("d_max_m"),
+        "{err}"
+    );
+}
+
+#[test]
+fn the_parameter_sections_hold_the_authors_values() {
+    let scenario = Scenario::load(&scenarios_dir().join("justin_mug.toml")).unwrap();
+    assert_eq!(
+        (scenario.observation.lambda, scenario.observation.d_max_m),
+        (1.0, 0.10)
+    );
+    assert_eq!(
+        (scenario.belief.particles, scenario.belief.hypotheses),
+        (10_000, 5)
+    );
+    assert_eq!(
+        (scenario.planner.local_passes, scenario.planner.local_shrink),
+        (3, 0.7)
+    );
+    assert_eq!(scenario.testbed.finger_torque_guard_nm, 0.3);
+    assert_eq!(scenario.testbed.friction, scenario.object.friction);
 }
