@@ -24,7 +24,7 @@ fn params() -> FitParams {
     }
 }
 
-/// Renders the mug at `truth` from 0.8 m, `elevation` above the horizontal,
+/// Renders the mug at `truth` from 0.8 m, 30 deg above the horizontal,
 /// seen from the world azimuth `azimuth`.
 fn render(
     model: &ObjectModel,
@@ -32,8 +32,21 @@ fn render(
     azimuth: Real,
     seed: u64,
 ) -> (PointCloud, Point3<Real>) {
+    render_from(model, truth, 0.8, 30.0_f64.to_radians(), azimuth, seed)
+}
+
+/// Renders the mug at `truth` from `distance`, `elevation` above the
+/// horizontal, seen from the world azimuth `azimuth`.
+fn render_from(
+    model: &ObjectModel,
+    truth: &Pose,
+    distance: Real,
+    elevation: Real,
+    azimuth: Real,
+    seed: u64,
+) -> (PointCloud, Point3<Real>) {
     let target = truth * Point3::new(0.0, 0.0, BODY_HEIGHT / 2.0);
-    let camera = Camera::looking_at(target, 0.8, 30.0_f64.to_radians(), azimuth);
+    let camera = Camera::looking_at(target, distance, elevation, azimuth);
     let scene = Scene {
         mesh: model.mesh(),
         world_from_object: *truth,
@@ -64,13 +77,25 @@ fn error(a: &Pose, b: &Pose) -> (Real, Real) {
 #[test]
 fn belief_mean_is_within_1cm_5deg_without_calibration_error() {
     let model = mug();
-    for (k, yaw) in [0.7, 2.9, -2.0].into_iter().enumerate() {
+    let side_on = std::f64::consts::FRAC_PI_2;
+    // (yaw, distance, elevation, camera azimuth): three yaws with the handle
+    // side-on from 0.8 m, and the testbed's default view (camera at
+    // (0, 0, 1.6) looking at (0.7, 0, 0.7): 1.14 m away, 52 deg down).
+    let views = [
+        (0.7, 0.8, 30.0_f64, 0.7 + side_on),
+        (2.9, 0.8, 30.0, 2.9 + side_on),
+        (-2.0, 0.8, 30.0, -2.0 + side_on),
+        (1.9, 1.14, 52.0, std::f64::consts::PI),
+        (3.1, 1.14, 52.0, std::f64::consts::PI),
+    ];
+    for (k, (yaw, distance, elevation, azimuth)) in views.into_iter().enumerate() {
         let truth = mug_on_table(0.6, -0.1, yaw);
-        // The camera sees the handle side-on (azimuth 90 deg from it).
-        let (cloud, eye) = render(
+        let (cloud, eye) = render_from(
             model,
             &truth,
-            yaw + std::f64::consts::FRAC_PI_2,
+            distance,
+            elevation.to_radians(),
+            azimuth,
             10 + k as u64,
         );
         let outcome = fit(model, &cloud, &eye, 20 + k as u64);
@@ -79,10 +104,10 @@ fn belief_mean_is_within_1cm_5deg_without_calibration_error() {
         let belief = outcome.into_belief().expect("belief");
         assert_eq!(belief.len(), PARTICLES);
         let (dt, dr) = error(&belief.mean_pose(), &truth);
-        assert!(dt < 0.01, "yaw {yaw}: mean {dt} m from the truth");
+        assert!(dt < 0.01, "view {k}: mean {dt} m from the truth");
         assert!(
             dr < 5.0_f64.to_radians(),
-            "yaw {yaw}: mean {} deg from the truth",
+            "view {k}: mean {} deg from the truth",
             dr.to_degrees()
         );
     }
@@ -179,17 +204,12 @@ fn hidden_handle_spreads_the_yaw() {
     .expect("fit")
     .particles;
     let errors = yaw_errors(&fits, yaw);
-    let beyond = |limit: Real| {
-        errors.iter().filter(|e| e.abs() > limit).count() as Real / errors.len() as Real
-    };
+    let spread = circular_std(&errors);
     assert!(
-        beyond(deg(30.0)) > 0.2,
-        "only {} of the fits beyond 30 deg",
-        beyond(deg(30.0))
+        spread > deg(15.0),
+        "the fits' yaw std is only {} deg",
+        spread.to_degrees()
     );
-    assert_eq!(
-        beyond(deg(120.0)),
-        0.0,
-        "a fit turned the handle towards the camera"
-    );
+    let beyond_120 = errors.iter().filter(|e| e.abs() > deg(120.0)).count();
+    assert_eq!(beyond_120, 0, "a fit turned the handle towards the camera");
 }

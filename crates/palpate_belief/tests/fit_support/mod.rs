@@ -23,10 +23,11 @@ pub const BODY_HEIGHT: Real = 0.10;
 pub const TABLE_Z: Real = 0.72;
 
 /// The scenario's mug, `scenarios/objects/mug.obj` (object frame: origin at
-/// the centre of the outer bottom, z up, handle towards +x), with a 3 mm
-/// grid whose 5 cm margin holds the mug's bounding sphere (the fit's
-/// free-space march stays in the grid) and builds quickly in a test. Built
-/// once per test binary.
+/// the centre of the outer bottom, z up, handle towards +x), with the
+/// scenario's 2 mm grid (a 3 mm grid's interpolation error, up to 1.5 mm at
+/// edges, trips the 1 mm free-space tolerance near the handle) and a 5 cm
+/// margin that holds the mug's bounding sphere (the fit's free-space march
+/// stays in the grid) and builds quickly. Built once per test binary.
 pub fn mug() -> &'static ObjectModel {
     static MUG: LazyLock<ObjectModel> = LazyLock::new(load_mug);
     &MUG
@@ -35,14 +36,15 @@ pub fn mug() -> &'static ObjectModel {
 fn load_mug() -> ObjectModel {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/objects/mug.obj");
     let options = SdfOptions {
-        cell_size_m: 0.003,
+        cell_size_m: 0.002,
         margin_m: 0.05,
         ..SdfOptions::default()
     };
     ObjectModel::load(&path, &options).expect("scenarios/objects/mug.obj")
 }
 
-/// A pinhole depth camera looking at a target.
+/// A pinhole depth camera looking at a target; depth noise `a z^2` and
+/// dropout beyond 75 deg incidence as in `palpate_testbed`'s camera.
 #[derive(Debug, Clone, Copy)]
 pub struct Camera {
     /// Optical centre in the world (m).
@@ -117,7 +119,8 @@ impl Scene<'_> {
                 let y = (v as Real + 0.5 - h as Real / 2.0) / focal;
                 let dir = (forward + x * right + y * down).normalize();
                 let mut best = Real::INFINITY;
-                // Table top, a finite rectangle.
+                let mut normal = Vector3::z();
+                // Table top, a finite rectangle, over the floor.
                 if dir.z < 0.0 {
                     let t = (TABLE_Z - camera.eye.z) / dir.z;
                     let p = camera.eye + t * dir;
@@ -136,10 +139,15 @@ impl Scene<'_> {
                             && t < best
                         {
                             best = t;
+                            normal = (tri[1] - tri[0]).cross(&(tri[2] - tri[0])).normalize();
                         }
                     }
                 }
-                if best.is_finite() {
+                // A structured-light sensor loses surfaces seen at grazing
+                // incidence (beyond 75 deg from the normal), like the
+                // testbed's camera.
+                let grazing = dir.dot(&normal).abs() < 75.0_f64.to_radians().cos();
+                if best.is_finite() && !grazing {
                     let depth = best * dir.dot(&forward);
                     let sigma = camera.noise_at_1m * depth * depth;
                     let noise = Normal::new(0.0, sigma)
