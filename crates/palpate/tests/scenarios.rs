@@ -219,3 +219,32 @@ fn the_parameter_sections_hold_the_authors_values() {
     assert_eq!(scenario.testbed.finger_torque_guard_nm, 0.3);
     assert_eq!(scenario.testbed.friction, scenario.object.friction);
 }
+
+#[test]
+fn the_camera_sees_the_mug_and_converts_for_the_testbed() {
+    let scenario = Scenario::load(&scenarios_dir().join("justin_mug.toml")).unwrap();
+    let camera = &scenario.camera;
+    let params = camera.testbed_params(7);
+    assert_eq!(params.world_from_camera, camera.world_from_camera.pose());
+    assert_eq!(
+        (params.fx, params.width, params.subsample, params.seed),
+        (camera.fx, 640, 4, 7)
+    );
+    // The mug's centre projects inside the image, in front of the camera
+    // and within the sensor's range.
+    let centre = scenario.world_from_object() * palpate_geometry::math::Point3::new(0.0, 0.0, 0.05);
+    let in_camera = camera.world_from_camera.pose().inverse() * centre;
+    assert!(in_camera.z > camera.noise.min_range_m && in_camera.z < camera.noise.max_range_m);
+    let u = camera.fx * in_camera.x / in_camera.z + camera.cx;
+    let v = camera.fy * in_camera.y / in_camera.z + camera.cy;
+    assert!(
+        (0.0..640.0).contains(&u) && (0.0..480.0).contains(&v),
+        "({u}, {v})"
+    );
+    let table = scenario.table.testbed_box();
+    assert_eq!(table.world_from_table.translation.vector.z, 0.375);
+    assert_eq!(
+        scenario.table.top_z(),
+        scenario.object.world_from_object.xyz[2]
+    );
+}
