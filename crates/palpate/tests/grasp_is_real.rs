@@ -112,3 +112,62 @@ fn a_grasp_off_the_mug_is_caught() {
         "{problems:?}"
     );
 }
+
+#[test]
+fn the_planner_finds_start_pregrasp_and_grasp_free() {
+    // The reach planner's own validity checker (table, object at the
+    // nominal pose, self-collision) must accept the start, the pre-grasp
+    // and the grasp, or no plan can begin or end there.
+    use palpate_planner::ValidityChecker;
+    use palpate_planner::reach::{Environment, RobotChecker, RobotGeometry};
+    use std::sync::Arc;
+
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/justin_mug.toml");
+    let scenario = Scenario::load(&path).unwrap();
+    let model = Arc::new(scenario.robot_model().unwrap());
+    // A coarser grid than the default keeps the test short; outside it the
+    // checker falls back to exact distances.
+    let sdf = SdfOptions {
+        cell_size_m: 0.004,
+        margin_m: 0.03,
+        ..SdfOptions::default()
+    };
+    let object = Arc::new(
+        ObjectModel::from_mesh(scenario.object_mesh().unwrap(), &scenario.object.mesh, &sdf)
+            .unwrap(),
+    );
+    let check = check_grasp(&scenario, &model, &object, &GraspCheckOptions::default()).unwrap();
+    let params = &scenario.planner;
+    let geometry = Arc::new(
+        RobotGeometry::new(
+            model.clone(),
+            &params.palm_link,
+            &params.global_chains,
+            params.self_collision_min_joints,
+        )
+        .unwrap(),
+    );
+    let table = scenario.table.testbed_box();
+    let checker = RobotChecker::new(
+        geometry,
+        Environment {
+            world_from_table: table.world_from_table,
+            table_half_extents: table.half_extents,
+            object,
+            world_from_object: scenario.world_from_object(),
+        },
+    );
+    let mut scratch = checker.new_scratch();
+    let start = scenario.start_configuration(&model);
+    let configurations = [
+        ("start", &start),
+        ("pre-grasp", &check.q_pregrasp),
+        (
+            "grasp (fingers stop 1 um short of touching)",
+            &check.q_grasp,
+        ),
+    ];
+    for (name, q) in configurations {
+        assert_eq!(checker.first_collision(q, &mut scratch), None, "{name}");
+    }
+}
