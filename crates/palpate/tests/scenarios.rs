@@ -248,3 +248,16 @@ fn the_camera_sees_the_mug_and_converts_for_the_testbed() {
         scenario.object.world_from_object.xyz[2]
     );
 }
+
+#[test]
+fn a_urdf_that_does_not_load_names_the_field_and_the_file() {
+    // The mesh exists but is not a URDF.
+    let text = reference_text().replace("robots/justin.urdf", "objects/mug.obj");
+    let err = parse(&text).unwrap().robot_model().unwrap_err();
+    assert!(matches!(err, ScenarioError::Robot { .. }), "{err}");
+    let message = err.to_string();
+    assert!(
+        message.contains("robot.urdf") && message.contains("mug.obj"),
+        "{message}"
+    );
+}
