@@ -54,8 +54,10 @@ pub enum ObjectMode {
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TestbedParams {
-    /// Physics and control period (s). Default 0.002 (500 Hz): the joint PD
-    /// law and the torque guards run at this rate.
+    /// Physics and control period (s). Default 0.004 (250 Hz): the joint PD
+    /// law, the torque filter and the guards run at this rate. Chosen for
+    /// speed (docs/decisions.md); the joint motors are implicit, so smaller
+    /// steps change accuracy, not stability.
     pub time_step_secs: f64,
     /// Constraint-solver iterations (substeps) per step. Default 4 (rapier's).
     pub solver_iterations: usize,
@@ -117,7 +119,7 @@ pub struct TestbedParams {
 impl Default for TestbedParams {
     fn default() -> Self {
         Self {
-            time_step_secs: 0.002,
+            time_step_secs: 0.004,
             solver_iterations: 4,
             finger_torque_guard_nm: 0.3,
             arm_torque_guard_nm: 6.0,

@@ -4,8 +4,8 @@
 //!
 //! `palpate_kinematics::Model` describes the same robot for planning but not
 //! its inertials; the testbed reads the URDF itself (with urdf-rs) so that the
-//! physics model is complete, and [`RobotSpec::check_against_model`] makes sure
-//! both agree on the joints and the order of the configuration vector.
+//! physics model is complete; the testbed checks that both agree on the
+//! joints and the order of the configuration vector.
 
 use std::path::{Path, PathBuf};
 

@@ -387,6 +387,16 @@ impl Testbed {
         self.step_tracking(&q, &zeros, None).1.tau
     }
 
+    /// Steps once with the motors tracking `q` (no velocity feed-forward) and
+    /// returns the sensed external torques, as [`Testbed::external_joint_torques`].
+    /// No guard is watched: this is the low-level command a driver's own loop
+    /// would send.
+    pub fn step_toward(&mut self, q: &[Real]) -> Result<Vec<Real>, TestbedError> {
+        self.check_configuration("q", q)?;
+        let zeros = vec![0.0; q.len()];
+        Ok(self.step_tracking(q, &zeros, None).1.tau)
+    }
+
     /// Follows a time-parameterised trajectory the way a robot driver does:
     /// at every step the joint PD law tracks the trajectory (position and its
     /// velocity as feed-forward) and the external torque of every actuated

@@ -116,3 +116,12 @@ fn closing_on_nothing_reports_too_few_contacts() {
     assert!(report.quality.is_none());
     assert!(report.fingers_stopped);
 }
+
+#[test]
+fn the_same_closure_gives_the_same_report() {
+    let run = || {
+        let (mut testbed, s) = at_pregrasp([0.0; 3]);
+        testbed.close_hand(&s.grasp).unwrap()
+    };
+    assert_eq!(run(), run());
+}

@@ -64,6 +64,44 @@ fn static_load_on_a_finger_joint_reads_within_five_percent() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+#[test]
+fn a_saturated_motor_pressing_on_a_fixed_box_reads_its_torque_limit() {
+    let dir = std::env::temp_dir().join(format!("palpate_testbed_sat_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = dir.join("finger.urdf");
+    std::fs::write(&urdf, FINGER).unwrap();
+    // A glued cube just above the link's top face, 0.15 m out: lifting the
+    // link (negative angle about +y) presses it against the cube.
+    let setup = common::setup(
+        &urdf,
+        common::cube_mesh(0.01),
+        pose_from_xyz_rpy([0.15, 0.0, 0.5205], [0.0; 3]),
+        common::far_table(),
+        TestbedParams::default(),
+    );
+    let limit = setup.params.finger_gains.max_torque_nm;
+    let mut testbed = Testbed::new(setup).unwrap();
+    let trajectory = JointTrajectory {
+        times_secs: vec![0.0, 0.5],
+        configurations: vec![vec![0.0], vec![-0.5]],
+    };
+    let report = testbed.execute(&trajectory).unwrap();
+    assert!(!report.completed, "the cube stops the link");
+    // Hold the far target: the motor saturates at its limit, and the contact
+    // torque balances it (the joint sees the contact pushing it back).
+    testbed.set_configuration(&[0.0]).unwrap();
+    let mut torque = 0.0;
+    for k in 0..400 {
+        let target = -(0.5f64).min(0.01 * f64::from(k));
+        torque = testbed.step_toward(&[target]).unwrap()[0];
+    }
+    assert!(
+        ((torque.abs() - limit) / limit).abs() < 0.05,
+        "read {torque} Nm against a {limit} Nm motor limit"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// The index fingertip at q = 0 and its pad normal.
 fn index_pad(testbed: &Testbed) -> (Vector3<f64>, Vector3<f64>) {
     let tip = testbed.link_pose("index_tip").unwrap();
@@ -112,6 +150,36 @@ fn finger_swept_into_a_fixed_box_trips_that_finger_only() {
     // The guard stops the finger near the box, well before the sweep's end.
     let (_, q_stop) = report.traversed.last().unwrap();
     assert!(q_stop[joint(&testbed, "index_joint_1")] < 0.6);
+}
+
+#[test]
+fn a_finger_swept_into_the_table_senses_the_environment() {
+    let probe = common::justin_with_cube(pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]), 0.02);
+    let (tip, normal) = index_pad(&probe);
+    let half = 0.008;
+    let table = palpate_testbed::TableBox {
+        world_from_table: Pose::from_parts(
+            Translation3::from(tip + normal * (0.012 + half)),
+            UnitQuaternion::identity(),
+        ),
+        half_extents: Vector3::repeat(half),
+    };
+    let mut testbed = Testbed::new(common::setup(
+        &common::justin_urdf(),
+        common::cube_mesh(0.02),
+        pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]),
+        table,
+        TestbedParams::default(),
+    ))
+    .unwrap();
+    let trajectory = sweep(&testbed, &[("index_joint_1", 0.8)], 1.0);
+    let report = testbed.execute(&trajectory).unwrap();
+    assert!(!report.completed);
+    assert!(!report.contacts.is_empty());
+    for c in &report.contacts {
+        assert_eq!(c.chain, "index", "{c:?}");
+        assert!(!c.with_object, "the table is not the object: {c:?}");
+    }
 }
 
 #[test]
@@ -186,6 +254,35 @@ fn teleported_links_sit_where_the_kinematic_model_puts_them() {
     for (a, b) in measured.iter().zip(&q) {
         assert!((a - b).abs() < 1e-9);
     }
+}
+
+#[test]
+fn a_model_of_another_robot_is_refused() {
+    let dir = std::env::temp_dir().join(format!("palpate_testbed_mm_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = dir.join("finger.urdf");
+    std::fs::write(&urdf, FINGER).unwrap();
+    let mut setup = common::setup(
+        &common::justin_urdf(),
+        common::cube_mesh(0.02),
+        pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]),
+        common::far_table(),
+        TestbedParams::default(),
+    );
+    setup.urdf_path = urdf;
+    let err = Testbed::new(setup).unwrap_err();
+    assert!(err.to_string().contains("disagree"), "{err}");
+    let mut missing = common::setup(
+        &common::justin_urdf(),
+        common::cube_mesh(0.02),
+        Pose::identity(),
+        common::far_table(),
+        TestbedParams::default(),
+    );
+    missing.urdf_path = dir.join("nope.urdf");
+    let err = Testbed::new(missing).unwrap_err();
+    assert!(err.to_string().contains("nope.urdf"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
