@@ -34,6 +34,11 @@ const GRAVITY: Real = 9.81;
 /// 2 mm prediction) rather than rapier's metre-sized default.
 const LENGTH_UNIT_M: Real = 0.1;
 
+/// Speculative contact margin (m). rapier's default (2 mm at this length
+/// unit) takes in ~150 triangles of the finely tessellated mug per fingertip
+/// and makes the grasping step 3x slower; a finger moves ~0.4 mm per step.
+const PREDICTION_DISTANCE_M: Real = 0.0005;
+
 /// Largest gap (rad or m, per joint) between the robot and the first waypoint
 /// of a trajectory it is asked to execute: a driver refuses to jump.
 const START_TOLERANCE: Real = 0.05;
@@ -171,6 +176,7 @@ impl Testbed {
             // torque sensing needs every contact's friction force.
             friction_model: FrictionModel::Coulomb,
             warmstart_joints: true,
+            normalized_prediction_distance: PREDICTION_DISTANCE_M / LENGTH_UNIT_M,
             ..IntegrationParameters::default()
         };
 
