@@ -11,33 +11,44 @@
 //! lookup per object sample and particle, whatever the number of
 //! configurations.
 
-use palpate_geometry::math::{Point3, Pose, Vector3};
+use palpate_geometry::math::{Matrix3, Point3, Pose, Vector3};
 use palpate_kinematics::{CollisionGeometry, CollisionShape};
 
 /// Largest number of voxels a grid may hold; beyond it the voxel edge grows
 /// (documented in `BeliefParams::sweep_voxel_m`).
 pub(crate) const MAX_VOXELS: usize = 1 << 23;
 
-/// A world-frame voxel grid of configuration counts.
-#[derive(Debug, Clone)]
-pub(crate) struct SweptOccupancy {
+/// Where the voxels are: the grid's corner, voxel edge and node counts.
+#[derive(Debug, Clone, Copy)]
+struct Frame {
     origin: Point3<f64>,
     voxel: f64,
     dims: [usize; 3],
-    count: Vec<u16>,
-    /// The configuration that last counted each voxel (+1), so that two
-    /// links covering a voxel at one configuration count once.
-    stamp: Vec<u16>,
-    /// True once any voxel has a count.
-    any: bool,
-    /// Coarse blocks of `BLOCK^3` voxels: true when the block or one of its
-    /// 26 neighbours holds a counted voxel (filled by `finish`).
-    near: Vec<bool>,
-    blocks: [usize; 3],
 }
 
-/// Edge of a coarse block, in voxels.
+/// Edge of a block, in voxels: voxels are stored in blocks of `BLOCK^3`,
+/// allocated only where the robot is, so that the lookups of a scan touch a
+/// few hundred kilobytes instead of a dense grid of megabytes.
 const BLOCK: usize = 8;
+const BLOCK_VOXELS: usize = BLOCK * BLOCK * BLOCK;
+
+/// A world-frame voxel grid: per voxel, the number of configurations at
+/// which it lies inside the (shrunk) robot, saturating at 255.
+#[derive(Debug, Clone)]
+pub(crate) struct SweptOccupancy {
+    frame: Frame,
+    blocks: [usize; 3],
+    /// Per block: 0 when empty, else 1 + its index in the pool.
+    table: Vec<u32>,
+    /// The pool of allocated blocks, `BLOCK_VOXELS` counts each.
+    cells: Vec<u8>,
+    /// Parallel to `cells`: the configuration (+1) that last counted each
+    /// voxel, so that two links covering it at one configuration count once.
+    stamp: Vec<u16>,
+    /// Per block: true when it or one of its 26 neighbours is allocated
+    /// (filled by `finish`).
+    near: Vec<bool>,
+}
 
 /// One robot shape placed in the world at one configuration, to rasterise.
 pub(crate) struct PlacedShape<'a> {
@@ -70,44 +81,65 @@ impl SweptOccupancy {
         }
         let side = n(voxel);
         let origin = centre - Vector3::repeat(0.5 * side as f64 * voxel);
-        let total = side * side * side;
         let blocks = side.div_ceil(BLOCK);
         Self {
-            origin,
-            voxel,
-            dims: [side; 3],
-            count: vec![0; total],
-            stamp: vec![0; total],
-            any: false,
-            near: vec![false; blocks * blocks * blocks],
+            frame: Frame {
+                origin,
+                voxel,
+                dims: [side; 3],
+            },
             blocks: [blocks; 3],
+            table: vec![0; blocks * blocks * blocks],
+            cells: Vec::new(),
+            stamp: Vec::new(),
+            near: Vec::new(),
         }
     }
 
-    /// Edge (m) of a coarse block: every point within this distance of a
-    /// point `p` with `!is_near(p)` has count 0.
+    /// Edge (m) of a block: every point within this distance of a point `p`
+    /// with `!is_near(p)` has count 0.
     pub(crate) fn block_m(&self) -> f64 {
-        BLOCK as f64 * self.voxel
+        BLOCK as f64 * self.frame.voxel
     }
 
-    /// Fills the coarse mask once every configuration is added.
+    /// The pool index of voxel `(i, j, k)`, allocating its block.
+    fn cell_mut(&mut self, i: usize, j: usize, k: usize) -> usize {
+        let [bx, by, _] = self.blocks;
+        let b = ((k / BLOCK) * by + j / BLOCK) * bx + i / BLOCK;
+        if self.table[b] == 0 {
+            self.cells.resize(self.cells.len() + BLOCK_VOXELS, 0);
+            self.stamp.resize(self.stamp.len() + BLOCK_VOXELS, 0);
+            self.table[b] = u32::try_from(self.cells.len() / BLOCK_VOXELS)
+                .expect("MAX_VOXELS keeps the pool within u32 blocks");
+        }
+        let local = ((k % BLOCK) * BLOCK + j % BLOCK) * BLOCK + i % BLOCK;
+        (self.table[b] as usize - 1) * BLOCK_VOXELS + local
+    }
+
+    /// Counts the voxels inside any of `shapes` (all at configuration number
+    /// `config`, counted at most once per voxel).
+    pub(crate) fn add_configuration(&mut self, config: usize, shapes: &[PlacedShape<'_>]) {
+        let stamp = u16::try_from(config + 1).unwrap_or(u16::MAX);
+        let frame = self.frame;
+        for shape in shapes {
+            rasterise(&frame, shape, |i, j, k| {
+                let c = self.cell_mut(i, j, k);
+                if self.stamp[c] != stamp {
+                    self.stamp[c] = stamp;
+                    self.cells[c] = self.cells[c].saturating_add(1);
+                }
+            });
+        }
+    }
+
+    /// Fills the neighbourhood mask once everything is added.
     pub(crate) fn finish(&mut self) {
         let [bx, by, bz] = self.blocks;
-        let mut occupied = vec![false; bx * by * bz];
-        for k in 0..self.dims[2] {
-            for j in 0..self.dims[1] {
-                let row = (k * self.dims[1] + j) * self.dims[0];
-                for i in 0..self.dims[0] {
-                    if self.count[row + i] > 0 {
-                        occupied[((k / BLOCK) * by + j / BLOCK) * bx + i / BLOCK] = true;
-                    }
-                }
-            }
-        }
+        self.near = vec![false; bx * by * bz];
         for k in 0..bz {
             for j in 0..by {
                 for i in 0..bx {
-                    if !occupied[(k * by + j) * bx + i] {
+                    if self.table[(k * by + j) * bx + i] == 0 {
                         continue;
                     }
                     for nk in k.saturating_sub(1)..(k + 2).min(bz) {
@@ -124,112 +156,155 @@ impl SweptOccupancy {
         self.stamp = Vec::new();
     }
 
-    /// False when no counted voxel lies within [`Self::block_m`] of `p`
-    /// (cheap: one lookup in the coarse mask). Valid after `finish`.
-    #[inline]
-    pub(crate) fn is_near(&self, p: &Point3<f64>) -> bool {
-        let mut index = [0usize; 3];
-        let block = self.block_m();
-        for a in 0..3 {
-            let f = (p[a] - self.origin[a]) / block;
-            if f.is_nan() || f < -1.0 || f >= self.blocks[a] as f64 + 1.0 {
-                return false;
-            }
-            // Just outside the grid, the border block's mask answers.
-            index[a] = (f.max(0.0) as usize).min(self.blocks[a] - 1);
-        }
-        self.near[(index[2] * self.blocks[1] + index[1]) * self.blocks[0] + index[0]]
-    }
-
-    /// Counts the voxels inside any of `shapes` (all at configuration number
-    /// `config`, counted at most once per voxel).
-    pub(crate) fn add_configuration(&mut self, config: usize, shapes: &[PlacedShape<'_>]) {
-        let stamp = u16::try_from(config + 1).unwrap_or(u16::MAX);
-        for shape in shapes {
-            self.rasterise(shape, stamp);
-        }
-    }
-
-    /// The count of the voxel holding `p` (0 outside the grid).
-    #[inline]
-    pub(crate) fn count_at(&self, p: &Point3<f64>) -> u16 {
-        let mut index = [0usize; 3];
-        for a in 0..3 {
-            let f = (p[a] - self.origin[a]) / self.voxel;
-            // NaN (a non-finite particle) is outside, like any stray point.
-            if f.is_nan() || f < 0.0 || f >= self.dims[a] as f64 {
-                return 0;
-            }
-            index[a] = f as usize;
-        }
-        self.count[(index[2] * self.dims[1] + index[1]) * self.dims[0] + index[0]]
-    }
-
     /// True when no voxel was counted: nothing can penetrate.
     pub(crate) fn is_empty(&self) -> bool {
-        !self.any
+        self.cells.is_empty()
     }
 
-    fn rasterise(&mut self, shape: &PlacedShape<'_>, stamp: u16) {
-        let Some(local) = ShrunkShape::new(shape.geometry, shape.tolerance) else {
-            return;
-        };
-        let world_from_shape = &shape.world_from_shape;
-        // World AABB of the shape from its local box's corners.
-        let h = local.half_box();
-        let mut lo = Vector3::repeat(f64::INFINITY);
-        let mut hi = Vector3::repeat(f64::NEG_INFINITY);
-        for corner in 0..8 {
-            let c = Point3::new(
-                if corner & 1 == 0 { -h.x } else { h.x },
-                if corner & 2 == 0 { -h.y } else { h.y },
-                if corner & 4 == 0 { -h.z } else { h.z },
-            );
-            let w = world_from_shape * c;
-            lo = lo.inf(&w.coords);
-            hi = hi.sup(&w.coords);
+    /// The affine map from a frame `b` into continuous voxel coordinates
+    /// (voxel `i` spans `[i, i + 1)`), for `world_from_b`: one matrix-vector
+    /// product per point instead of a pose transform, a subtraction and
+    /// three divisions.
+    pub(crate) fn voxel_map(&self, world_from_b: &Pose) -> VoxelMap {
+        let inv = 1.0 / self.frame.voxel;
+        VoxelMap {
+            linear: world_from_b.rotation.to_rotation_matrix().into_inner() * inv,
+            offset: (world_from_b.translation.vector - self.frame.origin.coords) * inv,
         }
-        // Voxel index ranges whose centres may lie inside (y and z rows).
-        let range = |a: usize| -> Option<(usize, usize)> {
-            let first = ((lo[a] - self.origin[a]) / self.voxel - 0.5)
-                .ceil()
-                .max(0.0);
-            let last = ((hi[a] - self.origin[a]) / self.voxel - 0.5)
-                .floor()
-                .min(self.dims[a] as f64 - 1.0);
-            (first <= last).then_some((first as usize, last as usize))
-        };
-        let (Some((j0, j1)), Some((k0, k1)), Some(_)) = (range(1), range(2), range(0)) else {
-            return;
-        };
-        let shape_from_world = world_from_shape.inverse();
-        // Each row is the world line (x, y_j, z_k); in the shape frame it is
-        // `o + t d` with `t` the world x.
-        let d = shape_from_world.rotation * Vector3::x();
-        for k in k0..=k1 {
-            let z = self.origin.z + (k as f64 + 0.5) * self.voxel;
-            for j in j0..=j1 {
-                let y = self.origin.y + (j as f64 + 0.5) * self.voxel;
-                let o = shape_from_world * Point3::new(0.0, y, z);
-                let Some((t0, t1)) = local.line_interval(&o.coords, &d) else {
-                    continue;
-                };
-                let first = ((t0 - self.origin.x) / self.voxel - 0.5).ceil().max(0.0);
-                let last = ((t1 - self.origin.x) / self.voxel - 0.5)
-                    .floor()
-                    .min(self.dims[0] as f64 - 1.0);
-                if first > last {
-                    continue;
-                }
-                let row = (k * self.dims[1] + j) * self.dims[0];
-                for i in first as usize..=last as usize {
-                    let v = row + i;
-                    if self.stamp[v] != stamp {
-                        self.stamp[v] = stamp;
-                        self.count[v] = self.count[v].saturating_add(1);
-                        self.any = true;
-                    }
-                }
+    }
+
+    /// The count of the voxel at voxel coordinates `v` (0 outside the grid
+    /// or in an empty block).
+    #[inline]
+    pub(crate) fn at_voxel(&self, v: &Vector3<f64>) -> u8 {
+        let d = self.frame.dims;
+        // `!(x >= 0)` is also true for NaN: a non-finite particle reads 0.
+        if !(v.x >= 0.0 && v.y >= 0.0 && v.z >= 0.0)
+            || v.x >= d[0] as f64
+            || v.y >= d[1] as f64
+            || v.z >= d[2] as f64
+        {
+            return 0;
+        }
+        let (i, j, k) = (v.x as usize, v.y as usize, v.z as usize);
+        let [bx, by, _] = self.blocks;
+        let t = self.table[((k / BLOCK) * by + j / BLOCK) * bx + i / BLOCK] as usize;
+        if t == 0 {
+            return 0;
+        }
+        let local = ((k % BLOCK) * BLOCK + j % BLOCK) * BLOCK + i % BLOCK;
+        self.cells[(t - 1) * BLOCK_VOXELS + local]
+    }
+
+    /// False when no counted voxel lies within [`Self::block_m`]
+    /// of the point at voxel coordinates `v` (one lookup in the block
+    /// mask). Valid after `finish`.
+    #[inline]
+    pub(crate) fn is_near_voxel(&self, v: &Vector3<f64>) -> bool {
+        let b = self.blocks;
+        let f = v / BLOCK as f64;
+        if !(f.x >= -1.0 && f.y >= -1.0 && f.z >= -1.0)
+            || f.x >= b[0] as f64 + 1.0
+            || f.y >= b[1] as f64 + 1.0
+            || f.z >= b[2] as f64 + 1.0
+        {
+            return false;
+        }
+        // Just outside the grid, the border block's mask answers.
+        let c = |x: f64, n: usize| (x.max(0.0) as usize).min(n - 1);
+        self.near[(c(f.z, b[2]) * b[1] + c(f.y, b[1])) * b[0] + c(f.x, b[0])]
+    }
+
+    /// World-point versions of the lookups: the tests' oracle for the
+    /// voxel-map path.
+    #[cfg(test)]
+    fn voxel_of(&self, p: &Point3<f64>) -> Vector3<f64> {
+        (p.coords - self.frame.origin.coords) / self.frame.voxel
+    }
+
+    /// [`Self::at_voxel`] of a world point.
+    #[cfg(test)]
+    pub(crate) fn at(&self, p: &Point3<f64>) -> u8 {
+        self.at_voxel(&self.voxel_of(p))
+    }
+
+    /// [`Self::is_near_voxel`] of a world point.
+    #[cfg(test)]
+    pub(crate) fn is_near(&self, p: &Point3<f64>) -> bool {
+        self.is_near_voxel(&self.voxel_of(p))
+    }
+}
+
+/// An affine map into a grid's voxel coordinates (see
+/// [`SweptOccupancy::voxel_map`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct VoxelMap {
+    linear: Matrix3<f64>,
+    offset: Vector3<f64>,
+}
+
+impl VoxelMap {
+    /// The voxel coordinates of `p`.
+    #[inline]
+    pub(crate) fn apply(&self, p: &Point3<f64>) -> Vector3<f64> {
+        self.linear * p.coords + self.offset
+    }
+}
+
+/// Calls `visit(i, j, k)` for every voxel whose centre lies inside the
+/// shape (scanlines along world x: one line-shape intersection per row).
+fn rasterise(frame: &Frame, shape: &PlacedShape<'_>, mut visit: impl FnMut(usize, usize, usize)) {
+    let Some(local) = ShrunkShape::new(shape.geometry, shape.tolerance) else {
+        return;
+    };
+    let world_from_shape = &shape.world_from_shape;
+    // World AABB of the shape from its local box's corners.
+    let h = local.half_box();
+    let mut lo = Vector3::repeat(f64::INFINITY);
+    let mut hi = Vector3::repeat(f64::NEG_INFINITY);
+    for corner in 0..8 {
+        let c = Point3::new(
+            if corner & 1 == 0 { -h.x } else { h.x },
+            if corner & 2 == 0 { -h.y } else { h.y },
+            if corner & 4 == 0 { -h.z } else { h.z },
+        );
+        let w = world_from_shape * c;
+        lo = lo.inf(&w.coords);
+        hi = hi.sup(&w.coords);
+    }
+    let (origin, voxel, dims) = (frame.origin, frame.voxel, frame.dims);
+    // Voxel index ranges whose centres may lie inside.
+    let range = |a: usize, lo: f64, hi: f64| -> Option<(usize, usize)> {
+        let first = ((lo - origin[a]) / voxel - 0.5).ceil().max(0.0);
+        let last = ((hi - origin[a]) / voxel - 0.5)
+            .floor()
+            .min(dims[a] as f64 - 1.0);
+        (first <= last).then_some((first as usize, last as usize))
+    };
+    let (Some((j0, j1)), Some((k0, k1)), Some(_)) = (
+        range(1, lo.y, hi.y),
+        range(2, lo.z, hi.z),
+        range(0, lo.x, hi.x),
+    ) else {
+        return;
+    };
+    let shape_from_world = world_from_shape.inverse();
+    // Each row is the world line (x, y_j, z_k); in the shape frame it is
+    // `o + t d` with `t` the world x.
+    let d = shape_from_world.rotation * Vector3::x();
+    for k in k0..=k1 {
+        let z = origin.z + (k as f64 + 0.5) * voxel;
+        for j in j0..=j1 {
+            let y = origin.y + (j as f64 + 0.5) * voxel;
+            let o = shape_from_world * Point3::new(0.0, y, z);
+            let Some((t0, t1)) = local.line_interval(&o.coords, &d) else {
+                continue;
+            };
+            let Some((first, last)) = range(0, t0, t1) else {
+                continue;
+            };
+            for i in first..=last {
+                visit(i, j, k);
             }
         }
     }
@@ -429,12 +504,12 @@ mod tests {
                 // A voxel centre near the shape.
                 let idx: [usize; 3] = std::array::from_fn(|_| rng.random_range(15..45));
                 let centre = Point3::from(
-                    grid.origin.coords
-                        + Vector3::from_fn(|a, _| (idx[a] as f64 + 0.5) * grid.voxel),
+                    grid.frame.origin.coords
+                        + Vector3::from_fn(|a, _| (idx[a] as f64 + 0.5) * grid.frame.voxel),
                 );
                 let local = placed.world_from_shape.inverse() * centre;
                 let expected = inside(geometry, 0.003, &local);
-                if (grid.count_at(&centre) > 0) != expected {
+                if (grid.at(&centre) > 0) != expected {
                     wrong += 1;
                 }
             }
@@ -468,10 +543,39 @@ mod tests {
             for _ in 0..20 {
                 let d = Vector3::from_fn(|_, _| rng.random_range(-1.0..1.0));
                 let q = p + d.normalize() * block * rng.random::<f64>();
-                assert_eq!(grid.count_at(&q), 0, "{p} far, but {q} counted");
+                assert_eq!(grid.at(&q), 0, "{p} far, but {q} counted");
             }
         }
         assert!(far > 1000 && near > 10, "far {far}, near {near}");
+    }
+
+    #[test]
+    fn voxel_map_agrees_with_world_lookups() {
+        let shape = CollisionShape {
+            link_from_shape: Pose::identity(),
+            geometry: CollisionGeometry::Cylinder {
+                radius: 0.02,
+                length: 0.05,
+            },
+        };
+        let mut grid = SweptOccupancy::new(Point3::new(0.3, 0.0, 0.1), 0.06, 0.0025);
+        let at = pose_from_xyz_rpy([0.3, 0.0, 0.1], [0.5, 0.0, 0.2]);
+        grid.add_configuration(0, &[PlacedShape::new(&at, &shape, 0.002)]);
+        grid.finish();
+        let world_from_b = pose_from_xyz_rpy([0.25, -0.05, 0.12], [0.1, -0.4, 2.0]);
+        let map = grid.voxel_map(&world_from_b);
+        let mut rng = seeded_rng(13);
+        for _ in 0..5000 {
+            let p = Point3::from(Vector3::from_fn(|_, _| rng.random_range(-0.1..0.1)));
+            let w = world_from_b * p;
+            let v = map.apply(&p);
+            // Points within a rounding error of a voxel face may differ.
+            let frac = v.map(|x| (x - x.round()).abs());
+            if frac.min() > 1e-9 {
+                assert_eq!(grid.at_voxel(&v), grid.at(&w));
+                assert_eq!(grid.is_near_voxel(&v), grid.is_near(&w));
+            }
+        }
     }
 
     #[test]
@@ -486,9 +590,9 @@ mod tests {
         grid.add_configuration(0, &[a, b]);
         let c = PlacedShape::new(&pose_from_xyz_rpy([0.01, 0.0, 0.0], [0.0; 3]), &shape, 0.0);
         grid.add_configuration(1, &[c]);
-        assert_eq!(grid.count_at(&Point3::new(0.005, 0.0, 0.0)), 2);
-        assert_eq!(grid.count_at(&Point3::new(-0.015, 0.0, 0.0)), 1);
-        assert_eq!(grid.count_at(&Point3::new(0.2, 0.0, 0.0)), 0);
-        assert_eq!(grid.count_at(&Point3::new(f64::NAN, 0.0, 0.0)), 0);
+        assert_eq!(grid.at(&Point3::new(0.005, 0.0, 0.0)), 2);
+        assert_eq!(grid.at(&Point3::new(-0.015, 0.0, 0.0)), 1);
+        assert_eq!(grid.at(&Point3::new(0.2, 0.0, 0.0)), 0);
+        assert_eq!(grid.at(&Point3::new(f64::NAN, 0.0, 0.0)), 0);
     }
 }

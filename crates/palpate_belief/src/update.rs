@@ -17,8 +17,8 @@
 //!   larger `contact_penetration_tolerance_m` instead (deeper is still a
 //!   contradiction: the object does not move);
 //! - touch: at the stop, each chain that sensed contact must have a link
-//!   sample within `touch_tolerance_m` of the object, else the same penalty
-//!   once (palpate's addition, see `BeliefParams::touch_tolerance_m`).
+//!   surface sample within `touch_tolerance_m` of the object, else the same
+//!   penalty once (palpate's addition, see `BeliefParams::touch_tolerance_m`).
 //!
 //! Probabilities are floored at `likelihood_floor` before the logarithm.
 //! Reading configurations: the first, then each one at which some sensor
@@ -67,22 +67,20 @@ struct Reading {
     contacted: bool,
 }
 
-/// A link's samples in world coordinates at the stop.
-struct PlacedLink {
-    points: Vec<Point3<f64>>,
-    centre: Point3<f64>,
-    radius: f64,
-}
-
 /// Everything the per-particle score needs, computed once per update.
 struct Prepared<'a> {
     object_model: &'a ObjectModel,
+    /// Centroid and bounding radius of the object (object frame), and the
+    /// range of the contact likelihood: a pad further than radius + d_max
+    /// from the centroid reads `h = 0`.
+    centroid: Point3<f64>,
+    reach_m: f64,
     readings: Vec<Reading>,
     /// The robot's swept volume, and the object samples tested against it.
     occupancy: SweptOccupancy,
     object: ObjectSamples,
-    /// Per contacted chain: its links at the stop near some particle.
-    touch: Vec<Vec<PlacedLink>>,
+    /// Per contacted chain: the samples of its links at the stop (world).
+    touch: Vec<Clusters>,
     /// The contribution shared by every particle: contacted sensors too far
     /// from every particle's object have `h = 0`.
     shared: ParticleScore,
@@ -192,14 +190,12 @@ fn select_configurations(markers: &[Vec<Point3<f64>>], spacing: f64, max: usize)
 }
 
 /// Surface samples of the object (object frame), grouped in clusters that
-/// each fit in a ball of radius `cluster_radius` around the cluster centre:
-/// a particle skips a cluster whose centre the swept volume's coarse mask
-/// calls far, and reads its points in memory order otherwise.
+/// each fit in a ball of radius `0.87 * cluster_edge` around the cluster
+/// centre: a particle skips a cluster whose centre the swept volume's block
+/// mask calls far, and reads its points in memory order otherwise.
 #[derive(Default)]
 struct ObjectSamples {
-    centres: Vec<Point3<f64>>,
-    ranges: Vec<std::ops::Range<usize>>,
-    points: Vec<Point3<f64>>,
+    clusters: Clusters,
 }
 
 impl ObjectSamples {
@@ -210,32 +206,14 @@ impl ObjectSamples {
         let target = (object.surface_area() / (spacing * spacing)).ceil() as usize;
         let draws = object.sample_surface(4 * target.max(1), &mut seeded_rng(0x5EED));
         let mut seen = HashSet::new();
-        let cell = |p: &Point3<f64>, edge: f64| p.coords.map(|v| (v / edge).floor() as i64);
-        let mut points: Vec<(Vector3<i64>, Point3<f64>)> = draws
+        let points = draws
             .into_iter()
             .map(|(p, _)| p)
-            .filter(|p| seen.insert(cell(p, spacing)))
-            .map(|p| (cell(&p, cluster_edge), p))
+            .filter(|p| seen.insert(p.coords.map(|v| (v / spacing).floor() as i64)))
             .collect();
-        // Stable sort by cluster cell: deterministic, and points of one
-        // cluster end up contiguous.
-        points.sort_by_key(|(c, _)| (c.z, c.y, c.x));
-        let mut out = Self::default();
-        let mut start = 0;
-        while start < points.len() {
-            let key = points[start].0;
-            let end = start
-                + points[start..]
-                    .iter()
-                    .take_while(|(c, _)| *c == key)
-                    .count();
-            out.centres
-                .push(Point3::from(key.map(|v| (v as f64 + 0.5) * cluster_edge)));
-            out.ranges.push(start..end);
-            start = end;
+        Self {
+            clusters: Clusters::new(points, cluster_edge),
         }
-        out.points = points.into_iter().map(|(_, p)| p).collect();
-        out
     }
 }
 
@@ -370,7 +348,27 @@ fn prepare<'a>(
         }
         occupancy.add_configuration(c, &shapes);
     }
+
     occupancy.finish();
+
+    let touch = if params.touch_tolerance_m >= 0.0 {
+        contacted_groups
+            .iter()
+            .map(|&g| {
+                let points = (0..robot.links.len())
+                    .filter(|&k| robot.links[k].group == Some(g))
+                    .flat_map(|k| {
+                        let pose = link_poses[stop][k];
+                        robot.links[k].samples.points.iter().map(move |p| pose * p)
+                    })
+                    .collect();
+                Clusters::new(points, TOUCH_CLUSTER_M)
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+
     let samples = if occupancy.is_empty() {
         ObjectSamples::default()
     } else {
@@ -378,34 +376,10 @@ fn prepare<'a>(
         // within the coarse mask's guarantee.
         ObjectSamples::new(object, params.object_sample_spacing_m, occupancy.block_m())
     };
-
-    let touch_slack = params.touch_tolerance_m.max(0.0);
-    let touch = if params.touch_tolerance_m >= 0.0 {
-        contacted_groups
-            .iter()
-            .map(|&g| {
-                (0..robot.links.len())
-                    .filter(|&k| robot.links[k].group == Some(g))
-                    .filter_map(|k| {
-                        let link = &robot.links[k];
-                        let pose = &link_poses[stop][k];
-                        let world_centre = pose * link.samples.centre;
-                        ((world_centre - centre).norm()
-                            <= reach + link.samples.radius + touch_slack)
-                            .then(|| PlacedLink {
-                                points: link.samples.points.iter().map(|p| pose * p).collect(),
-                                centre: world_centre,
-                                radius: link.samples.radius,
-                            })
-                    })
-                    .collect()
-            })
-            .collect()
-    } else {
-        Vec::new()
-    };
     Ok(Prepared {
         object_model: object,
+        centroid: object.centroid(),
+        reach_m: object.bounding_radius() + d_max,
         readings,
         occupancy,
         object: samples,
@@ -416,34 +390,93 @@ fn prepare<'a>(
     })
 }
 
-/// True when some sample of `link` lies within `tolerance` of the surface of
-/// the object at `object_from_world` (or inside it).
-fn touches(
-    link: &PlacedLink,
-    object: &ObjectModel,
-    object_from_world: &Pose,
-    tolerance: f64,
-) -> bool {
-    let c = object_from_world * link.centre;
-    if (c - object.centroid()).norm() > object.bounding_radius() + link.radius + tolerance {
-        return false;
+impl ObjectSamples {
+    /// The largest count of `grid` over the samples of the object at
+    /// `world_from_object`.
+    fn max_count(&self, grid: &SweptOccupancy, world_from_object: &Pose) -> u8 {
+        let mut count = 0;
+        let map = grid.voxel_map(world_from_object);
+        for (centre, range) in self.clusters.centres.iter().zip(&self.clusters.ranges) {
+            if !grid.is_near_voxel(&map.apply(centre)) {
+                continue;
+            }
+            for p in &self.clusters.points[range.clone()] {
+                count = count.max(grid.at_voxel(&map.apply(p)));
+            }
+        }
+        count
     }
-    // The signed distance is 1-Lipschitz: if the link's centre is further
-    // than its radius (plus a grid cell of interpolation slack), no sample
-    // can be within `tolerance`.
-    if object.grid_contains(&c)
-        && object.signed_distance(&c) > link.radius + tolerance + object.cell_size_m()
-    {
-        return false;
+}
+
+/// Edge (m) of the cells that group a contacted chain's link samples for
+/// the touch test.
+const TOUCH_CLUSTER_M: f64 = 0.01;
+
+/// Points grouped by cubic cells: each cell's points lie within
+/// `radius` of its centre, and are contiguous in `points`.
+#[derive(Default)]
+struct Clusters {
+    centres: Vec<Point3<f64>>,
+    ranges: Vec<std::ops::Range<usize>>,
+    points: Vec<Point3<f64>>,
+    radius: f64,
+}
+
+impl Clusters {
+    /// Groups `points` by cubic cells of edge `edge` (deterministic order).
+    fn new(points: Vec<Point3<f64>>, edge: f64) -> Self {
+        let cell = |p: &Point3<f64>| p.coords.map(|v| (v / edge).floor() as i64);
+        let mut keyed: Vec<(Vector3<i64>, Point3<f64>)> =
+            points.into_iter().map(|p| (cell(&p), p)).collect();
+        // Stable sort by cell: deterministic, each cell contiguous.
+        keyed.sort_by_key(|(c, _)| (c.z, c.y, c.x));
+        let mut out = Self {
+            radius: 0.5 * 3f64.sqrt() * edge,
+            ..Self::default()
+        };
+        let mut start = 0;
+        while start < keyed.len() {
+            let key = keyed[start].0;
+            let end = start + keyed[start..].iter().take_while(|(c, _)| *c == key).count();
+            out.centres
+                .push(Point3::from(key.map(|v| (v as f64 + 0.5) * edge)));
+            out.ranges.push(start..end);
+            start = end;
+        }
+        out.points = keyed.into_iter().map(|(_, p)| p).collect();
+        out
     }
-    let (lo, hi) = object.mesh_bounds();
-    link.points.iter().any(|p| {
-        let q = object_from_world * p;
-        // Outside the mesh's box inflated by the tolerance, the distance
-        // exceeds the tolerance: no query needed.
-        (0..3).all(|a| q[a] >= lo[a] - tolerance && q[a] <= hi[a] + tolerance)
-            && object.signed_distance(&q) <= tolerance
-    })
+
+    /// True when some point (world) lies within `tolerance` of the surface
+    /// of the object at `object_from_world`, or inside it.
+    fn touches(&self, object: &ObjectModel, object_from_world: &Pose, tolerance: f64) -> bool {
+        let (lo, hi) = object.mesh_bounds();
+        let in_box = |q: &Point3<f64>, slack: f64| {
+            (0..3).all(|a| q[a] >= lo[a] - slack && q[a] <= hi[a] + slack)
+        };
+        let slack = self.radius + tolerance;
+        for (centre, range) in self.centres.iter().zip(&self.ranges) {
+            let c = object_from_world * centre;
+            // Outside the mesh's box inflated by the reach, every point of
+            // the cell is further than the tolerance; the signed distance is
+            // 1-Lipschitz, so a centre further than the reach (plus a grid
+            // cell of interpolation slack) rules the cell out too.
+            if !in_box(&c, slack)
+                || (object.grid_contains(&c)
+                    && object.signed_distance(&c) > slack + object.cell_size_m())
+            {
+                continue;
+            }
+            let hit = self.points[range.clone()].iter().any(|p| {
+                let q = object_from_world * p;
+                in_box(&q, tolerance) && object.signed_distance(&q) <= tolerance
+            });
+            if hit {
+                return true;
+            }
+        }
+        false
+    }
 }
 
 fn score(
@@ -454,8 +487,17 @@ fn score(
 ) -> ParticleScore {
     let mut out = prepared.shared;
     let floor = params.likelihood_floor;
+    let centroid = world_from_object * prepared.centroid;
     for reading in &prepared.readings {
-        let h = contact_model.contact_likelihood(&reading.world_from_pad, world_from_object);
+        // Beyond the object's radius plus d_max the likelihood is 0: skip
+        // the query.
+        let far =
+            (reading.world_from_pad.translation.vector - centroid.coords).norm() > prepared.reach_m;
+        let h = if far {
+            0.0
+        } else {
+            contact_model.contact_likelihood(&reading.world_from_pad, world_from_object)
+        };
         let (p, exponent) = if reading.contacted {
             (h, 1.0)
         } else {
@@ -467,32 +509,27 @@ fn score(
                 out.contradictions += 1;
             }
             out.log_likelihood += exponent * floor.ln();
-        } else {
+        } else if p < 1.0 {
             out.log_likelihood += exponent * p.ln();
         }
     }
-    let samples = &prepared.object;
-    let mut penetrations = 0;
-    for (centre, range) in samples.centres.iter().zip(&samples.ranges) {
-        if !prepared.occupancy.is_near(&(world_from_object * centre)) {
-            continue;
-        }
-        for p in &samples.points[range.clone()] {
-            penetrations = penetrations.max(prepared.occupancy.count_at(&(world_from_object * p)));
+    if !prepared.occupancy.is_empty() {
+        let penetrations = prepared
+            .object
+            .max_count(&prepared.occupancy, world_from_object);
+        if penetrations > 0 {
+            out.contradictions += u32::from(penetrations);
+            out.log_likelihood += f64::from(penetrations) * params.penetration_log_likelihood;
         }
     }
-    if penetrations > 0 {
-        out.contradictions += u32::from(penetrations);
-        out.log_likelihood += f64::from(penetrations) * params.penetration_log_likelihood;
-    }
-    let touch = params.touch_tolerance_m;
     if !prepared.touch.is_empty() {
         let object_from_world = world_from_object.inverse();
-        for links in &prepared.touch {
-            if !links
-                .iter()
-                .any(|l| touches(l, prepared.object_model, &object_from_world, touch))
-            {
+        for chain in &prepared.touch {
+            if !chain.touches(
+                prepared.object_model,
+                &object_from_world,
+                params.touch_tolerance_m,
+            ) {
                 out.contradictions += 1;
                 out.log_likelihood += params.penetration_log_likelihood;
             }
