@@ -3,14 +3,24 @@
 //!
 //! The trial asks for an error of magnitude (`linear_m`, `angular`) on the
 //! object's estimated pose, in a direction drawn from its seed. palpate builds
-//! a world-frame transform `T` that rotates by the angle about a random axis
-//! through the object's nominal centre and then translates by `linear_m` along
-//! a random direction, and the believed camera pose becomes
+//! a world-frame transform `T` that turns by the angle about the vertical axis
+//! through the object's nominal centre and then translates by `linear_m` in a
+//! random horizontal direction, and the believed camera pose becomes
 //! `world_from_camera_believed = T * world_from_camera_true`. A cloud seen by
 //! that camera and mapped into the world with the believed pose shows the
 //! object exactly at `T * world_from_object`: the fitted belief then carries
 //! the requested error (plus the fit's own noise, which the table reports as
 //! measured).
+//!
+//! Why horizontal and about the vertical: the mug stands on a table the robot
+//! knows. An error with a vertical or tilting part would put the estimate
+//! into the table or tip the mug over, which a robot that knows its table
+//! rejects outright; the error that survives that check, and that touch has
+//! to resolve, is the one in the table plane (docs/decisions.md).
+//!
+//! The robot knows its calibration is uncertain: [`CalibrationPrior`] spreads
+//! the fitted particles by that uncertainty, in the same three degrees of
+//! freedom, so that the belief covers poses the camera cannot tell apart.
 //!
 //! This uses the scenario's nominal object pose, which is experiment design
 //! (where the experimenter put the mug), not something the robot's belief,
@@ -20,24 +30,88 @@ use palpate_geometry::math::{Point3, Pose, Real, Translation3, UnitQuaternion, V
 use palpate_geometry::metrics::angle_from_quaternion_distance;
 use palpate_geometry::rng::SeededRng;
 use rand::RngExt;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
 
-/// A uniformly distributed unit vector.
-fn random_unit_vector(rng: &mut SeededRng) -> Vector3<Real> {
-    // Marsaglia's method: uniform on the sphere, no rejection loop on NaN.
-    loop {
-        let a: Real = rng.random_range(-1.0..1.0);
-        let b: Real = rng.random_range(-1.0..1.0);
-        let s = a * a + b * b;
-        if s < 1.0 && s > 1e-12 {
-            let f = 2.0 * (1.0 - s).sqrt();
-            return Vector3::new(a * f, b * f, 1.0 - 2.0 * s);
+/// How uncertain the robot knows its camera calibration to be, in the table
+/// plane: the fitted particles are spread by it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CalibrationPrior {
+    /// Standard deviation of the horizontal position error along each of x
+    /// and y (m). Default 0.03: Table I's errors (5.3-6.4 cm) are about two
+    /// standard deviations of the planar distance.
+    pub translation_std_m: Real,
+    /// Standard deviation of the yaw error (rad). Default 0.3 (17 degrees):
+    /// Table I's angular errors are 13-38 degrees.
+    pub yaw_std_rad: Real,
+}
+
+impl Default for CalibrationPrior {
+    fn default() -> Self {
+        Self {
+            translation_std_m: 0.03,
+            yaw_std_rad: 0.3,
         }
     }
 }
 
-/// The world-frame error transform `T` of the module doc: rotation by the
-/// angle whose `1 - |<q1,q2>|` is `angular`, about a random axis through
-/// `object_centre`, then a translation of `linear_m` in a random direction.
+impl CalibrationPrior {
+    /// Checks that both deviations are finite and non-negative; the error
+    /// names the field.
+    ///
+    /// # Errors
+    /// The name of the field at fault.
+    pub fn validate(&self) -> Result<(), String> {
+        for (field, v) in [
+            ("calibration.translation_std_m", self.translation_std_m),
+            ("calibration.yaw_std_rad", self.yaw_std_rad),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("{field} = {v}: must be finite and >= 0"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Each particle turned about the vertical through its own centre (the
+    /// object-frame point `centre`) and shifted horizontally by one draw of
+    /// the prior.
+    #[must_use]
+    pub fn spread(
+        &self,
+        particles: &[Pose],
+        centre: &Point3<Real>,
+        rng: &mut SeededRng,
+    ) -> Vec<Pose> {
+        particles
+            .iter()
+            .map(|p| {
+                let dx: Real = StandardNormal.sample(rng);
+                let dy: Real = StandardNormal.sample(rng);
+                let dyaw: Real = StandardNormal.sample(rng);
+                let error = planar_error(
+                    Vector3::new(dx, dy, 0.0) * self.translation_std_m,
+                    dyaw * self.yaw_std_rad,
+                    &(p * centre),
+                );
+                error * p
+            })
+            .collect()
+    }
+}
+
+/// `x -> R (x - c) + c + t` with `R` a turn of `yaw` about the vertical.
+fn planar_error(translation: Vector3<Real>, yaw: Real, pivot: &Point3<Real>) -> Pose {
+    let rotation = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw);
+    let c = pivot.coords;
+    Pose::from_parts(Translation3::from(c - rotation * c + translation), rotation)
+}
+
+/// The world-frame error transform `T` of the module doc: a turn about the
+/// vertical through `object_centre` by the angle whose `1 - |<q1,q2>|` is
+/// `angular` (sign drawn), then a horizontal translation of `linear_m` in a
+/// drawn direction.
 #[must_use]
 pub fn pose_error(
     linear_m: Real,
@@ -45,14 +119,11 @@ pub fn pose_error(
     object_centre: &Point3<Real>,
     rng: &mut SeededRng,
 ) -> Pose {
-    let axis = nalgebra::Unit::new_normalize(random_unit_vector(rng));
-    let angle = angle_from_quaternion_distance(angular);
-    let rotation = UnitQuaternion::from_axis_angle(&axis, angle);
-    let direction = random_unit_vector(rng);
-    // x -> R (x - c) + c + t
-    let c = object_centre.coords;
-    let translation = c - rotation * c + direction * linear_m;
-    Pose::from_parts(Translation3::from(translation), rotation)
+    let sign = if rng.random::<bool>() { 1.0 } else { -1.0 };
+    let yaw = sign * angle_from_quaternion_distance(angular);
+    let heading: Real = rng.random_range(0.0..std::f64::consts::TAU);
+    let direction = Vector3::new(heading.cos(), heading.sin(), 0.0);
+    planar_error(direction * linear_m, yaw, object_centre)
 }
 
 /// The believed camera pose for a true camera pose and an error transform.

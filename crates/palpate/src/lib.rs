@@ -4,3 +4,6 @@ pub mod calibration;
 pub mod cli;
 pub mod report;
 pub mod scenario;
+pub mod trial;
+pub mod trials;
+pub mod world;

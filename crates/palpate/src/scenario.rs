@@ -221,6 +221,10 @@ pub struct Scenario {
     /// defaults.
     #[serde(default)]
     pub fit: palpate_belief::fit::FitParams,
+    /// How uncertain the camera calibration is known to be: spreads the
+    /// fitted belief. Missing: its defaults.
+    #[serde(default)]
+    pub calibration: crate::calibration::CalibrationPrior,
     /// Where the scenario was loaded from (set by [`Scenario::load`]).
     #[serde(skip)]
     pub source: PathBuf,
@@ -255,6 +259,9 @@ impl Scenario {
     pub fn validate(&self) -> Result<(), ScenarioError> {
         let path = self.source.as_path();
         let invalid = |field: &str, reason: &str| Err(ScenarioError::invalid(path, field, reason));
+        if let Err(reason) = self.calibration.validate() {
+            return Err(ScenarioError::invalid(path, "calibration", reason));
+        }
         let positive = |field: &str, v: Real| {
             if v.is_finite() && v > 0.0 {
                 Ok(())

@@ -1,0 +1,222 @@
+//! Everything a trial shares, built once from a scenario: the robot model,
+//! the object model and its contact model, the robot as the belief sees it,
+//! the grasp as joint vectors, and the recipe of the testbed.
+//!
+//! The `World` is immutable and `Sync`: trials run in parallel against one
+//! world, each with its own testbed, planner and belief.
+
+use std::sync::Arc;
+
+use palpate_belief::ObservedRobot;
+use palpate_geometry::math::{Pose, Real, Vector3};
+use palpate_geometry::mesh::TriangleMesh;
+use palpate_geometry::object_model::ObjectModel;
+use palpate_kinematics::Model;
+use palpate_observation::{ContactModel, SensorLinks};
+use palpate_planner::reach::Environment;
+use palpate_testbed::{TableBox, Testbed, TestbedSetup};
+
+use crate::scenario::{Scenario, ScenarioError};
+
+/// The chains a contact report names, in the order the belief groups links.
+pub const CONTACT_CHAINS: [&str; 7] = ["torso", "arm", "palm", "thumb", "index", "middle", "ring"];
+
+/// Why a world could not be built from a scenario. Each names the scenario
+/// file.
+#[derive(Debug, thiserror::Error)]
+pub enum WorldError {
+    /// The scenario, its URDF or its mesh is unusable.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A part could not be built from the scenario's values.
+    #[error("{path}: {part}: {reason}")]
+    Part {
+        /// The scenario file.
+        path: std::path::PathBuf,
+        /// Which part (section) failed.
+        part: &'static str,
+        /// What went wrong.
+        reason: String,
+    },
+}
+
+/// The shared, immutable parts of every trial of a scenario.
+#[derive(Debug)]
+pub struct World {
+    scenario: Scenario,
+    model: Arc<Model>,
+    object_mesh: TriangleMesh,
+    object: Arc<ObjectModel>,
+    contact_model: ContactModel,
+    sensors: SensorLinks,
+    robot: ObservedRobot,
+    start: Vec<Real>,
+    pregrasp: Vec<(usize, Real)>,
+    grasp: Vec<(usize, Real)>,
+    table: TableBox,
+}
+
+impl World {
+    /// Builds the world, checking everything a trial will need before any
+    /// trial starts.
+    ///
+    /// # Errors
+    /// [`WorldError`] naming the scenario file and the part at fault.
+    pub fn from_scenario(scenario: Scenario) -> Result<Self, WorldError> {
+        let part = |part: &'static str| {
+            let path = scenario.source.clone();
+            move |reason: String| WorldError::Part {
+                path: path.clone(),
+                part,
+                reason,
+            }
+        };
+        let model = Arc::new(scenario.robot_model()?);
+        let object_mesh = scenario.object_mesh()?;
+        let object = Arc::new(
+            ObjectModel::from_mesh(
+                object_mesh.clone(),
+                &scenario.object.mesh,
+                &palpate_geometry::object_model::SdfOptions::default(),
+            )
+            .map_err(|e| part("object")(e.to_string()))?,
+        );
+        let contact_model = ContactModel::new(object.clone(), scenario.observation.clone())
+            .map_err(|e| part("observation")(e.to_string()))?;
+        let sensors = SensorLinks::resolve(&model, &scenario.observation.sensors)
+            .map_err(|e| part("observation.sensors")(e.to_string()))?;
+        let robot = ObservedRobot::new(
+            model.clone(),
+            scenario.observation.sensors.clone(),
+            &CONTACT_CHAINS,
+            scenario.belief.link_sample_spacing_m,
+        )
+        .map_err(|e| part("belief")(e.to_string()))?;
+        let start = scenario.start_configuration(&model);
+        let joints = |table: &crate::scenario::JointTable| -> Vec<(usize, Real)> {
+            table
+                .iter()
+                .filter_map(|(name, &v)| model.joint_index(name).map(|i| (i, v)))
+                .collect()
+        };
+        let pregrasp = joints(&scenario.grasp.pregrasp);
+        let grasp = joints(&scenario.grasp.grasp);
+        let table = TableBox {
+            world_from_table: Pose::translation(
+                scenario.table.centre[0],
+                scenario.table.centre[1],
+                scenario.table.centre[2],
+            ),
+            half_extents: Vector3::from(scenario.table.half_extents),
+        };
+        Ok(Self {
+            scenario,
+            model,
+            object_mesh,
+            object,
+            contact_model,
+            sensors,
+            robot,
+            start,
+            pregrasp,
+            grasp,
+            table,
+        })
+    }
+
+    /// The scenario the world was built from.
+    #[must_use]
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The robot's kinematic model.
+    #[must_use]
+    pub fn model(&self) -> &Arc<Model> {
+        &self.model
+    }
+
+    /// The object model (signed distance, surface), object frame.
+    #[must_use]
+    pub fn object(&self) -> &Arc<ObjectModel> {
+        &self.object
+    }
+
+    /// The contact observation model.
+    #[must_use]
+    pub fn contact_model(&self) -> &ContactModel {
+        &self.contact_model
+    }
+
+    /// The observed sensors resolved in the model.
+    #[must_use]
+    pub fn sensors(&self) -> &SensorLinks {
+        &self.sensors
+    }
+
+    /// The robot as the belief update sees it.
+    #[must_use]
+    pub fn observed_robot(&self) -> &ObservedRobot {
+        &self.robot
+    }
+
+    /// The start configuration the robot withdraws to.
+    #[must_use]
+    pub fn start(&self) -> &[Real] {
+        &self.start
+    }
+
+    /// The pre-grasp hand joints as `(index in q, value)`.
+    #[must_use]
+    pub fn pregrasp(&self) -> &[(usize, Real)] {
+        &self.pregrasp
+    }
+
+    /// The grasp hand joints as `(index in q, value)`.
+    #[must_use]
+    pub fn grasp(&self) -> &[(usize, Real)] {
+        &self.grasp
+    }
+
+    /// The planner's obstacles with the object at `world_from_object` (the
+    /// most likely pose `p1`, never the truth).
+    #[must_use]
+    pub fn environment(&self, world_from_object: Pose) -> Environment {
+        Environment {
+            world_from_table: self.table.world_from_table,
+            table_half_extents: self.table.half_extents,
+            object: self.object.clone(),
+            world_from_object,
+        }
+    }
+
+    /// A fresh testbed with the object at the scenario's nominal pose (the
+    /// truth of the experiment), the robot at the start configuration.
+    ///
+    /// # Errors
+    /// [`WorldError`] when the testbed cannot be built.
+    pub fn new_testbed(&self) -> Result<Testbed, WorldError> {
+        let mut testbed = Testbed::new(TestbedSetup {
+            model: self.model.clone(),
+            urdf_path: self.scenario.robot.urdf.clone(),
+            world_from_base: Pose::identity(),
+            object_mesh: self.object_mesh.clone(),
+            world_from_object_true: self.scenario.world_from_object(),
+            table: self.table.clone(),
+            params: self.scenario.testbed.clone(),
+        })
+        .map_err(|e| WorldError::Part {
+            path: self.scenario.source.clone(),
+            part: "testbed",
+            reason: e.to_string(),
+        })?;
+        testbed
+            .set_configuration(&self.start)
+            .map_err(|e| WorldError::Part {
+                path: self.scenario.source.clone(),
+                part: "robot.start",
+                reason: e.to_string(),
+            })?;
+        Ok(testbed)
+    }
+}
