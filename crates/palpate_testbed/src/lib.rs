@@ -32,13 +32,16 @@
 //! What the rapier model ignores or simplifies:
 //! - No self-collision: the robot's colliders do not collide with each
 //!   other (the planner keeps configurations free of it).
-//! - Joints are impulse joints, solved iteratively: a motor pushing a
-//!   finger against an obstacle reaches only part of its PD torque within
-//!   the solver's iterations (the light abduction link between palm and
-//!   finger conditions the chain poorly; measured 25-50% for the index
-//!   finger, docs/decisions.md). The sensed torque is the contact's, so the
-//!   guards read true forces; the finger just presses more gently than its
-//!   gains say. Links lighter than 2e-5 kg m^2 get that principal inertia.
+//! - Joints are impulse joints, solved iteratively, and a finger's chain is
+//!   poorly conditioned (a 0.08 kg abduction link between the palm and the
+//!   finger): a finger motor held against an obstacle below its torque limit
+//!   delivers only part of its PD torque (measured on the index finger
+//!   blocked at the tip: 12% at rest, ~25% while the target moves; 16 solver
+//!   iterations only reach ~30%), so the finger presses more gently and its
+//!   guard fires later than the gains say. A saturated motor does deliver its
+//!   limit (grasp closure: 6-7 N per fingertip for 1 Nm). The sensed torque
+//!   is the contact's, so the guards always read true forces. Links lighter
+//!   than 2e-5 kg m^2 get that principal inertia.
 //! - Mimic joints are driven by a motor 10x stiffer than their leader's,
 //!   tracking the leader's measured angle, not by an exact coupling.
 //! - URDF: only box, cylinder and sphere collisions; `<dynamics>` damping and
