@@ -183,6 +183,31 @@ fn a_finger_swept_into_the_table_senses_the_environment() {
 }
 
 #[test]
+fn the_palm_pushed_into_a_box_is_sensed_through_the_arm_as_palm() {
+    let probe = common::justin_with_cube(pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]), 0.02);
+    let palm = probe.link_pose("palm").unwrap().translation.vector;
+    // Turning the torso about z swings the palm (1.2 m out along -y) towards +x.
+    let half = 0.02;
+    let centre = palm + Vector3::x() * (0.01 + 0.035 + half);
+    let mut testbed = common::justin_with_cube(
+        Pose::from_parts(Translation3::from(centre), UnitQuaternion::identity()),
+        half,
+    );
+    let trajectory = sweep(&testbed, &[("torso_joint_1", 0.08)], 1.0);
+    let report = testbed.execute(&trajectory).unwrap();
+    assert!(!report.completed, "the box stops the palm");
+    assert!(!report.contacts.is_empty());
+    for c in &report.contacts {
+        assert_eq!(c.chain, "palm", "{c:?}");
+        assert!(
+            c.joint.starts_with("arm_") || c.joint.starts_with("torso_"),
+            "{c:?}"
+        );
+        assert!(c.with_object);
+    }
+}
+
+#[test]
 fn free_motion_trips_no_guard() {
     let mut testbed = common::justin_with_cube(pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]), 0.02);
     let trajectory = sweep(
