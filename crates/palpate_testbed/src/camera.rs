@@ -286,3 +286,34 @@ impl Testbed {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+    use proptest::test_runner::RngSeed;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, rng_seed: RngSeed::Fixed(11), ..ProptestConfig::default() })]
+        #[test]
+        fn look_at_points_the_optical_axis_at_the_target(
+            ex in -2.0..2.0f64, ey in -2.0..2.0f64, ez in 0.5..2.5f64,
+            tx in -1.0..1.0f64, ty in -1.0..1.0f64, tz in -0.5..0.4f64,
+        ) {
+            let eye = Point3::new(ex, ey, ez);
+            let target = Point3::new(tx, ty, tz);
+            let pose = CameraParams::look_at(&eye, &target, &Vector3::z());
+            let axis = pose.rotation * Vector3::z();
+            prop_assert!((axis - (target - eye).normalize()).norm() < 1e-9);
+            prop_assert!((pose.translation.vector - eye.coords).norm() < 1e-12);
+            // Image x stays horizontal, image "up" (-y) points upwards.
+            prop_assert!((pose.rotation * Vector3::x()).z.abs() < 1e-9);
+            prop_assert!((pose.rotation * -Vector3::y()).z >= -1e-9);
+        }
+    }
+
+    #[test]
+    fn default_camera_is_valid() {
+        CameraParams::default().validate().unwrap();
+    }
+}
