@@ -11,10 +11,11 @@ use std::hint::black_box;
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use palpate_belief::{BeliefParams, update};
+use palpate_geometry::object_model::SdfOptions;
 use palpate_geometry::rng::seeded_rng;
 
 fn bench_update(c: &mut Criterion) {
-    let w = justin::workload(justin::PARTICLES);
+    let w = justin::workload(justin::PARTICLES, SdfOptions::default().cell_size_m);
     let params = BeliefParams::default();
     // One run outside the timing, to say what the bench measures.
     let mut probe = w.belief.clone();

@@ -35,7 +35,8 @@ pub struct Workload {
     pub evidence: Evidence,
     /// Justin with 5 observed sensors.
     pub robot: ObservedRobot,
-    /// The mug's contact model (default observation parameters).
+    /// The mug's contact model (default observation parameters but the
+    /// authors' eta).
     pub contact_model: ContactModel,
     /// The mug's nominal pose (where it touches the index pad at the stop).
     pub nominal: Pose,
@@ -43,17 +44,27 @@ pub struct Workload {
     pub model: Arc<Model>,
 }
 
-/// Builds the workload with `particles` particles (seeded).
-pub fn workload(particles: usize) -> Workload {
+/// Builds the workload with `particles` particles (seeded) and the mug's
+/// signed-distance grid at `cell_size_m` (the bench uses the default 2 mm;
+/// tests use a coarser grid that builds faster).
+pub fn workload(particles: usize, cell_size_m: f64) -> Workload {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     let model = Arc::new(Model::from_urdf_path(&root.join("robots/justin.urdf")).unwrap());
-    let object = ObjectModel::load(&root.join("objects/mug.obj"), &SdfOptions::default()).unwrap();
+    let options = SdfOptions {
+        cell_size_m,
+        ..SdfOptions::default()
+    };
+    let object = ObjectModel::load(&root.join("objects/mug.obj"), &options).unwrap();
     let mut sensors = Sensor::fingertips();
     sensors.push(Sensor::palm());
-    let observation = ObservationParams {
+    // The authors' normaliser eta = 1 - exp(-lambda d_max), as the tests'
+    // fixture: with eta = 1 the no-contact terms 1 - h would penalise every
+    // pose whose surface passed within a few cm of a pad (docs/decisions.md).
+    let mut observation = ObservationParams {
         sensors: sensors.clone(),
         ..ObservationParams::default()
     };
+    observation.eta = observation.authors_eta();
     let contact_model = ContactModel::new(Arc::new(object), observation).unwrap();
     let chains = ["torso", "arm", "palm", "thumb", "index", "middle", "ring"];
     let params = BeliefParams::default();
