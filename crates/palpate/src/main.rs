@@ -1,4 +1,4 @@
-//! The `palpate` command line: `fk`, `check`, `quality` (see
+//! The `palpate` command line: `fk`, `check`, `quality`, `trial`, `trials` (see
 //! [`palpate::cli`]). Exit codes: 0 all well, 1 problems found, 2 unusable
 //! input (the message on stderr).
 
@@ -38,6 +38,10 @@ enum Command {
         /// The request file, or `-` for standard input.
         input: PathBuf,
     },
+    /// Run one trial with the three strategies; print its record as JSON.
+    Trial(cli::trial::TrialArgs),
+    /// Run the scenario's trials and print the table in the layout of Table I.
+    Trials(cli::trials::TrialsArgs),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +49,8 @@ fn main() -> ExitCode {
         Command::Fk { urdf, joints } => cli::fk::run(&urdf, &joints).map(|s| (s, Outcome::Ok)),
         Command::Check { scenario } => cli::check::run(&scenario),
         Command::Quality { input } => cli::quality::run(&input).map(|s| (s, Outcome::Ok)),
+        Command::Trial(args) => cli::trial::run(&args),
+        Command::Trials(args) => cli::trials::run(&args),
     };
     match result {
         Ok((output, outcome)) => {

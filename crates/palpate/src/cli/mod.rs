@@ -8,6 +8,8 @@
 pub mod check;
 pub mod fk;
 pub mod quality;
+pub mod trial;
+pub mod trials;
 
 use std::path::{Path, PathBuf};
 

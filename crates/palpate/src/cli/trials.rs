@@ -16,6 +16,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use super::{CliError, Outcome};
 use crate::report::TrialsReport;
 use crate::scenario::Scenario;
+use crate::trial::TrialError;
 use crate::world::World;
 
 /// The scenario `palpate trials` runs when `--scenario` is not given
@@ -221,8 +222,7 @@ pub fn execute(prepared: Prepared) -> Result<TrialsReport, CliError> {
         out,
     } = prepared;
     let source = scenario.source.clone();
-    let world = World::from_scenario(scenario)
-        .map_err(|e| CliError::BadInput(format!("{}: {e}", source.display())))?;
+    let world = World::from_scenario(scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
     let bar = ProgressBar::new(indices.len() as u64);
     bar.set_style(
         ProgressStyle::with_template("trials {pos}/{len} [{bar:30}] {elapsed_precise}")
@@ -233,13 +233,21 @@ pub fn execute(prepared: Prepared) -> Result<TrialsReport, CliError> {
     bar.enable_steady_tick(Duration::from_secs(1));
     let result = crate::trials::run_trials(&world, &indices, seed, &|_| bar.inc(1));
     bar.finish_and_clear();
-    // A trial error is the scenario's (an unreachable grasp, a start in
-    // collision): the input cannot be used, exit code 2.
-    let report = result.map_err(|e| CliError::BadInput(format!("{}: {e}", source.display())))?;
+    let report = result.map_err(|e| trial_error(&source, e))?;
     if let Some(out) = &out {
         out.write(&report)?;
     }
     Ok(report)
+}
+
+/// A trial that cannot run is the scenario's fault (values no part can use,
+/// an unreachable grasp): unusable input, exit code 2, the message naming
+/// the scenario file (a world error names it already).
+pub(super) fn trial_error(scenario: &Path, error: TrialError) -> CliError {
+    match error {
+        TrialError::World(e) => CliError::BadInput(e.to_string()),
+        e => CliError::BadInput(format!("{}: {e}", scenario.display())),
+    }
 }
 
 /// The command: prepares (every input check), runs, and returns the table.
