@@ -285,6 +285,15 @@ mod tests {
     }
 
     #[test]
+    fn toml_fills_defaults_and_rejects_unknown_fields() {
+        let params: BeliefParams = toml::from_str("particles = 2000\nhypotheses = 3").unwrap();
+        assert_eq!((params.particles, params.hypotheses), (2000, 3));
+        assert_eq!(params.jitter_scale, BeliefParams::default().jitter_scale);
+        let err = toml::from_str::<BeliefParams>("particels = 2000").unwrap_err();
+        assert!(err.to_string().contains("particels"), "{err}");
+    }
+
+    #[test]
     fn bad_field_is_named() {
         let params = BeliefParams {
             resample_ess_fraction: 1.5,
