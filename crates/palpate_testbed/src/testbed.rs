@@ -29,14 +29,14 @@ use crate::sensing::{
 /// Standard gravity (m/s^2), along -z of the world (z up).
 const GRAVITY: Real = 9.81;
 
-/// rapier's length unit (m): its contact slop, prediction distance and
-/// corrective speeds scale with it. Hand-sized parts want 0.1 (0.5 mm slop,
-/// 2 mm prediction) rather than rapier's metre-sized default.
+/// rapier's length unit (m): its contact slop and corrective speeds scale
+/// with it. Hand-sized parts want 0.1 (0.5 mm slop) rather than rapier's
+/// metre-sized default.
 const LENGTH_UNIT_M: Real = 0.1;
 
 /// Speculative contact margin (m). rapier's default (2 mm at this length
 /// unit) takes in ~150 triangles of the finely tessellated mug per fingertip
-/// and makes the grasping step 3x slower; a finger moves ~0.4 mm per step.
+/// and makes the grasping step 1.6x slower; a finger moves ~0.4 mm per step.
 const PREDICTION_DISTANCE_M: Real = 0.0005;
 
 /// Largest gap (rad or m, per joint) between the robot and the first waypoint
