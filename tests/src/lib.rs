@@ -68,8 +68,20 @@ pub fn set(table: &mut toml::Table, section: &str, key: &str, value: impl Into<t
         .insert(key.to_owned(), value.into());
 }
 
+/// Particles of the reduced setup's belief (the reference: 10,000).
+pub const REDUCED_PARTICLES: i64 = 500;
+/// Global PRM samples of the reduced setup (and its growth step).
+pub const REDUCED_GLOBAL_NODES: i64 = 100;
+/// Largest global roadmap of the reduced setup.
+pub const REDUCED_GLOBAL_MAX_NODES: i64 = 400;
+/// Samples of each local PRM pass of the reduced setup.
+pub const REDUCED_LOCAL_NODES: i64 = 30;
+
 /// The reduced setup of the end-to-end tests: the reference scenario with
-/// its first `trials` trials only and at most `max_iterations` iterations.
+/// its first `trials` trials only, at most `max_iterations` iterations,
+/// and fewer particles and planner samples ([`REDUCED_PARTICLES`], ...):
+/// the same loop on the same robot and object, in seconds rather than
+/// minutes.
 ///
 /// # Panics
 /// As [`reference_table`].
@@ -83,6 +95,15 @@ pub fn reduced_table(trials: usize, max_iterations: usize) -> toml::Table {
     if let Some(toml::Value::Array(list)) = table.get_mut("trials") {
         list.truncate(trials);
     }
+    set(&mut table, "belief", "particles", REDUCED_PARTICLES);
+    set(&mut table, "planner", "global_nodes", REDUCED_GLOBAL_NODES);
+    set(
+        &mut table,
+        "planner",
+        "global_max_nodes",
+        REDUCED_GLOBAL_MAX_NODES,
+    );
+    set(&mut table, "planner", "local_nodes", REDUCED_LOCAL_NODES);
     table
 }
 
