@@ -211,6 +211,13 @@ impl Testbed {
                     object_shape.vertices(),
                     object_shape.indices(),
                 );
+                // A unit-density volume: zero or negative for an open or
+                // inside-out mesh, which cannot carry a dynamic object's inertia.
+                if !(mp.mass() > 0.0 && mp.mass().is_finite()) {
+                    return Err(TestbedError::ObjectMesh {
+                        reason: "a dynamic object needs a closed, outward-facing mesh".into(),
+                    });
+                }
                 mp.set_mass(mass_kg, true);
                 RigidBodyBuilder::dynamic()
                     .additional_mass_properties(mp)
