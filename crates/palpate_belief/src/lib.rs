@@ -36,7 +36,7 @@
 //!   authors' `eta` (or `no_contact_exponent = 0`) avoids that
 //!   (docs/decisions.md).
 //! - Penetration is resolved to the voxel size (2.5 mm) and the object's
-//!   sample spacing (5 mm); mesh collision geometry of robot links is
+//!   sample spacing (7 mm); mesh collision geometry of robot links is
 //!   approximated by its bounding box (Justin has primitives only).
 //! - Readings and the sweep use subsampled configurations (by the motion of
 //!   the pads and links), not every traversed one.

@@ -58,7 +58,10 @@ pub struct BeliefParams {
     pub sweep_voxel_m: f64,
     /// Spacing (m) of the object's surface samples tested against the swept
     /// volume (area-uniform draws thinned to one per cell of this edge).
-    /// Default 0.005 m: about 2,000 samples on the mug.
+    /// Default 0.007 m (1,049 samples on the mug; 2,412 at 5 mm): a finger
+    /// link shrunk by the tolerance is still
+    /// 1.4 cm across, so a link through a wall covers samples; the scan of
+    /// these samples is most of an update's cost (5 mm costs 1.8x as much).
     pub object_sample_spacing_m: f64,
     /// A robot link penetrates a particle's object when some surface sample
     /// of the object lies deeper than this (m) inside the link. Default
@@ -121,7 +124,7 @@ impl Default for BeliefParams {
             update_max_configurations: 100,
             sweep_spacing_m: 0.005,
             sweep_voxel_m: 0.0025,
-            object_sample_spacing_m: 0.005,
+            object_sample_spacing_m: 0.007,
             penetration_tolerance_m: 0.003,
             contact_penetration_tolerance_m: 0.005,
             no_contact_exponent: 1.0,
