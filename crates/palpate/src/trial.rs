@@ -252,31 +252,52 @@ pub fn run_strategy(
     while run.iterations < max_iterations {
         run.iterations += 1;
         let hypotheses = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng);
-        let p1 = hypotheses[0];
-        let query = ReachQuery {
-            start: world.start().to_vec(),
-            world_from_palm_goal: p1 * scenario.grasp.object_from_palm.pose(),
-            pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
-            covariance_diagonal: belief.covariance_diagonal(),
-            hypotheses,
-            information_gain: (strategy == Strategy::ReGraspIg).then(|| InformationGain {
-                contact_model: world.contact_model().clone(),
-                sensors: world.sensors().clone(),
-            }),
-        };
+        let covariance = belief.covariance_diagonal();
         let started = Instant::now();
-        let outcome = planner
-            .plan(&query, &world.environment(p1), &mut rng)
-            .map_err(|e| ctx.err("plan")(e.to_string()))?;
-        run.plan_secs.push(started.elapsed().as_secs_f64());
-        let plan = match outcome {
-            ReachOutcome::Planned(plan) => plan,
-            other => {
-                // Nothing was executed, so nothing was observed: the belief
-                // is unchanged and re-planning would fail the same way.
-                run.outcomes.push(format!("no plan: {}", describe(&other)));
-                break;
+        // The goal is the grasp at p1. When it cannot be reached (the
+        // pre-grasp at p1 collides with the table, say), the next hypotheses
+        // are tried in turn as the goal, each moved to the front so that J
+        // compares against it: the robot still learns by moving.
+        let mut plan = None;
+        let mut refusals = Vec::new();
+        for goal in 0..hypotheses.len() {
+            let mut ordered = hypotheses.clone();
+            ordered.swap(0, goal);
+            let p1 = ordered[0];
+            let query = ReachQuery {
+                start: world.start().to_vec(),
+                world_from_palm_goal: p1 * scenario.grasp.object_from_palm.pose(),
+                pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
+                covariance_diagonal: covariance,
+                hypotheses: ordered,
+                information_gain: (strategy == Strategy::ReGraspIg).then(|| InformationGain {
+                    contact_model: world.contact_model().clone(),
+                    sensors: world.sensors().clone(),
+                }),
+            };
+            match planner
+                .plan(&query, &world.environment(p1), &mut rng)
+                .map_err(|e| ctx.err("plan")(e.to_string()))?
+            {
+                ReachOutcome::Planned(found) => {
+                    plan = Some(found);
+                    break;
+                }
+                other => refusals.push(format!("p{}: {}", goal + 1, describe(&other))),
             }
+        }
+        run.plan_secs.push(started.elapsed().as_secs_f64());
+        let Some(plan) = plan else {
+            // Nothing was executed, so nothing was observed: the belief is
+            // unchanged and re-planning would fail the same way.
+            run.outcomes
+                .push(format!("no plan: {}", refusals.join("; ")));
+            break;
+        };
+        let prefix = if refusals.is_empty() {
+            String::new()
+        } else {
+            format!("[{}] ", refusals.join("; "))
         };
         let report = testbed
             .execute(&plan.trajectory)
@@ -290,12 +311,14 @@ pub fn run_strategy(
                     .map(|c| (c.chain.as_str(), c.with_object)),
             );
             if object_chains.is_empty() {
-                run.outcomes
-                    .push("environment contact on approach (no update)".into());
+                run.outcomes.push(format!(
+                    "{prefix}environment contact on approach (no update)"
+                ));
             } else {
+                let chains = object_chains.join(", ");
+                let updated = update(&ctx, &mut belief, traversed, object_chains, &mut rng)?;
                 run.outcomes
-                    .push(format!("contact on approach: {}", object_chains.join(", ")));
-                update(&ctx, &mut belief, traversed, object_chains, &mut rng)?;
+                    .push(format!("{prefix}contact on approach: {chains}; {updated}"));
             }
             withdraw(&ctx, &mut testbed)?;
             continue;
@@ -309,19 +332,21 @@ pub fn run_strategy(
         if force_closure && quality >= scenario.min_grasp_quality {
             run.success = true;
             run.outcomes
-                .push(format!("force closure, epsilon {quality:.6}"));
+                .push(format!("{prefix}force closure, epsilon {quality:.6}"));
             break;
         }
         let object_chains =
             chains_with_object(grasp.contacts.iter().map(|c| (c.chain.as_str(), true)));
-        run.outcomes.push(format!(
+        let description = format!(
             "no force closure at the grasp ({} contacts: {})",
             grasp.contacts.len(),
             object_chains.join(", ")
-        ));
+        );
         let mut traversed = traversed;
         traversed.push(grasp.final_configuration.clone());
-        update(&ctx, &mut belief, traversed, object_chains, &mut rng)?;
+        let updated = update(&ctx, &mut belief, traversed, object_chains, &mut rng)?;
+        run.outcomes
+            .push(format!("{prefix}{description}; {updated}"));
         withdraw(&ctx, &mut testbed)?;
     }
     Ok(run)
@@ -343,13 +368,13 @@ fn update(
     traversed: Vec<Vec<Real>>,
     contacts: Vec<String>,
     rng: &mut SeededRng,
-) -> Result<(), TrialError> {
+) -> Result<String, TrialError> {
     let world = ctx.world;
     let evidence = Evidence {
         traversed,
         contacts,
     };
-    palpate_belief::update(
+    let report = palpate_belief::update(
         belief,
         &evidence,
         world.observed_robot(),
@@ -358,7 +383,14 @@ fn update(
         rng,
     )
     .map_err(|e| ctx.err("update")(e.to_string()))?;
-    Ok(())
+    Ok(if report.collapsed {
+        format!(
+            "every particle contradicted (ESS {:.0}): recovered",
+            report.ess_after
+        )
+    } else {
+        format!("ESS {:.0}", report.ess_before)
+    })
 }
 
 /// Back to the start configuration, as in the paper's experiments.
