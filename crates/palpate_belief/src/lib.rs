@@ -51,6 +51,7 @@ mod params;
 mod resample;
 mod reweight;
 mod robot;
+mod samples;
 pub mod tangent;
 mod update;
 

@@ -32,11 +32,8 @@
 //! them. Deciding which contacts touched the object is the orchestrator's
 //! job (it knows which collider was hit).
 
-use std::collections::HashSet;
-
 use palpate_geometry::math::{Point3, Pose, Vector3};
 use palpate_geometry::object_model::ObjectModel;
-use palpate_geometry::rng::seeded_rng;
 use palpate_observation::ContactModel;
 use rand::Rng;
 use rayon::prelude::*;
@@ -47,6 +44,7 @@ use crate::occupancy::{PlacedShape, SweptOccupancy};
 use crate::params::BeliefParams;
 use crate::reweight::{ParticleScore, UpdateReport};
 use crate::robot::ObservedRobot;
+use crate::samples::{Clusters, ObjectSamples, TOUCH_CLUSTER_M};
 
 /// What an execution reports to the belief.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -70,9 +68,9 @@ struct Reading {
 /// Everything the per-particle score needs, computed once per update.
 struct Prepared<'a> {
     object_model: &'a ObjectModel,
-    /// Centroid and bounding radius of the object (object frame), and the
-    /// range of the contact likelihood: a pad further than radius + d_max
-    /// from the centroid reads `h = 0`.
+    /// The object's centroid (object frame), and how far from it the
+    /// contact likelihood reaches: a pad further than the bounding radius
+    /// plus d_max reads `h = 0`.
     centroid: Point3<f64>,
     reach_m: f64,
     readings: Vec<Reading>,
@@ -187,34 +185,6 @@ fn select_configurations(markers: &[Vec<Point3<f64>>], spacing: f64, max: usize)
         chosen.dedup();
     }
     chosen
-}
-
-/// Surface samples of the object (object frame), grouped in clusters that
-/// each fit in a ball of radius `0.87 * cluster_edge` around the cluster
-/// centre: a particle skips a cluster whose centre the swept volume's block
-/// mask calls far, and reads its points in memory order otherwise.
-#[derive(Default)]
-struct ObjectSamples {
-    clusters: Clusters,
-}
-
-impl ObjectSamples {
-    /// Samples about `spacing` apart (area-uniform draws from a fixed seed,
-    /// thinned to one per cubic cell of that edge; deterministic), grouped
-    /// by cubic cells of edge `cluster_edge`.
-    fn new(object: &ObjectModel, spacing: f64, cluster_edge: f64) -> Self {
-        let target = (object.surface_area() / (spacing * spacing)).ceil() as usize;
-        let draws = object.sample_surface(4 * target.max(1), &mut seeded_rng(0x5EED));
-        let mut seen = HashSet::new();
-        let points = draws
-            .into_iter()
-            .map(|(p, _)| p)
-            .filter(|p| seen.insert(p.coords.map(|v| (v / spacing).floor() as i64)))
-            .collect();
-        Self {
-            clusters: Clusters::new(points, cluster_edge),
-        }
-    }
 }
 
 fn prepare<'a>(
@@ -388,95 +358,6 @@ fn prepare<'a>(
         reading_configurations: reading_configs.len(),
         sweep_configurations: sweep_configs.len(),
     })
-}
-
-impl ObjectSamples {
-    /// The largest count of `grid` over the samples of the object at
-    /// `world_from_object`.
-    fn max_count(&self, grid: &SweptOccupancy, world_from_object: &Pose) -> u8 {
-        let mut count = 0;
-        let map = grid.voxel_map(world_from_object);
-        for (centre, range) in self.clusters.centres.iter().zip(&self.clusters.ranges) {
-            if !grid.is_near_voxel(&map.apply(centre)) {
-                continue;
-            }
-            for p in &self.clusters.points[range.clone()] {
-                count = count.max(grid.at_voxel(&map.apply(p)));
-            }
-        }
-        count
-    }
-}
-
-/// Edge (m) of the cells that group a contacted chain's link samples for
-/// the touch test.
-const TOUCH_CLUSTER_M: f64 = 0.01;
-
-/// Points grouped by cubic cells: each cell's points lie within
-/// `radius` of its centre, and are contiguous in `points`.
-#[derive(Default)]
-struct Clusters {
-    centres: Vec<Point3<f64>>,
-    ranges: Vec<std::ops::Range<usize>>,
-    points: Vec<Point3<f64>>,
-    radius: f64,
-}
-
-impl Clusters {
-    /// Groups `points` by cubic cells of edge `edge` (deterministic order).
-    fn new(points: Vec<Point3<f64>>, edge: f64) -> Self {
-        let cell = |p: &Point3<f64>| p.coords.map(|v| (v / edge).floor() as i64);
-        let mut keyed: Vec<(Vector3<i64>, Point3<f64>)> =
-            points.into_iter().map(|p| (cell(&p), p)).collect();
-        // Stable sort by cell: deterministic, each cell contiguous.
-        keyed.sort_by_key(|(c, _)| (c.z, c.y, c.x));
-        let mut out = Self {
-            radius: 0.5 * 3f64.sqrt() * edge,
-            ..Self::default()
-        };
-        let mut start = 0;
-        while start < keyed.len() {
-            let key = keyed[start].0;
-            let end = start + keyed[start..].iter().take_while(|(c, _)| *c == key).count();
-            out.centres
-                .push(Point3::from(key.map(|v| (v as f64 + 0.5) * edge)));
-            out.ranges.push(start..end);
-            start = end;
-        }
-        out.points = keyed.into_iter().map(|(_, p)| p).collect();
-        out
-    }
-
-    /// True when some point (world) lies within `tolerance` of the surface
-    /// of the object at `object_from_world`, or inside it.
-    fn touches(&self, object: &ObjectModel, object_from_world: &Pose, tolerance: f64) -> bool {
-        let (lo, hi) = object.mesh_bounds();
-        let in_box = |q: &Point3<f64>, slack: f64| {
-            (0..3).all(|a| q[a] >= lo[a] - slack && q[a] <= hi[a] + slack)
-        };
-        let slack = self.radius + tolerance;
-        for (centre, range) in self.centres.iter().zip(&self.ranges) {
-            let c = object_from_world * centre;
-            // Outside the mesh's box inflated by the reach, every point of
-            // the cell is further than the tolerance; the signed distance is
-            // 1-Lipschitz, so a centre further than the reach (plus a grid
-            // cell of interpolation slack) rules the cell out too.
-            if !in_box(&c, slack)
-                || (object.grid_contains(&c)
-                    && object.signed_distance(&c) > slack + object.cell_size_m())
-            {
-                continue;
-            }
-            let hit = self.points[range.clone()].iter().any(|p| {
-                let q = object_from_world * p;
-                in_box(&q, tolerance) && object.signed_distance(&q) <= tolerance
-            });
-            if hit {
-                return true;
-            }
-        }
-        false
-    }
 }
 
 fn score(
