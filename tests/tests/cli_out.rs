@@ -2,7 +2,9 @@
 //! the documented shape, parses back into the report that printed the
 //! table (the table re-printed from the file is the table printed), and
 //! re-serialises to the same text; the CSV beside it has one line per
-//! trial and matches the report.
+//! trial and matches the report. The trials, run in parallel by the
+//! command, give the records that running each alone gives (timings
+//! aside): results do not depend on scheduling.
 //!
 //! Driven through the library function the binary calls (the binary is not
 //! visible to this crate, see `cli_errors.rs`).
@@ -11,17 +13,28 @@ use std::path::Path;
 
 use palpate::cli::Outcome;
 use palpate::cli::trials::{TrialsArgs, run};
-use palpate::report::TrialsReport;
-use palpate_tests::{reduced_table, write_scenario};
+use palpate::report::{TrialRecord, TrialsReport};
+use palpate::trial::run_trial;
+use palpate::world::World;
+use palpate_tests::{reduced_table, scenario_from_table, write_scenario};
+
+/// The record without its wall-clock timings.
+fn without_timings(mut record: TrialRecord) -> TrialRecord {
+    record.single.plan_secs.clear();
+    record.regrasp.plan_secs.clear();
+    record.regrasp_ig.plan_secs.clear();
+    record
+}
 
 #[test]
 fn the_json_report_round_trips_through_out() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_out");
     let _ = std::fs::remove_dir_all(&dir);
-    let scenario = write_scenario(&reduced_table(2, 2), &dir, "reduced.toml");
+    let scenario_table = reduced_table(3, 2);
+    let scenario = write_scenario(&scenario_table, &dir, "reduced.toml");
     let json_path = dir.join("report.json");
     let args = TrialsArgs {
-        trials: Some("2".into()),
+        trials: Some("3,2".into()),
         seed: Some(11),
         out: Some(json_path.clone()),
         ..TrialsArgs::for_scenario(&scenario)
@@ -37,8 +50,8 @@ fn the_json_report_round_trips_through_out() {
         text.trim_end()
     );
     assert_eq!(report.seed, 11);
-    assert_eq!(report.trials.len(), 1);
-    assert_eq!(report.trials[0].index, 2);
+    let indices: Vec<usize> = report.trials.iter().map(|t| t.index).collect();
+    assert_eq!(indices, [2, 3], "in trial order");
 
     // The documented shape, as a reader without palpate's types sees it.
     let value: serde_json::Value = serde_json::from_str(&text).expect("JSON");
@@ -66,6 +79,15 @@ fn the_json_report_round_trips_through_out() {
 
     let csv = std::fs::read_to_string(dir.join("report.csv")).expect("the CSV was written");
     assert_eq!(csv, report.to_csv());
-    assert_eq!(csv.lines().count(), 2, "header and one trial:\n{csv}");
+    assert_eq!(csv.lines().count(), 3, "header and two trials:\n{csv}");
     assert!(csv.lines().nth(1).is_some_and(|l| l.starts_with("2,")));
+
+    let world = World::from_scenario(
+        scenario_from_table(&scenario_table, &scenario).unwrap_or_else(|e| panic!("{e}")),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    for record in report.trials {
+        let alone = run_trial(&world, record.index - 1, 11).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(without_timings(alone), without_timings(record));
+    }
 }

@@ -44,8 +44,18 @@ fn check_replanning(name: &str, s: &StrategyRecord) {
         // A positive Ferrari-Canny epsilon is force closure.
         assert!(s.quality > 0.0, "{name}: success without force closure");
     } else {
-        // A trial ends on success or after the scenario's maximum.
-        assert_eq!(s.iterations, MAX_ITERATIONS, "{name}: gave up early");
+        // A strategy ends on success, after the scenario's maximum, or when
+        // no hypothesis can be planned to (nothing moved, so nothing new
+        // was observed and re-planning would fail the same way).
+        let no_plan = s
+            .iteration_outcomes
+            .last()
+            .is_some_and(|o| o.starts_with("no plan"));
+        assert!(
+            s.iterations == MAX_ITERATIONS || no_plan,
+            "{name}: gave up early: {:?}",
+            s.iteration_outcomes
+        );
     }
 }
 
