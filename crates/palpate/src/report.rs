@@ -47,6 +47,9 @@ pub struct StrategyRecord {
     pub plan_secs: Vec<f64>,
     /// What each iteration ended in, in order.
     pub iteration_outcomes: Vec<String>,
+    /// The error of the goal hypothesis p1 each iteration planned for,
+    /// against the truth (scoring only: the robot never sees it).
+    pub iteration_errors: Vec<PoseError>,
 }
 
 /// One row of the table.
@@ -324,6 +327,13 @@ mod tests {
             quality,
             plan_secs: vec![0.1; iterations],
             iteration_outcomes: vec!["contact".into(); iterations],
+            iteration_errors: vec![
+                PoseError {
+                    linear_m: 0.01,
+                    angular: 0.001
+                };
+                iterations
+            ],
         }
     }
 

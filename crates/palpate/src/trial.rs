@@ -96,6 +96,8 @@ pub struct StrategyRun {
     pub plan_secs: Vec<Real>,
     /// How each iteration ended.
     pub outcomes: Vec<String>,
+    /// Error of each iteration's goal hypothesis against the truth.
+    pub errors: Vec<PoseError>,
 }
 
 struct Context<'a> {
@@ -198,6 +200,7 @@ pub fn run_trial(world: &World, index: usize, seed: u64) -> Result<TrialRecord, 
         quality: r.quality,
         plan_secs: r.plan_secs,
         iteration_outcomes: r.outcomes,
+        iteration_errors: r.errors,
     };
     Ok(TrialRecord {
         index: index + 1,
@@ -248,7 +251,10 @@ pub fn run_strategy(
         quality: 0.0,
         plan_secs: Vec::new(),
         outcomes: Vec::new(),
+        errors: Vec::new(),
     };
+    // Scoring only: the error of each goal hypothesis, for the report.
+    let truth = testbed.true_object_pose();
     while run.iterations < max_iterations {
         run.iterations += 1;
         let hypotheses = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng);
@@ -275,6 +281,11 @@ pub fn run_strategy(
                     sensors: world.sensors().clone(),
                 }),
             };
+            if goal == 0 {
+                run.errors.push(pose_error(world, &p1, &truth));
+            } else if let Some(last) = run.errors.last_mut() {
+                *last = pose_error(world, &p1, &truth);
+            }
             match planner
                 .plan(&query, &world.environment(p1), &mut rng)
                 .map_err(|e| ctx.err("plan")(e.to_string()))?
