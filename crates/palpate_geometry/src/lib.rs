@@ -17,8 +17,8 @@
 pub mod convert;
 pub mod math;
 pub mod mesh;
-pub mod object_model;
 pub mod metrics;
+pub mod object_model;
 pub mod point_cloud;
 pub mod rng;
 
