@@ -88,7 +88,7 @@ fn a_malformed_value_names_the_field() {
 
 #[test]
 fn a_missing_field_names_its_table() {
-    let text = reference_text().replace("subsample = 4\n", "");
+    let text = reference_text().replace("subsample = 2\n", "");
     let message = parse(&text).unwrap_err().to_string();
     assert!(
         message.contains("mutated.toml") && message.contains("subsample"),
@@ -205,8 +205,10 @@ fn the_parameter_sections_reject_unknown_and_bad_fields() {
 fn the_parameter_sections_hold_the_authors_values() {
     let scenario = Scenario::load(&scenarios_dir().join("justin_mug.toml")).unwrap();
     assert_eq!(
+        // lambda is 100 /m, not the authors' 1: docs/decisions.md, "palpate:
+        // the trial loop", says why and what it measured.
         (scenario.observation.lambda, scenario.observation.d_max_m),
-        (1.0, 0.10)
+        (100.0, 0.10)
     );
     assert_eq!(
         (scenario.belief.particles, scenario.belief.hypotheses),
@@ -228,7 +230,7 @@ fn the_camera_sees_the_mug_and_converts_for_the_testbed() {
     assert_eq!(params.world_from_camera, camera.world_from_camera.pose());
     assert_eq!(
         (params.fx, params.width, params.subsample, params.seed),
-        (camera.fx, 640, 4, 7)
+        (camera.fx, 640, 2, 7)
     );
     // The mug's centre projects inside the image, in front of the camera
     // and within the sensor's range.
