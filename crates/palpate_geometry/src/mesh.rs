@@ -224,33 +224,11 @@ mod tests {
 
     /// A unit cube, faces outward.
     pub(crate) fn cube() -> TriangleMesh {
-        let v = |x, y, z| Point3::new(x, y, z);
-        TriangleMesh {
-            vertices: vec![
-                v(0., 0., 0.),
-                v(1., 0., 0.),
-                v(1., 1., 0.),
-                v(0., 1., 0.),
-                v(0., 0., 1.),
-                v(1., 0., 1.),
-                v(1., 1., 1.),
-                v(0., 1., 1.),
-            ],
-            triangles: vec![
-                [0, 2, 1],
-                [0, 3, 2],
-                [4, 5, 6],
-                [4, 6, 7],
-                [0, 1, 5],
-                [0, 5, 4],
-                [1, 2, 6],
-                [1, 6, 5],
-                [2, 3, 7],
-                [2, 7, 6],
-                [3, 0, 4],
-                [3, 4, 7],
-            ],
+        let mut mesh = crate::object_model::primitives::cuboid([0.5; 3]);
+        for v in &mut mesh.vertices {
+            *v += nalgebra::Vector3::repeat(0.5);
         }
+        mesh
     }
 
     #[test]

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use palpate_geometry::math::{Point3, Pose, Vector3, pose_from_xyz_rpy};
+use palpate_geometry::math::{Pose, Vector3, pose_from_xyz_rpy};
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_kinematics::Model;
 use palpate_testbed::{TableBox, Testbed, TestbedParams, TestbedSetup};
@@ -18,33 +18,7 @@ pub fn justin_urdf() -> PathBuf {
 
 /// A cube of half size `h` centred on its frame's origin, faces outward.
 pub fn cube_mesh(h: f64) -> TriangleMesh {
-    let v = |x: f64, y: f64, z: f64| Point3::new(x * h, y * h, z * h);
-    TriangleMesh {
-        vertices: vec![
-            v(-1., -1., -1.),
-            v(1., -1., -1.),
-            v(1., 1., -1.),
-            v(-1., 1., -1.),
-            v(-1., -1., 1.),
-            v(1., -1., 1.),
-            v(1., 1., 1.),
-            v(-1., 1., 1.),
-        ],
-        triangles: vec![
-            [0, 2, 1],
-            [0, 3, 2],
-            [4, 5, 6],
-            [4, 6, 7],
-            [0, 1, 5],
-            [0, 5, 4],
-            [1, 2, 6],
-            [1, 6, 5],
-            [2, 3, 7],
-            [2, 7, 6],
-            [3, 0, 4],
-            [3, 4, 7],
-        ],
-    }
+    palpate_geometry::object_model::primitives::cuboid([h, h, h])
 }
 
 /// A table far below everything, out of the way.
