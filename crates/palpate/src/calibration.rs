@@ -113,7 +113,7 @@ fn planar_error(translation: Vector3<Real>, yaw: Real, pivot: &Point3<Real>) -> 
 /// `angular` (sign drawn), then a horizontal translation of `linear_m` in a
 /// drawn direction.
 #[must_use]
-pub fn pose_error(
+pub fn error_transform(
     linear_m: Real,
     angular: Real,
     object_centre: &Point3<Real>,
@@ -146,7 +146,7 @@ mod tests {
         let world_from_camera = pose_from_xyz_rpy([0.2, 0.0, 1.5], [-2.3, 0.0, -1.57]);
         let mut rng = seeded_rng(5);
         for (linear, angular) in [(0.055909, 0.006344), (0.059935, 0.054883)] {
-            let error = pose_error(linear, angular, &centre, &mut rng);
+            let error = error_transform(linear, angular, &centre, &mut rng);
             let believed = believed_camera_pose(&world_from_camera, &error);
             // What the camera measures is camera_from_object; the robot maps it
             // through the believed camera pose.
@@ -164,8 +164,8 @@ mod tests {
     #[test]
     fn same_seed_same_error() {
         let c = Point3::new(0.5, 0.0, 0.8);
-        let a = pose_error(0.05, 0.01, &c, &mut seeded_rng(9));
-        let b = pose_error(0.05, 0.01, &c, &mut seeded_rng(9));
+        let a = error_transform(0.05, 0.01, &c, &mut seeded_rng(9));
+        let b = error_transform(0.05, 0.01, &c, &mut seeded_rng(9));
         assert_eq!(a, b);
     }
 }

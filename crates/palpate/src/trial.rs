@@ -128,11 +128,11 @@ pub fn pose_error(world: &World, estimate: &Pose, truth: &Pose) -> PoseError {
     }
 }
 
-/// Captures a cloud through the miscalibrated camera and fits the initial
-/// belief. Returns the belief and the true pose (for scoring only).
+/// Captures a cloud through the miscalibrated camera, fits the initial
+/// belief and spreads it by the calibration prior.
 fn initial_belief(
     world: &World,
-    testbed: &mut Testbed,
+    testbed: &Testbed,
     index: usize,
     rng: &mut SeededRng,
 ) -> Result<Belief, TrialError> {
@@ -144,7 +144,7 @@ fn initial_belief(
         strategy: Strategy::Single,
     };
     let centre = scenario.world_from_object() * world.object().centroid();
-    let error = calibration::pose_error(spec.linear_m, spec.angular, &centre, rng);
+    let error = calibration::error_transform(spec.linear_m, spec.angular, &centre, rng);
     let camera = scenario.camera.testbed_params(rng.random::<u64>());
     let capture = testbed
         .capture(&camera, &error)
@@ -180,8 +180,8 @@ pub fn run_trial(world: &World, index: usize, seed: u64) -> Result<TrialRecord, 
     })?;
     let trial_seed = derive_seed(seed, spec.seed);
     let mut rng = seeded_rng(derive_seed(trial_seed, 0));
-    let mut testbed = world.new_testbed()?;
-    let belief = initial_belief(world, &mut testbed, index, &mut rng)?;
+    let testbed = world.new_testbed()?;
+    let belief = initial_belief(world, &testbed, index, &mut rng)?;
     let truth = testbed.true_object_pose();
     let p1 = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng)[0];
     let initial_error = pose_error(world, &p1, &truth);
