@@ -1,112 +1,33 @@
-//! Topological checks of a triangle mesh: closed and consistently oriented
-//! (every undirected edge is used by exactly two triangles, once in each
-//! direction), and its Euler characteristic (hence genus). The mug task
-//! refuses to write a mesh that fails them; its tests use them too.
-
-use std::collections::HashMap;
+//! The mug task's topology rule: the shared closed-and-oriented check of
+//! `palpate_geometry::topology`, plus no unused vertices (harmless for a
+//! signed distance, but a generated mesh should not carry strays). The mug
+//! task refuses to write a mesh that fails it; its tests use it too.
 
 use palpate_geometry::mesh::TriangleMesh;
+use palpate_geometry::topology::{Topology, TopologyError as EdgeError, edge_topology};
 
-/// What is wrong with a mesh's topology, if anything.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// What is wrong with a generated mesh's topology, if anything.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum TopologyError {
-    /// A directed edge is used by more than one triangle (the surface folds
-    /// over itself or two neighbours disagree on orientation).
-    DuplicateDirectedEdge {
-        /// The edge `(from, to)`.
-        edge: (u32, u32),
-    },
-    /// A directed edge has no opposite edge: the surface has a hole there.
-    Boundary {
-        /// The edge `(from, to)`.
-        edge: (u32, u32),
-    },
-    /// A triangle uses the same vertex twice.
-    Degenerate {
-        /// The triangle's index.
-        triangle: usize,
-    },
+    /// Not closed or not consistently oriented.
+    #[error(transparent)]
+    Edges(#[from] EdgeError),
     /// A vertex is used by no triangle.
+    #[error("vertex {vertex} is unused")]
     UnusedVertex {
         /// The vertex's index.
         vertex: usize,
     },
 }
 
-impl std::fmt::Display for TopologyError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::DuplicateDirectedEdge { edge } => {
-                write!(f, "edge {edge:?} is used twice in the same direction")
-            }
-            Self::Boundary { edge } => write!(f, "edge {edge:?} has no opposite (hole)"),
-            Self::Degenerate { triangle } => write!(f, "triangle {triangle} repeats a vertex"),
-            Self::UnusedVertex { vertex } => write!(f, "vertex {vertex} is unused"),
-        }
-    }
-}
-
-impl std::error::Error for TopologyError {}
-
-/// Counts of a closed mesh.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Topology {
-    /// Vertices.
-    pub vertices: usize,
-    /// Undirected edges.
-    pub edges: usize,
-    /// Triangles.
-    pub faces: usize,
-}
-
-impl Topology {
-    /// `V - E + F`.
-    #[must_use]
-    pub fn euler_characteristic(&self) -> i64 {
-        self.vertices as i64 - self.edges as i64 + self.faces as i64
-    }
-
-    /// The genus of a closed connected orientable surface: `(2 - chi) / 2`.
-    #[must_use]
-    pub fn genus(&self) -> i64 {
-        (2 - self.euler_characteristic()) / 2
-    }
-}
-
 /// Checks that `mesh` is a closed, consistently oriented 2-manifold (edge
 /// manifold) with no unused vertices, and returns its counts.
 pub fn check_closed_oriented(mesh: &TriangleMesh) -> Result<Topology, TopologyError> {
-    let mut directed: HashMap<(u32, u32), usize> = HashMap::new();
-    let mut used = vec![false; mesh.vertices.len()];
-    for (t, tri) in mesh.triangles.iter().enumerate() {
-        if tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] {
-            return Err(TopologyError::Degenerate { triangle: t });
-        }
-        for k in 0..3 {
-            let edge = (tri[k], tri[(k + 1) % 3]);
-            used[edge.0 as usize] = true;
-            if directed.insert(edge, t).is_some() {
-                return Err(TopologyError::DuplicateDirectedEdge { edge });
-            }
-        }
+    let topology = edge_topology(mesh)?;
+    match topology.first_unused_vertex {
+        Some(vertex) => Err(TopologyError::UnusedVertex { vertex }),
+        None => Ok(topology),
     }
-    if let Some(vertex) = used.iter().position(|u| !u) {
-        return Err(TopologyError::UnusedVertex { vertex });
-    }
-    // Sorted so the reported edge does not depend on hash order.
-    let mut edges: Vec<_> = directed.keys().copied().collect();
-    edges.sort_unstable();
-    if let Some(&edge) = edges
-        .iter()
-        .find(|&&(a, b)| !directed.contains_key(&(b, a)))
-    {
-        return Err(TopologyError::Boundary { edge });
-    }
-    Ok(Topology {
-        vertices: mesh.vertices.len(),
-        edges: directed.len() / 2,
-        faces: mesh.triangles.len(),
-    })
 }
 
 #[cfg(test)]
@@ -141,7 +62,7 @@ mod tests {
         mesh.triangles.pop();
         assert!(matches!(
             check_closed_oriented(&mesh),
-            Err(TopologyError::Boundary { .. })
+            Err(TopologyError::Edges(EdgeError::Boundary { .. }))
         ));
     }
 
@@ -151,7 +72,9 @@ mod tests {
         mesh.triangles[0].swap(1, 2);
         assert!(matches!(
             check_closed_oriented(&mesh),
-            Err(TopologyError::DuplicateDirectedEdge { .. })
+            Err(TopologyError::Edges(
+                EdgeError::DuplicateDirectedEdge { .. }
+            ))
         ));
     }
 

@@ -9,6 +9,7 @@
 //! - [`object_model`]: a known rigid object with fast signed-distance and
 //!   surface-normal queries.
 //! - [`rng`]: the seeded random-number generator every random choice uses.
+//! - [`topology`]: closed-and-oriented edge check, Euler characteristic.
 //!
 //! # Limitations
 //! - Meshes must be closed and consistently oriented for signed distance to
@@ -21,5 +22,6 @@ pub mod metrics;
 pub mod object_model;
 pub mod point_cloud;
 pub mod rng;
+pub mod topology;
 
 pub use math::*;

@@ -2,19 +2,15 @@
 //! only has a meaningful sign on a closed, consistently oriented surface, so
 //! an open or inside-out mesh is rejected with the edge that proves it.
 
-use std::collections::HashMap;
 use std::path::Path;
 
 use crate::math::Real;
 use crate::mesh::{MeshError, TriangleMesh};
+use crate::topology::edge_topology;
 
-/// Checks that every directed edge of `mesh` appears exactly once and its
-/// reverse exactly once (closed, 2-manifold edges, consistent orientation)
-/// and that the enclosed volume is positive (faces point outwards).
-///
-/// Vertices are identified by their exact position rather than their index:
-/// OBJ loaders duplicate a vertex for every distinct normal or texture
-/// coordinate, which would otherwise make a closed mesh look open.
+/// Checks that `mesh` is closed and consistently oriented
+/// ([`edge_topology`], vertices merged by position) and that the enclosed
+/// volume is positive (faces point outwards).
 pub(crate) fn check_closed_and_oriented(
     mesh: &TriangleMesh,
     origin: &Path,
@@ -23,44 +19,7 @@ pub(crate) fn check_closed_and_oriented(
         path: origin.to_path_buf(),
         reason,
     };
-    let mut by_position: HashMap<[u64; 3], u32> = HashMap::with_capacity(mesh.vertices.len());
-    let canonical: Vec<u32> = mesh
-        .vertices
-        .iter()
-        .map(|v| {
-            // -0.0 and 0.0 are the same place.
-            let key = [v.x, v.y, v.z].map(|c| (c + 0.0).to_bits());
-            let next = by_position.len() as u32;
-            *by_position.entry(key).or_insert(next)
-        })
-        .collect();
-
-    let mut directed: HashMap<(u32, u32), u32> = HashMap::with_capacity(mesh.triangles.len() * 3);
-    for (t, tri) in mesh.triangles.iter().enumerate() {
-        let [a, b, c] = tri.map(|i| canonical[i as usize]);
-        if a == b || b == c || a == c {
-            return Err(invalid(format!("triangle {t} has two identical vertices")));
-        }
-        for edge in [(a, b), (b, c), (c, a)] {
-            let count = directed.entry(edge).or_insert(0);
-            *count += 1;
-            if *count > 1 {
-                return Err(invalid(format!(
-                    "edge {:?} is used twice in the same direction (triangle {t}): \
-                     the mesh is non-manifold or inconsistently oriented",
-                    edge
-                )));
-            }
-        }
-    }
-    if let Some((a, b)) = directed
-        .keys()
-        .find(|&&(a, b)| !directed.contains_key(&(b, a)))
-    {
-        return Err(invalid(format!(
-            "edge ({a}, {b}) has no opposite half-edge: the mesh is not closed"
-        )));
-    }
+    edge_topology(mesh).map_err(|e| invalid(e.to_string()))?;
     let volume: Real = mesh.signed_volume();
     if volume <= 0.0 {
         return Err(invalid(format!(
