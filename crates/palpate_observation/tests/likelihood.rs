@@ -4,8 +4,9 @@
 //! pad and object.
 
 use std::f64::consts::PI;
+
 use std::path::Path;
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 use palpate_geometry::math::{Pose, Real, pose_from_xyz_rpy};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions, primitives};
@@ -13,22 +14,9 @@ use palpate_observation::{ContactModel, ObservationParams};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
-/// A 10 cm cube centred on its frame's origin (top face at z = 0.05),
-/// built once per test binary.
-fn cube() -> Arc<ObjectModel> {
-    static CUBE: OnceLock<Arc<ObjectModel>> = OnceLock::new();
-    CUBE.get_or_init(|| {
-        let options = SdfOptions {
-            cell_size_m: 0.004,
-            ..SdfOptions::default()
-        };
-        Arc::new(
-            ObjectModel::from_mesh(primitives::cuboid([0.05; 3]), Path::new("<cube>"), &options)
-                .unwrap(),
-        )
-    })
-    .clone()
-}
+mod common;
+
+use common::cube;
 
 fn model(params: ObservationParams) -> ContactModel {
     ContactModel::new(cube(), params).unwrap()
