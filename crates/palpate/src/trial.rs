@@ -74,7 +74,7 @@ pub enum TrialError {
     Step {
         /// 1-based trial number.
         trial: usize,
-        /// Strategy name, or `setup`.
+        /// Strategy name, or `setup` (capture and fit).
         strategy: &'static str,
         /// The step (capture, fit, plan, execute, grasp, update).
         step: &'static str,
@@ -103,14 +103,16 @@ pub struct StrategyRun {
 struct Context<'a> {
     world: &'a World,
     trial: usize,
-    strategy: Strategy,
+    /// The strategy's name, or `setup` for the capture and fit all
+    /// strategies share.
+    label: &'static str,
 }
 
 impl Context<'_> {
     fn err(&self, step: &'static str) -> impl Fn(String) -> TrialError + '_ {
         move |reason| TrialError::Step {
             trial: self.trial,
-            strategy: self.strategy.name(),
+            strategy: self.label,
             step,
             reason,
         }
@@ -141,7 +143,7 @@ fn initial_belief(
     let ctx = Context {
         world,
         trial: index + 1,
-        strategy: Strategy::Single,
+        label: "setup",
     };
     let centre = scenario.world_from_object() * world.object().centroid();
     let error = calibration::error_transform(spec.linear_m, spec.angular, &centre, rng);
@@ -235,7 +237,7 @@ pub fn run_strategy(
     let ctx = Context {
         world,
         trial: index + 1,
-        strategy,
+        label: strategy.name(),
     };
     let mut rng = seeded_rng(seed);
     let mut testbed = world.new_testbed()?;

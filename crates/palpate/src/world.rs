@@ -8,7 +8,7 @@
 use std::sync::Arc;
 
 use palpate_belief::ObservedRobot;
-use palpate_geometry::math::{Pose, Real, Vector3};
+use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_geometry::object_model::ObjectModel;
 use palpate_kinematics::Model;
@@ -101,14 +101,7 @@ impl World {
         };
         let pregrasp = joints(&scenario.grasp.pregrasp);
         let grasp = joints(&scenario.grasp.grasp);
-        let table = TableBox {
-            world_from_table: Pose::translation(
-                scenario.table.centre[0],
-                scenario.table.centre[1],
-                scenario.table.centre[2],
-            ),
-            half_extents: Vector3::from(scenario.table.half_extents),
-        };
+        let table = scenario.table.testbed_box();
         Ok(Self {
             scenario,
             model,
