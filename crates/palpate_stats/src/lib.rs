@@ -1,0 +1,37 @@
+//! Statistics for comparing grasping strategies over hundreds of paired
+//! trials: every trial (object, initial pose error, seed) is run under each
+//! strategy, so the tests are paired.
+//!
+//! - [`proportion::wilson_interval`]: success rate interval.
+//! - [`mean::mean_interval`]: mean with its Student t interval.
+//! - [`bootstrap::mean_interval`]: seeded percentile bootstrap of a mean.
+//! - [`binned::binned_rate`]: success rate against a covariate, per bin.
+//! - [`paired`]: exact McNemar on paired successes, sign and Wilcoxon
+//!   signed-rank tests on paired differences, and
+//!   [`paired::PairedComparison`], which composes them for two strategies.
+//!
+//! All result types serialise with serde for JSON reports. Pure functions,
+//! no I/O; the special functions (normal and t quantiles, erfc) come from
+//! statrs, the binomial and signed-rank distributions are computed here.
+//!
+//! # Checked against scipy
+//! `tests/reference/make_reference.py` computes reference values with
+//! `scipy.stats` (1.17.1: `binomtest`, `wilcoxon`, `ttest_1samp`,
+//! `proportion_ci(method="wilson")`) for inputs it writes beside them into
+//! `tests/reference/reference.json`; `tests/against_scipy.rs` checks every
+//! value without Python. docs/statistics.md states each convention.
+
+pub mod binned;
+pub mod bootstrap;
+pub mod interval;
+pub mod mean;
+pub mod paired;
+pub mod proportion;
+
+mod binomial;
+mod error;
+mod quantile;
+mod rank;
+
+pub use error::StatsError;
+pub use interval::Interval;

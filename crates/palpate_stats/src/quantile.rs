@@ -1,0 +1,73 @@
+//! Two-sided critical values and tail probabilities of the normal and
+//! Student t distributions, on top of statrs' special functions.
+//!
+//! statrs (0.19, without default features, so no second nalgebra and no
+//! rand) supplies the inverse normal CDF (a port of Boost's `erfc_inv`), the
+//! complementary error function and the Student t quantile (AS 64/109
+//! inverse incomplete beta). The t quantile is polished by Newton steps on
+//! the t tail, because the AS 109 iteration stops short of full double
+//! precision and scipy's `t.ppf` (Boost) does not.
+
+use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
+use statrs::function::{beta::beta_reg, erf::erfc};
+
+/// Panics unless `confidence` is a level strictly between 0 and 1.
+pub(crate) fn check_confidence(confidence: f64) {
+    assert!(
+        confidence > 0.0 && confidence < 1.0,
+        "confidence must be in (0, 1), got {confidence}"
+    );
+}
+
+/// `z` such that `P(|Z| <= z) = confidence` for a standard normal `Z`
+/// (scipy: `ndtri(0.5 + 0.5 * confidence)`).
+///
+/// # Panics
+/// If `confidence` is not in (0, 1).
+pub(crate) fn normal_critical(confidence: f64) -> f64 {
+    check_confidence(confidence);
+    let standard = Normal::standard();
+    standard.inverse_cdf(0.5 + 0.5 * confidence)
+}
+
+/// Two-sided p-value `P(|Z| >= |z|)` of a standard normal statistic.
+pub(crate) fn normal_two_sided_p(z: f64) -> f64 {
+    // erfc keeps relative precision deep in the tail, where 1 - cdf would
+    // cancel to zero.
+    erfc(z.abs() / std::f64::consts::SQRT_2)
+}
+
+/// Upper tail `P(T >= t)` of Student t with `df` degrees of freedom, `t >= 0`,
+/// as the regularised incomplete beta `I_{df/(df+t^2)}(df/2, 1/2) / 2`, which
+/// keeps relative precision for small tails.
+fn t_upper_tail(t: f64, df: f64) -> f64 {
+    0.5 * beta_reg(0.5 * df, 0.5, df / (df + t * t))
+}
+
+/// `t` such that `P(|T| <= t) = confidence` for Student t with `df` degrees
+/// of freedom (scipy: `t.ppf(0.5 + 0.5 * confidence, df)`).
+///
+/// # Panics
+/// If `confidence` is not in (0, 1) or `df` is not positive.
+pub(crate) fn t_critical(confidence: f64, df: f64) -> f64 {
+    check_confidence(confidence);
+    assert!(df > 0.0, "degrees of freedom must be positive, got {df}");
+    let tail = 0.5 * (1.0 - confidence);
+    let dist = StudentsT::new(0.0, 1.0, df).expect("df > 0 was checked");
+    let mut t = dist.inverse_cdf(1.0 - tail);
+    // Newton on log(tail): the tail's derivative is -pdf. Two steps from
+    // AS 109's start reach double precision; a few more are harmless.
+    for _ in 0..4 {
+        let upper = t_upper_tail(t, df);
+        let density = statrs::distribution::Continuous::pdf(&dist, t);
+        if !(density > 0.0 && upper > 0.0) {
+            break;
+        }
+        let step = upper * (upper / tail).ln() / density;
+        t += step;
+        if step.abs() <= 1e-15 * t.abs() {
+            break;
+        }
+    }
+    t
+}
