@@ -9,6 +9,7 @@
 //! `CliError::exit_code` to the process exit code.
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
 
 use palpate::cli::trials::{TrialsArgs, prepare, run};
 use palpate_tests::{reference_table, set, write_scenario};
@@ -23,7 +24,7 @@ fn test_dir(name: &str) -> PathBuf {
 /// that the input checks alone give the same error, and that nothing was
 /// written.
 fn failure(args: &TrialsArgs) -> String {
-    let error = match run(args) {
+    let error = match run(args, &AtomicBool::new(false)) {
         Ok((table, _)) => panic!("expected an error, got a table:\n{table}"),
         Err(e) => e,
     };
@@ -34,6 +35,7 @@ fn failure(args: &TrialsArgs) -> String {
     if let Some(out) = &args.out {
         assert!(!out.exists(), "{} was written", out.display());
         assert!(!out.with_extension("csv").exists());
+        assert!(!out.with_extension("jsonl").exists());
     }
     message
 }
@@ -120,4 +122,38 @@ fn an_output_in_a_missing_directory_is_named() {
     args.out = Some(out);
     let message = failure(&args);
     assert_names(&message, &["--out", "no_such_dir"]);
+}
+
+#[test]
+fn an_output_that_would_overwrite_the_scenario_is_refused() {
+    let mut args = args_for(&reference_table(), "out_is_input");
+    let scenario = args.scenario.clone();
+    args.out = Some(scenario.clone());
+    let error = run(&args, &AtomicBool::new(false)).expect_err("refused");
+    assert_eq!(error.exit_code(), 2);
+    assert_names(&error.to_string(), &["--out", "would overwrite the input"]);
+    let text = std::fs::read_to_string(&scenario).expect("the scenario is still there");
+    assert!(text.contains("[grasp]"), "the scenario was overwritten");
+}
+
+#[test]
+fn a_malformed_shard_is_named() {
+    for shard in ["3/3", "a/2", "1"] {
+        let args = TrialsArgs {
+            shard: Some(shard.into()),
+            ..args_for(&reference_table(), "bad_shard")
+        };
+        let message = failure(&args);
+        assert_names(&message, &["--shard", shard]);
+    }
+}
+
+#[test]
+fn resume_without_a_journal_is_named() {
+    let args = TrialsArgs {
+        resume: true,
+        ..args_for(&reference_table(), "no_journal")
+    };
+    let message = failure(&args);
+    assert_names(&message, &["--resume", "report.jsonl"]);
 }

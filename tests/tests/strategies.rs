@@ -1,61 +1,76 @@
 //! One end-to-end trial of each strategy (single, ReGrasp, ReGrasp+IG) on
-//! the reduced setup (`palpate_tests::reduced_table`): the records are
+//! the reduced setup (`palpate_tests::reduced_table`): the typed records are
 //! internally consistent and the same seed gives the same record twice
 //! (everything but the plan times, which are wall-clock measurements).
 
-use palpate::report::{StrategyRecord, TrialRecord};
-use palpate::trial::run_trial;
+use palpate::report::{IterationOutcome, Setup, StrategyEnd, StrategyRecord, TrialRecord};
+use palpate::trial::{Strategy, run_trial};
 use palpate::world::World;
 use palpate_tests::{reduced_table, reference_scenario_path, scenario_from_table};
 
 const MAX_ITERATIONS: usize = 3;
 
-/// The record without its wall-clock timings.
-fn without_timings(mut record: TrialRecord) -> TrialRecord {
-    record.single.plan_secs.clear();
-    record.regrasp.plan_secs.clear();
-    record.regrasp_ig.plan_secs.clear();
-    record
-}
-
-fn check_replanning(name: &str, s: &StrategyRecord) {
+fn check_run(s: &StrategyRecord, max_iterations: usize) {
+    let name = &s.strategy;
+    let n = s.iteration_count();
+    assert!((1..=max_iterations).contains(&n), "{name}: {n} iterations");
     assert!(
-        (1..=MAX_ITERATIONS).contains(&s.iterations),
-        "{name}: {} iterations",
-        s.iterations
-    );
-    assert_eq!(
-        s.plan_secs.len(),
-        s.iterations,
-        "{name}: one plan per iteration"
-    );
-    assert_eq!(s.iteration_outcomes.len(), s.iterations, "{name}");
-    assert!(
-        s.plan_secs.iter().all(|t| t.is_finite() && *t >= 0.0),
+        s.plan_secs().iter().all(|t| t.is_finite() && *t >= 0.0),
         "{name}: {:?}",
-        s.plan_secs
+        s.plan_secs()
     );
     assert!(
         s.quality.is_finite() && s.quality >= 0.0,
         "{name}: {}",
         s.quality
     );
-    if s.success {
-        // A positive Ferrari-Canny epsilon is force closure.
-        assert!(s.quality > 0.0, "{name}: success without force closure");
-    } else {
-        // A strategy ends on success, after the scenario's maximum, or when
-        // no hypothesis can be planned to (nothing moved, so nothing new
-        // was observed and re-planning would fail the same way).
-        let no_plan = s
-            .iteration_outcomes
-            .last()
-            .is_some_and(|o| o.starts_with("no plan"));
+    assert_eq!(s.success, s.end == StrategyEnd::Grasped, "{name}");
+    // Every iteration but the last re-planned after an unexpected
+    // observation: a touch on the approach or a grasp that did not hold.
+    for it in &s.iterations[..n - 1] {
+        match &it.outcome {
+            IterationOutcome::ContactOnApproach { .. } => {}
+            IterationOutcome::Grasped { success, .. } => assert!(!success, "{name}"),
+            other => panic!("{name}: re-planned after {other:?}"),
+        }
         assert!(
-            s.iterations == MAX_ITERATIONS || no_plan,
-            "{name}: gave up early: {:?}",
-            s.iteration_outcomes
+            it.plan.is_some(),
+            "{name}: an executed iteration has a plan"
         );
+    }
+    let last = &s.iterations[n - 1];
+    match (s.end, &last.outcome) {
+        (
+            StrategyEnd::Grasped,
+            IterationOutcome::Grasped {
+                success, quality, ..
+            },
+        ) => {
+            assert!(
+                *success && *quality > 0.0,
+                "{name}: success without force closure"
+            );
+        }
+        (StrategyEnd::NoPlan, IterationOutcome::NoPlan) => {
+            assert!(
+                !last.refusals.is_empty(),
+                "{name}: no plan without a refusal"
+            );
+        }
+        (StrategyEnd::OutOfIterations, _) => assert_eq!(n, max_iterations, "{name}"),
+        (end, outcome) => panic!("{name}: ended {end:?} after {outcome:?}"),
+    }
+    for it in &s.iterations {
+        let e = it.scoring.goal_error;
+        assert!(
+            e.linear_m.is_finite() && (0.0..=1.0).contains(&e.angular),
+            "{e:?}"
+        );
+        if let Some(spread) = it.scoring.belief_after {
+            assert!(it.update.is_some(), "{name}: a spread without an update");
+            assert!(spread.mass_within_1cm <= spread.mass_within_2cm + 1e-12);
+            assert!((0.0..=1.0 + 1e-9).contains(&spread.mass_within_2cm));
+        }
     }
 }
 
@@ -67,37 +82,56 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     let spec = scenario.trials[0];
     let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
     let seed = 5;
-    let record = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
+    let record: TrialRecord = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
 
     assert_eq!(record.index, 1);
-    let injected = record.injected_error;
-    assert!(
-        (injected.linear_m - spec.linear_m).abs() < 1e-6,
-        "{injected:?}"
-    );
-    assert!(
-        (injected.angular - spec.angular).abs() < 1e-6,
-        "{injected:?}"
-    );
-    let initial = record.initial_error;
-    assert!(
-        initial.linear_m.is_finite() && initial.linear_m >= 0.0,
-        "{initial:?}"
-    );
-    assert!((0.0..=1.0).contains(&initial.angular), "{initial:?}");
+    assert_eq!(record.seed, spec.seed);
+    assert!((record.injected_error.linear_m - spec.linear_m).abs() < 1e-12);
+    assert!((record.injected_error.angular - spec.angular).abs() < 1e-12);
+    let Setup::Fitted {
+        initial_error,
+        cloud_points,
+        belief,
+    } = record.setup
+    else {
+        panic!("setup failed: {:?}", record.setup);
+    };
+    assert!(cloud_points > 0);
+    assert!(initial_error.linear_m.is_finite() && initial_error.linear_m >= 0.0);
+    assert!((0.0..=1.0).contains(&initial_error.angular));
+    assert!(belief.ess > 1.0 && belief.translation_std_m.iter().all(|s| *s > 0.0));
 
-    let single = &record.single;
-    assert_eq!(single.plan_secs.len(), 1, "a single attempt plans once");
-    assert!(single.quality.is_finite() && single.quality >= 0.0);
-    if single.success {
-        assert!(
-            single.quality > 0.0,
-            "single: success without force closure"
-        );
-    }
-    check_replanning("regrasp", &record.regrasp);
-    check_replanning("regrasp_ig", &record.regrasp_ig);
+    let names: Vec<&str> = record
+        .strategies
+        .iter()
+        .map(|s| s.strategy.as_str())
+        .collect();
+    let expected: Vec<&str> = Strategy::ALL.iter().map(|s| s.name()).collect();
+    assert_eq!(names, expected);
+    let single = record.strategy("single").expect("single ran");
+    check_run(single, 1);
+    check_run(record.strategy("regrasp").expect("ran"), MAX_ITERATIONS);
+    check_run(record.strategy("regrasp-ig").expect("ran"), MAX_ITERATIONS);
+    // The single attempt is ReGrasp's first iteration.
+    let regrasp = record.strategy("regrasp").expect("ran");
+    assert_eq!(
+        single.iterations[0].clone_without_timing(),
+        regrasp.iterations[0].clone_without_timing()
+    );
 
     let again = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(without_timings(again), without_timings(record));
+    assert_eq!(again.without_timings(), record.without_timings());
+}
+
+/// An iteration with its plan time zeroed.
+trait WithoutTiming {
+    fn clone_without_timing(&self) -> Self;
+}
+
+impl WithoutTiming for palpate::report::IterationRecord {
+    fn clone_without_timing(&self) -> Self {
+        let mut it = self.clone();
+        it.plan_secs = 0.0;
+        it
+    }
 }

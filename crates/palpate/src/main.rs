@@ -1,9 +1,15 @@
-//! The `palpate` command line: `fk`, `check`, `quality`, `trial`, `trials` (see
-//! [`palpate::cli`]). Exit codes: 0 all well, 1 problems found, 2 unusable
-//! input (the message on stderr).
+//! The `palpate` command line: `fk`, `check`, `quality`, `trial`, `trials`,
+//! `merge` (see [`palpate::cli`]). Exit codes: 0 all well, 1 problems found,
+//! 2 unusable input (the message on stderr), 3 an output could not be
+//! written, 130 interrupted.
+//!
+//! SIGINT and SIGTERM set [`palpate::cli::STOP`]: a run starts no new trial,
+//! lets those in flight finish and prints what it has. A second signal ends
+//! the process at once (the journal still holds every finished trial).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::Ordering;
 
 use clap::{Parser, Subcommand};
 use palpate::cli::{self, CliError, Outcome};
@@ -42,15 +48,32 @@ enum Command {
     Trial(cli::trial::TrialArgs),
     /// Run the scenario's trials and print the table in the layout of Table I.
     Trials(cli::trials::TrialsArgs),
+    /// Merge the reports of the shards of a study into one.
+    Merge(cli::merge::MergeArgs),
+}
+
+/// First signal: stop starting trials. Second: exit now.
+fn install_signal_handler() {
+    let result = ctrlc::set_handler(|| {
+        if cli::STOP.swap(true, Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+        eprintln!("palpate: stopping after the trials in flight (signal again to exit now)");
+    });
+    if let Err(e) = result {
+        eprintln!("palpate: cannot handle signals ({e}); an interruption loses the table");
+    }
 }
 
 fn main() -> ExitCode {
+    install_signal_handler();
     let result: Result<(String, Outcome), CliError> = match Args::parse().command {
         Command::Fk { urdf, joints } => cli::fk::run(&urdf, &joints).map(|s| (s, Outcome::Ok)),
         Command::Check { scenario } => cli::check::run(&scenario),
         Command::Quality { input } => cli::quality::run(&input).map(|s| (s, Outcome::Ok)),
         Command::Trial(args) => cli::trial::run(&args),
-        Command::Trials(args) => cli::trials::run(&args),
+        Command::Trials(args) => cli::trials::run(&args, &cli::STOP),
+        Command::Merge(args) => cli::merge::run(&args),
     };
     match result {
         Ok((output, outcome)) => {

@@ -13,22 +13,32 @@
 //!    observed on the way (contact and no-contact) unless the contact was
 //!    with the environment, withdraw to the start, and go to 1.
 //!
-//! The orchestrator reads the true pose only to score: the initial error of
-//! the estimate, reported in the table.
+//! Nothing that fails inside a trial aborts it: a failed setup, plan,
+//! execution or update becomes the trial's recorded outcome
+//! ([`crate::report::Failure`]), and so does a panic of a part (a defect,
+//! caught per strategy so that a study of hundreds of trials goes on).
+//!
+//! The orchestrator reads the true pose only to score (the `scoring`
+//! fields of the record).
 
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::Instant;
 
 use palpate_belief::{Belief, Evidence, fit::fit_particles};
 use palpate_geometry::math::{Point3, Pose, Real};
-use palpate_geometry::metrics::quaternion_distance;
 use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
 use palpate_planner::reach::{HandGoal, InformationGain, ReachOutcome, ReachPlanner, ReachQuery};
 use palpate_testbed::Testbed;
 use rand::RngExt;
 
 use crate::calibration;
-use crate::report::{PoseError, SingleRecord, StrategyRecord, TrialRecord};
-use crate::world::{World, WorldError};
+use crate::report::{
+    ContactPhase, ContactRecord, Failure, GoalRefusal, IterationOutcome, IterationRecord,
+    IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup, StrategyEnd, StrategyRecord,
+    TrialRecord, TrialStep, UpdateRecord,
+};
+use crate::scoring::{belief_spread, pose_error};
+use crate::world::World;
 
 /// A way of reaching for the object.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -43,6 +53,9 @@ pub enum Strategy {
 }
 
 impl Strategy {
+    /// Every strategy, in the order of the report and the table.
+    pub const ALL: [Self; 3] = [Self::Single, Self::ReGrasp, Self::ReGraspIg];
+
     /// The name used on the command line and in reports.
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -52,15 +65,23 @@ impl Strategy {
             Self::ReGraspIg => "regrasp-ig",
         }
     }
+
+    /// The name in the paper's Table I.
+    #[must_use]
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Single => "single",
+            Self::ReGrasp => "ReGrasp",
+            Self::ReGraspIg => "ReGrasp+IG",
+        }
+    }
 }
 
-/// Why a trial could not be run (bad data or a broken part, not a failed
-/// grasp: that is a result).
+/// Why a trial could not be run at all (the caller's mistake, checked
+/// before any work): everything that fails inside a trial is recorded
+/// instead.
 #[derive(Debug, thiserror::Error)]
 pub enum TrialError {
-    /// The world could not provide a part.
-    #[error(transparent)]
-    World(#[from] WorldError),
     /// The trial index is not in the scenario.
     #[error("trial {index} is not in the scenario (it has {count} trials)")]
     NoSuchTrial {
@@ -69,88 +90,39 @@ pub enum TrialError {
         /// Trials in the scenario.
         count: usize,
     },
-    /// A step of the loop failed on malformed data.
-    #[error("trial {trial}, {strategy}: {step}: {reason}")]
-    Step {
-        /// 1-based trial number.
-        trial: usize,
-        /// Strategy name, or `setup` (capture and fit).
-        strategy: &'static str,
-        /// The step (capture, fit, plan, execute, grasp, update).
-        step: &'static str,
-        /// What went wrong.
-        reason: String,
-    },
 }
 
-/// What one strategy's run produced.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StrategyRun {
-    /// Ended with a force-closure grasp of at least the scenario's quality.
-    pub success: bool,
-    /// Iterations used.
-    pub iterations: usize,
-    /// Epsilon of the last grasp closed (0 when none).
-    pub quality: Real,
-    /// Plan time of each iteration (s).
-    pub plan_secs: Vec<Real>,
-    /// How each iteration ended.
-    pub outcomes: Vec<String>,
-    /// Error of each iteration's goal hypothesis against the truth.
-    pub errors: Vec<PoseError>,
+fn failure(step: TrialStep) -> impl Fn(String) -> Failure {
+    move |detail| Failure { step, detail }
 }
 
-struct Context<'a> {
-    world: &'a World,
-    trial: usize,
-    /// The strategy's name, or `setup` for the capture and fit all
-    /// strategies share.
-    label: &'static str,
-}
-
-impl Context<'_> {
-    fn err(&self, step: &'static str) -> impl Fn(String) -> TrialError + '_ {
-        move |reason| TrialError::Step {
-            trial: self.trial,
-            strategy: self.label,
-            step,
-            reason,
-        }
-    }
-}
-
-/// The error of an estimate against the truth, measured at the object's
-/// centroid (so a rotation about the centre shows no linear error).
-#[must_use]
-pub fn pose_error(world: &World, estimate: &Pose, truth: &Pose) -> PoseError {
-    let c = world.object().centroid();
-    PoseError {
-        linear_m: (estimate * c - truth * c).norm(),
-        angular: quaternion_distance(&estimate.rotation, &truth.rotation),
-    }
+/// The text of a caught panic's payload.
+fn panic_detail(payload: &(dyn std::any::Any + Send)) -> String {
+    let text = payload
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_owned())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".into());
+    format!("panic: {text}")
 }
 
 /// Captures a cloud through the miscalibrated camera, fits the initial
-/// belief and spreads it by the calibration prior.
+/// belief and spreads it by the calibration prior. Returns the belief and
+/// the number of cloud points.
 fn initial_belief(
     world: &World,
     testbed: &Testbed,
     index: usize,
     rng: &mut SeededRng,
-) -> Result<Belief, TrialError> {
+) -> Result<(Belief, usize), Failure> {
     let scenario = world.scenario();
     let spec = &scenario.trials[index];
-    let ctx = Context {
-        world,
-        trial: index + 1,
-        label: "setup",
-    };
     let centre = scenario.world_from_object() * world.object().centroid();
     let error = calibration::error_transform(spec.linear_m, spec.angular, &centre, rng);
     let camera = scenario.camera.testbed_params(rng.random::<u64>());
     let capture = testbed
         .capture(&camera, &error)
-        .map_err(|e| ctx.err("capture")(e.to_string()))?;
+        .map_err(|e| failure(TrialStep::Capture)(e.to_string()))?;
     let cloud_world = capture
         .cloud_in_camera
         .transformed(&capture.world_from_camera_believed);
@@ -163,111 +135,243 @@ fn initial_belief(
         &scenario.fit,
         rng,
     )
-    .map_err(|e| ctx.err("fit")(e.to_string()))?;
+    .map_err(|e| failure(TrialStep::Fit)(e.to_string()))?;
     let particles = scenario
         .calibration
         .spread(&fit.particles, &world.object().centroid(), rng);
-    Belief::from_particles(particles).map_err(|e| ctx.err("fit")(e.to_string()))
+    let belief =
+        Belief::from_particles(particles).map_err(|e| failure(TrialStep::Fit)(e.to_string()))?;
+    Ok((belief, cloud_world.len()))
 }
 
 /// Runs trial `index` (0-based) of the world's scenario with every strategy.
 ///
 /// # Errors
-/// [`TrialError`] for a missing trial or a part failing on malformed data.
+/// [`TrialError::NoSuchTrial`]; anything failing inside the trial is in the
+/// record.
 pub fn run_trial(world: &World, index: usize, seed: u64) -> Result<TrialRecord, TrialError> {
+    run_trial_with_progress(world, index, seed, &|_| {})
+}
+
+/// [`run_trial`], calling `on_strategy_done` after each strategy's run.
+///
+/// # Errors
+/// [`TrialError::NoSuchTrial`].
+pub fn run_trial_with_progress(
+    world: &World,
+    index: usize,
+    seed: u64,
+    on_strategy_done: &(dyn Fn(Strategy) + Sync),
+) -> Result<TrialRecord, TrialError> {
     let scenario = world.scenario();
-    let spec = scenario.trials.get(index).ok_or(TrialError::NoSuchTrial {
+    let spec = *scenario.trials.get(index).ok_or(TrialError::NoSuchTrial {
         index,
         count: scenario.trials.len(),
     })?;
+    let mut record = TrialRecord {
+        index: index + 1,
+        seed: spec.seed,
+        injected_error: PoseError {
+            linear_m: spec.linear_m,
+            angular: spec.angular,
+        },
+        setup: Setup::Failed(failure(TrialStep::Internal)("not run".into())),
+        strategies: Vec::new(),
+    };
     let trial_seed = derive_seed(seed, spec.seed);
-    let mut rng = seeded_rng(derive_seed(trial_seed, 0));
-    let testbed = world.new_testbed()?;
-    let belief = initial_belief(world, &testbed, index, &mut rng)?;
-    let truth = testbed.true_object_pose();
-    let p1 = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng)[0];
-    let initial_error = pose_error(world, &p1, &truth);
+    let setup = catch_unwind(AssertUnwindSafe(|| setup(world, index, trial_seed)))
+        .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))));
+    let (belief, truth) = match setup {
+        Ok((setup, belief, truth)) => {
+            record.setup = setup;
+            (belief, truth)
+        }
+        Err(f) => {
+            record.setup = Setup::Failed(f);
+            for strategy in Strategy::ALL {
+                on_strategy_done(strategy);
+            }
+            return Ok(record);
+        }
+    };
 
     // Every strategy starts from the same belief and the same random stream,
     // so the single attempt is exactly ReGrasp's first iteration and the two
     // re-planning strategies differ only by their cost.
     let strategy_seed = derive_seed(trial_seed, 1);
-    let run = |strategy| run_strategy(world, index, belief.clone(), strategy, strategy_seed);
-    let single = run(Strategy::Single)?;
-    let regrasp = run(Strategy::ReGrasp)?;
-    let regrasp_ig = run(Strategy::ReGraspIg)?;
-    let record = |r: StrategyRun| StrategyRecord {
-        success: r.success,
-        iterations: r.iterations,
-        quality: r.quality,
-        plan_secs: r.plan_secs,
-        iteration_outcomes: r.outcomes,
-        iteration_errors: r.errors,
-    };
-    Ok(TrialRecord {
-        index: index + 1,
-        initial_error,
-        injected_error: PoseError {
-            linear_m: spec.linear_m,
-            angular: spec.angular,
-        },
-        single: SingleRecord {
-            success: single.success,
-            quality: single.quality,
-            plan_secs: single.plan_secs,
-            outcome: single.outcomes.join("; "),
-        },
-        regrasp: record(regrasp),
-        regrasp_ig: record(regrasp_ig),
-    })
+    for strategy in Strategy::ALL {
+        let run = catch_unwind(AssertUnwindSafe(|| {
+            run_strategy(world, belief.clone(), strategy, strategy_seed, &truth)
+        }))
+        .unwrap_or_else(|p| StrategyRecord {
+            strategy: strategy.name().into(),
+            end: StrategyEnd::Failed,
+            success: false,
+            quality: 0.0,
+            iterations: vec![failed_iteration(
+                failure(TrialStep::Internal)(panic_detail(p.as_ref())),
+                PoseError {
+                    linear_m: f64::NAN,
+                    angular: f64::NAN,
+                },
+            )],
+        });
+        record.strategies.push(run);
+        on_strategy_done(strategy);
+    }
+    Ok(record)
 }
 
-/// Runs one strategy from `belief` on a fresh testbed.
-///
-/// # Errors
-/// [`TrialError`] when a part fails on malformed data.
+/// The capture and fit every strategy shares; returns the setup record, the
+/// belief and the true pose (for scoring).
+fn setup(world: &World, index: usize, trial_seed: u64) -> Result<(Setup, Belief, Pose), Failure> {
+    let scenario = world.scenario();
+    let mut rng = seeded_rng(derive_seed(trial_seed, 0));
+    let testbed = world
+        .new_testbed()
+        .map_err(|e| failure(TrialStep::Testbed)(e.to_string()))?;
+    let (belief, cloud_points) = initial_belief(world, &testbed, index, &mut rng)?;
+    let truth = testbed.true_object_pose();
+    let centroid = world.object().centroid();
+    let p1 = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng)[0];
+    let setup = Setup::Fitted {
+        cloud_points,
+        initial_error: pose_error(&centroid, &p1, &truth),
+        belief: belief_spread(&belief, &centroid, &truth),
+    };
+    Ok((setup, belief, truth))
+}
+
+fn failed_iteration(failure: Failure, goal_error: PoseError) -> IterationRecord {
+    IterationRecord {
+        goal_hypothesis: None,
+        refusals: Vec::new(),
+        plan_secs: 0.0,
+        plan: None,
+        outcome: IterationOutcome::Failed(failure),
+        contacts: Vec::new(),
+        update: None,
+        scoring: IterationScoring {
+            goal_error,
+            belief_after: None,
+        },
+    }
+}
+
+/// What one iteration leads to.
+enum Next {
+    /// Withdraw and re-plan.
+    Replan,
+    /// The strategy ends.
+    End(StrategyEnd),
+}
+
+/// The state one strategy's run carries from iteration to iteration.
+struct StrategyRun<'a> {
+    world: &'a World,
+    strategy: Strategy,
+    belief: Belief,
+    testbed: Testbed,
+    planner: ReachPlanner,
+    rng: SeededRng,
+    truth: Pose,
+    quality: Real,
+}
+
+/// Runs one strategy from `belief` on a fresh testbed; every failure is in
+/// the record.
+#[must_use]
 pub fn run_strategy(
     world: &World,
-    index: usize,
-    mut belief: Belief,
+    belief: Belief,
     strategy: Strategy,
     seed: u64,
-) -> Result<StrategyRun, TrialError> {
-    let scenario = world.scenario();
-    let ctx = Context {
-        world,
-        trial: index + 1,
-        label: strategy.name(),
+    truth: &Pose,
+) -> StrategyRecord {
+    let mut record = StrategyRecord {
+        strategy: strategy.name().into(),
+        end: StrategyEnd::OutOfIterations,
+        success: false,
+        quality: 0.0,
+        iterations: Vec::new(),
     };
-    let mut rng = seeded_rng(seed);
-    let mut testbed = world.new_testbed()?;
-    let mut planner = ReachPlanner::new(world.model().clone(), scenario.planner.clone())
-        .map_err(|e| ctx.err("plan")(e.to_string()))?;
+    let scenario = world.scenario();
+    let parts = world
+        .new_testbed()
+        .map_err(|e| failure(TrialStep::Testbed)(e.to_string()))
+        .and_then(|testbed| {
+            ReachPlanner::new(world.model().clone(), scenario.planner.clone())
+                .map(|planner| (testbed, planner))
+                .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
+        });
+    let (testbed, planner) = match parts {
+        Ok(parts) => parts,
+        Err(f) => {
+            record.end = StrategyEnd::Failed;
+            record
+                .iterations
+                .push(failed_iteration(f, pose_error_nan()));
+            return record;
+        }
+    };
+    let mut run = StrategyRun {
+        world,
+        strategy,
+        belief,
+        testbed,
+        planner,
+        rng: seeded_rng(seed),
+        truth: *truth,
+        quality: 0.0,
+    };
     let max_iterations = match strategy {
         Strategy::Single => 1,
         _ => scenario.max_iterations,
     };
-    let mut run = StrategyRun {
-        success: false,
-        iterations: 0,
-        quality: 0.0,
-        plan_secs: Vec::new(),
-        outcomes: Vec::new(),
-        errors: Vec::new(),
-    };
-    // Scoring only: the error of each goal hypothesis, for the report.
-    let truth = testbed.true_object_pose();
-    while run.iterations < max_iterations {
-        run.iterations += 1;
-        let hypotheses = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng);
-        let covariance = belief.covariance_diagonal();
+    while record.iterations.len() < max_iterations {
+        let mut iteration = failed_iteration(
+            failure(TrialStep::Internal)("unfinished".into()),
+            pose_error_nan(),
+        );
+        let next = run.iterate(&mut iteration).unwrap_or_else(|f| {
+            iteration.outcome = IterationOutcome::Failed(f);
+            Next::End(StrategyEnd::Failed)
+        });
+        record.iterations.push(iteration);
+        if let Next::End(end) = next {
+            record.end = end;
+            break;
+        }
+    }
+    record.success = record.end == StrategyEnd::Grasped;
+    record.quality = run.quality;
+    record
+}
+
+fn pose_error_nan() -> PoseError {
+    PoseError {
+        linear_m: f64::NAN,
+        angular: f64::NAN,
+    }
+}
+
+impl StrategyRun<'_> {
+    /// One iteration: plan, execute, grasp or update, withdraw. Fills
+    /// `rec` as it goes, so that a failure keeps what was done.
+    fn iterate(&mut self, rec: &mut IterationRecord) -> Result<Next, Failure> {
+        let world = self.world;
+        let scenario = world.scenario();
+        let centroid = world.object().centroid();
+        let hypotheses =
+            self.belief
+                .hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut self.rng);
+        let covariance = self.belief.covariance_diagonal();
         let started = Instant::now();
         // The goal is the grasp at p1. When it cannot be reached (the
         // pre-grasp at p1 collides with the table, say), the next hypotheses
         // are tried in turn as the goal, each moved to the front so that J
         // compares against it: the robot still learns by moving.
         let mut plan = None;
-        let mut refusals = Vec::new();
         for goal in 0..hypotheses.len() {
             let mut ordered = hypotheses.clone();
             ordered.swap(0, goal);
@@ -278,91 +382,153 @@ pub fn run_strategy(
                 pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
                 covariance_diagonal: covariance,
                 hypotheses: ordered,
-                information_gain: (strategy == Strategy::ReGraspIg).then(|| InformationGain {
+                information_gain: (self.strategy == Strategy::ReGraspIg).then(|| InformationGain {
                     contact_model: world.contact_model().clone(),
                     sensors: world.sensors().clone(),
                 }),
             };
-            if goal == 0 {
-                run.errors.push(pose_error(world, &p1, &truth));
-            } else if let Some(last) = run.errors.last_mut() {
-                *last = pose_error(world, &p1, &truth);
-            }
-            match planner
-                .plan(&query, &world.environment(p1), &mut rng)
-                .map_err(|e| ctx.err("plan")(e.to_string()))?
-            {
+            rec.scoring.goal_error = pose_error(&centroid, &p1, &self.truth);
+            let outcome = self
+                .planner
+                .plan(&query, &world.environment(p1), &mut self.rng)
+                .map_err(|e| failure(TrialStep::Plan)(e.to_string()));
+            rec.plan_secs = started.elapsed().as_secs_f64();
+            match outcome? {
                 ReachOutcome::Planned(found) => {
+                    rec.goal_hypothesis = Some(goal + 1);
                     plan = Some(found);
                     break;
                 }
-                other => refusals.push(format!("p{}: {}", goal + 1, describe(&other))),
+                other => rec.refusals.push(GoalRefusal {
+                    hypothesis: goal + 1,
+                    reason: refusal(other),
+                }),
             }
         }
-        run.plan_secs.push(started.elapsed().as_secs_f64());
         let Some(plan) = plan else {
             // Nothing was executed, so nothing was observed: the belief is
             // unchanged and re-planning would fail the same way.
-            run.outcomes
-                .push(format!("no plan: {}", refusals.join("; ")));
-            break;
+            rec.outcome = IterationOutcome::NoPlan;
+            return Ok(Next::End(StrategyEnd::NoPlan));
         };
-        let prefix = if refusals.is_empty() {
-            String::new()
-        } else {
-            format!("[{}] ", refusals.join("; "))
-        };
-        let report = testbed
+        let duration_secs = plan.trajectory.duration_secs();
+        let report = self
+            .testbed
             .execute(&plan.trajectory)
-            .map_err(|e| ctx.err("execute")(e.to_string()))?;
+            .map_err(|e| failure(TrialStep::Execute)(e.to_string()))?;
+        rec.plan = Some(PlanRecord {
+            path_length_rad: path_length(&plan.path),
+            duration_secs,
+            executed_secs: report.stopped_at_secs,
+        });
         let traversed: Vec<Vec<Real>> = report.traversed.iter().map(|(_, q)| q.clone()).collect();
         if !report.completed {
+            rec.contacts = report
+                .contacts
+                .iter()
+                .map(|c| ContactRecord {
+                    phase: ContactPhase::Approach,
+                    chain: c.chain.clone(),
+                    point: None,
+                    normal: None,
+                    with_object: c.with_object,
+                })
+                .collect();
             let object_chains = chains_with_object(
                 report
                     .contacts
                     .iter()
                     .map(|c| (c.chain.as_str(), c.with_object)),
             );
-            if object_chains.is_empty() {
-                run.outcomes.push(format!(
-                    "{prefix}environment contact on approach (no update)"
-                ));
-            } else {
-                let chains = object_chains.join(", ");
-                let updated = update(&ctx, &mut belief, traversed, object_chains, &mut rng)?;
-                run.outcomes
-                    .push(format!("{prefix}contact on approach: {chains}; {updated}"));
+            rec.outcome = IterationOutcome::ContactOnApproach {
+                environment: report.contacts.iter().any(|c| !c.with_object),
+                object_chains: object_chains.clone(),
+            };
+            // A touch of the environment alone says nothing about the
+            // object: no update (Section IV-D).
+            if !object_chains.is_empty() {
+                self.update(rec, traversed, object_chains)?;
             }
-            withdraw(&ctx, &mut testbed)?;
-            continue;
+            self.withdraw()?;
+            return Ok(Next::Replan);
         }
-        let grasp = testbed
+        let grasp = self
+            .testbed
             .close_hand(world.grasp())
-            .map_err(|e| ctx.err("grasp")(e.to_string()))?;
+            .map_err(|e| failure(TrialStep::Grasp)(e.to_string()))?;
+        rec.contacts = grasp
+            .contacts
+            .iter()
+            .map(|c| ContactRecord {
+                phase: ContactPhase::Grasp,
+                chain: c.chain.clone(),
+                point: Some(c.point.coords.into()),
+                normal: Some(c.normal.into()),
+                with_object: true,
+            })
+            .collect();
         let quality = grasp.quality.map_or(0.0, |q| q.epsilon);
-        run.quality = quality;
+        self.quality = quality;
         let force_closure = grasp.quality.is_some_and(|q| q.force_closure);
-        if force_closure && quality >= scenario.min_grasp_quality {
-            run.success = true;
-            run.outcomes
-                .push(format!("{prefix}force closure, epsilon {quality:.6}"));
-            break;
-        }
+        let success = force_closure && quality >= scenario.min_grasp_quality;
         let object_chains =
             chains_with_object(grasp.contacts.iter().map(|c| (c.chain.as_str(), true)));
-        let description = format!(
-            "no force closure at the grasp ({} contacts: {})",
-            grasp.contacts.len(),
-            object_chains.join(", ")
-        );
+        rec.outcome = IterationOutcome::Grasped {
+            force_closure,
+            quality,
+            success,
+            object_chains: object_chains.clone(),
+        };
+        if success {
+            return Ok(Next::End(StrategyEnd::Grasped));
+        }
         let mut traversed = traversed;
         traversed.push(grasp.final_configuration.clone());
-        let updated = update(&ctx, &mut belief, traversed, object_chains, &mut rng)?;
-        run.outcomes
-            .push(format!("{prefix}{description}; {updated}"));
-        withdraw(&ctx, &mut testbed)?;
+        self.update(rec, traversed, object_chains)?;
+        self.withdraw()?;
+        Ok(Next::Replan)
     }
-    Ok(run)
+
+    fn update(
+        &mut self,
+        rec: &mut IterationRecord,
+        traversed: Vec<Vec<Real>>,
+        contacts: Vec<String>,
+    ) -> Result<(), Failure> {
+        let world = self.world;
+        let evidence = Evidence {
+            traversed,
+            contacts,
+        };
+        let report = palpate_belief::update(
+            &mut self.belief,
+            &evidence,
+            world.observed_robot(),
+            world.contact_model(),
+            &world.scenario().belief,
+            &mut self.rng,
+        )
+        .map_err(|e| failure(TrialStep::Update)(e.to_string()))?;
+        rec.update = Some(UpdateRecord {
+            ess_before: report.ess_before,
+            ess_after: report.ess_after,
+            collapsed: report.collapsed,
+            resampled: report.resampled,
+        });
+        rec.scoring.belief_after = Some(belief_spread(
+            &self.belief,
+            &world.object().centroid(),
+            &self.truth,
+        ));
+        Ok(())
+    }
+
+    /// Back to the start configuration, as in the paper's experiments.
+    fn withdraw(&mut self) -> Result<(), Failure> {
+        self.testbed
+            .set_configuration(self.world.start())
+            .map_err(|e| failure(TrialStep::Withdraw)(e.to_string()))
+    }
 }
 
 fn chains_with_object<'a>(contacts: impl Iterator<Item = (&'a str, bool)>) -> Vec<String> {
@@ -375,55 +541,32 @@ fn chains_with_object<'a>(contacts: impl Iterator<Item = (&'a str, bool)>) -> Ve
     chains
 }
 
-fn update(
-    ctx: &Context<'_>,
-    belief: &mut Belief,
-    traversed: Vec<Vec<Real>>,
-    contacts: Vec<String>,
-    rng: &mut SeededRng,
-) -> Result<String, TrialError> {
-    let world = ctx.world;
-    let evidence = Evidence {
-        traversed,
-        contacts,
-    };
-    let report = palpate_belief::update(
-        belief,
-        &evidence,
-        world.observed_robot(),
-        world.contact_model(),
-        &world.scenario().belief,
-        rng,
-    )
-    .map_err(|e| ctx.err("update")(e.to_string()))?;
-    Ok(if report.collapsed {
-        format!(
-            "every particle contradicted (ESS {:.0}): recovered",
-            report.ess_after
-        )
-    } else {
-        format!("ESS {:.0}", report.ess_before)
-    })
+/// Joint-space length of a piecewise-straight path.
+fn path_length(path: &[Vec<Real>]) -> Real {
+    path.windows(2)
+        .map(|w| {
+            w[0].iter()
+                .zip(&w[1])
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<Real>()
+                .sqrt()
+        })
+        .sum()
 }
 
-/// Back to the start configuration, as in the paper's experiments.
-fn withdraw(ctx: &Context<'_>, testbed: &mut Testbed) -> Result<(), TrialError> {
-    testbed
-        .set_configuration(ctx.world.start())
-        .map_err(|e| ctx.err("withdraw")(e.to_string()))
-}
-
-fn describe(outcome: &ReachOutcome) -> String {
+fn refusal(outcome: ReachOutcome) -> PlanRefusal {
     match outcome {
-        ReachOutcome::Planned(_) => "planned".into(),
-        ReachOutcome::InvalidStart { reason } => format!("start in collision ({reason})"),
+        ReachOutcome::Planned(_) => unreachable!("a planned reach is not a refusal"),
+        ReachOutcome::InvalidStart { reason } => PlanRefusal::StartInCollision { detail: reason },
         ReachOutcome::GoalUnreachable {
-            position_error_m, ..
-        } => {
-            format!("pre-grasp unreachable ({position_error_m:.3} m off)")
-        }
-        ReachOutcome::GoalInCollision { reason } => format!("pre-grasp in collision ({reason})"),
-        ReachOutcome::NoPath => "no path".into(),
-        ReachOutcome::Timeout => "timeout".into(),
+            position_error_m,
+            angle_error_rad,
+        } => PlanRefusal::GoalUnreachable {
+            position_error_m,
+            angle_error_rad,
+        },
+        ReachOutcome::GoalInCollision { reason } => PlanRefusal::GoalInCollision { detail: reason },
+        ReachOutcome::NoPath => PlanRefusal::NoPath,
+        ReachOutcome::Timeout => PlanRefusal::DeadlineExceeded,
     }
 }

@@ -1,37 +1,41 @@
-//! A set of trials run in parallel, and the nominal grasp quality the table
-//! compares against.
+//! A set of trials run in parallel, the nominal grasp quality the table
+//! compares against, shards of a study, and the report built from the
+//! finished records.
+//!
+//! A run never sinks on one trial: what fails inside a trial is in its
+//! record. A stop flag (set by SIGINT/SIGTERM in the binary) lets the
+//! trials in flight finish and starts no new one, so that every finished
+//! trial reaches the journal and the partial table.
 
-use std::time::Instant;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use palpate_geometry::rng::{derive_seed, seeded_rng};
 use palpate_planner::reach::{HandGoal, ReachOutcome, ReachPlanner, ReachQuery};
 use rayon::prelude::*;
 
-use crate::report::{Summary, TrialsReport};
-use crate::trial::{TrialError, run_trial};
+use crate::report::{
+    NominalQuality, SCHEMA_VERSION, Shard, Summary, Timing, TrialRecord, TrialsReport,
+};
+use crate::trial::{Strategy, TrialError, run_trial_with_progress};
 use crate::world::World;
 
-/// The quality of the nominal grasp: planned and closed with the object's
-/// true pose known exactly (the paper's "nominal quality for the goal grasp
-/// configuration with the object in the nominal pose"). Reads the true pose,
-/// which is what scoring is for.
-///
-/// # Errors
-/// [`TrialError`] when a part fails; a grasp that does not close is 0.
-pub fn nominal_quality(world: &World, seed: u64) -> Result<f64, TrialError> {
-    let step = |step: &'static str| {
-        move |reason: String| TrialError::Step {
-            trial: 0,
-            strategy: "nominal",
-            step,
-            reason,
-        }
-    };
+/// Planner seeds the nominal quality is averaged over.
+pub const NOMINAL_RUNS: u64 = 5;
+
+/// One run of the nominal grasp: planned and closed with the object's true
+/// pose known exactly (the paper's "nominal quality for the goal grasp
+/// configuration with the object in the nominal pose"). Reads the true
+/// pose, which is what scoring is for. A run that cannot plan, is stopped on
+/// the way or does not close in force closure scores 0.
+fn nominal_run(world: &World, planner_seed: u64) -> f64 {
     let scenario = world.scenario();
-    let mut testbed = world.new_testbed()?;
+    let Ok(mut testbed) = world.new_testbed() else {
+        return 0.0;
+    };
     let truth = testbed.true_object_pose();
-    let mut planner = ReachPlanner::new(world.model().clone(), scenario.planner.clone())
-        .map_err(|e| step("plan")(e.to_string()))?;
+    let Ok(mut planner) = ReachPlanner::new(world.model().clone(), scenario.planner.clone()) else {
+        return 0.0;
+    };
     let query = ReachQuery {
         start: world.start().to_vec(),
         world_from_palm_goal: truth * scenario.grasp.object_from_palm.pose(),
@@ -40,66 +44,155 @@ pub fn nominal_quality(world: &World, seed: u64) -> Result<f64, TrialError> {
         covariance_diagonal: [1e-6; 6],
         information_gain: None,
     };
-    let outcome = planner
-        .plan(
-            &query,
-            &world.environment(truth),
-            &mut seeded_rng(derive_seed(seed, u64::MAX)),
-        )
-        .map_err(|e| step("plan")(e.to_string()))?;
-    let ReachOutcome::Planned(plan) = outcome else {
-        return Ok(0.0);
+    let outcome = planner.plan(
+        &query,
+        &world.environment(truth),
+        &mut seeded_rng(planner_seed),
+    );
+    let Ok(ReachOutcome::Planned(plan)) = outcome else {
+        return 0.0;
     };
-    let report = testbed
-        .execute(&plan.trajectory)
-        .map_err(|e| step("execute")(e.to_string()))?;
-    if !report.completed {
-        return Ok(0.0);
+    match testbed.execute(&plan.trajectory) {
+        Ok(report) if report.completed => {}
+        _ => return 0.0,
     }
-    let grasp = testbed
+    testbed
         .close_hand(world.grasp())
-        .map_err(|e| step("grasp")(e.to_string()))?;
-    Ok(grasp
-        .quality
+        .ok()
+        .and_then(|g| g.quality)
         .filter(|q| q.force_closure)
-        .map_or(0.0, |q| q.epsilon))
+        .map_or(0.0, |q| q.epsilon)
 }
 
-/// Runs the trials `indices` (0-based) in parallel and summarises them.
-/// `on_trial_done` is called with the 1-based trial number as each ends.
+/// The nominal quality over [`NOMINAL_RUNS`] planner seeds derived from the
+/// scenario's own seed: a property of the scenario, whatever the run's
+/// `--seed` (the planner's path changes where the fingers land, so one run
+/// alone would vary with the seed).
+#[must_use]
+pub fn nominal_quality(world: &World) -> NominalQuality {
+    let seed = world.scenario().seed;
+    let runs = (0..NOMINAL_RUNS)
+        .into_par_iter()
+        .map(|k| nominal_run(world, derive_seed(seed, u64::MAX - k)))
+        .collect();
+    NominalQuality::from_runs(runs)
+}
+
+/// The trials of `selection` (any order) that belong to `shard`: those
+/// whose position in the ascending selection is `shard.index` modulo
+/// `shard.count`. Round robin rather than blocks, so that every shard gets
+/// a similar mix when the selection is ordered by difficulty.
+#[must_use]
+pub fn shard_of(selection: &[usize], shard: Shard) -> Vec<usize> {
+    let mut sorted = selection.to_vec();
+    sorted.sort_unstable();
+    sorted
+        .into_iter()
+        .enumerate()
+        .filter(|(position, _)| position % shard.count == shard.index)
+        .map(|(_, trial)| trial)
+        .collect()
+}
+
+/// What the caller hears of a run while it goes.
+pub struct RunHooks<'a> {
+    /// After each strategy run: the 1-based trial and the strategy.
+    pub on_strategy_done: &'a (dyn Fn(usize, Strategy) + Sync),
+    /// Each finished trial's record, as it finishes (the journal writer).
+    pub on_trial_done: &'a (dyn Fn(&TrialRecord) + Sync),
+    /// Checked before each trial starts: once set, no new trial starts.
+    pub stop: &'a AtomicBool,
+}
+
+/// Runs the trials `indices` (0-based) in parallel; returns the records of
+/// the trials that ran, in trial order (all of them unless `hooks.stop` was
+/// set).
 ///
 /// # Errors
-/// The first [`TrialError`] in trial order.
+/// [`TrialError::NoSuchTrial`] before anything runs.
 pub fn run_trials(
     world: &World,
     indices: &[usize],
     seed: u64,
-    on_trial_done: &(dyn Fn(usize) + Sync),
-) -> Result<TrialsReport, TrialError> {
-    let started = Instant::now();
-    for &index in indices {
-        if index >= world.scenario().trials.len() {
-            return Err(TrialError::NoSuchTrial {
-                index,
-                count: world.scenario().trials.len(),
-            });
-        }
+    hooks: &RunHooks<'_>,
+) -> Result<Vec<TrialRecord>, TrialError> {
+    let count = world.scenario().trials.len();
+    if let Some(&index) = indices.iter().find(|&&i| i >= count) {
+        return Err(TrialError::NoSuchTrial { index, count });
     }
-    let nominal = nominal_quality(world, seed)?;
-    let results: Vec<_> = indices
+    let mut records: Vec<TrialRecord> = indices
         .par_iter()
-        .map(|&index| {
-            let record = run_trial(world, index, seed);
-            on_trial_done(index + 1);
-            record
+        .filter_map(|&index| {
+            if hooks.stop.load(Ordering::SeqCst) {
+                return None;
+            }
+            let on_strategy = |strategy| (hooks.on_strategy_done)(index + 1, strategy);
+            let record = run_trial_with_progress(world, index, seed, &on_strategy).ok()?;
+            (hooks.on_trial_done)(&record);
+            Some(record)
         })
         .collect();
-    let trials = results.into_iter().collect::<Result<Vec<_>, _>>()?;
-    let summary = Summary::from_trials(&trials, nominal, started.elapsed().as_secs_f64());
-    Ok(TrialsReport {
-        scenario: world.scenario().source.display().to_string(),
-        seed,
-        trials,
-        summary,
-    })
+    records.sort_by_key(|r| r.index);
+    Ok(records)
+}
+
+/// The names of the strategies every report holds, in order.
+#[must_use]
+pub fn strategy_names() -> Vec<String> {
+    Strategy::ALL.iter().map(|s| s.name().to_owned()).collect()
+}
+
+/// What a report is about, besides its trials.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportHeader {
+    /// The scenario file.
+    pub scenario: String,
+    /// Its fingerprint (`crate::fingerprint`).
+    pub scenario_fingerprint: String,
+    /// The master seed.
+    pub seed: u64,
+    /// 1-based trial numbers asked for, before sharding.
+    pub selection: Vec<usize>,
+    /// The shard, if any.
+    pub shard: Option<Shard>,
+}
+
+impl ReportHeader {
+    /// 1-based numbers of the trials this run covers (its shard of the
+    /// selection).
+    #[must_use]
+    pub fn covered(&self) -> Vec<usize> {
+        match self.shard {
+            Some(shard) => shard_of(&self.selection, shard),
+            None => self.selection.clone(),
+        }
+    }
+
+    /// The report of `trials` (any order; sorted here) under this header.
+    #[must_use]
+    pub fn report(
+        &self,
+        mut trials: Vec<TrialRecord>,
+        nominal: NominalQuality,
+        wall_secs: f64,
+    ) -> TrialsReport {
+        trials.sort_by_key(|t| t.index);
+        let strategies = strategy_names();
+        let covered = self.covered();
+        let complete = covered.len() == trials.len()
+            && covered.iter().zip(&trials).all(|(&n, t)| n == t.index);
+        TrialsReport {
+            schema_version: SCHEMA_VERSION,
+            scenario: self.scenario.clone(),
+            scenario_fingerprint: self.scenario_fingerprint.clone(),
+            seed: self.seed,
+            summary: Summary::from_trials(&trials, &strategies, nominal, self.seed),
+            timing: Timing::from_trials(&trials, &strategies, wall_secs),
+            strategies,
+            selection: self.selection.clone(),
+            shard: self.shard,
+            complete,
+            trials,
+        }
+    }
 }

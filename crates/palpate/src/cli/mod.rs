@@ -3,15 +3,26 @@
 //! [`CliError`] for input it cannot use.
 //!
 //! Exit codes (set by `main.rs`): 0 all well, 1 problems found (`check`),
-//! 2 unusable input (message on stderr).
+//! 2 unusable input (message on stderr, nothing run), 3 the run completed
+//! but an output file could not be written (the table is printed all the
+//! same), 130 interrupted by SIGINT or SIGTERM (the partial table is
+//! printed; the journal holds the finished trials).
 
 pub mod check;
 pub mod fk;
+pub mod merge;
+pub mod output;
+pub mod progress;
 pub mod quality;
 pub mod trial;
 pub mod trials;
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+/// Set by the binary's SIGINT/SIGTERM handler: runs start no new trial once
+/// it is set.
+pub static STOP: AtomicBool = AtomicBool::new(false);
 
 /// How a command ended when it could run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -20,6 +31,12 @@ pub enum Outcome {
     Ok,
     /// The command ran and found problems it reported (exit code 1).
     ProblemsFound,
+    /// The run completed, but an output file could not be written (exit
+    /// code 3).
+    OutputFailed,
+    /// A signal stopped the run; the output is partial (exit code 130, as
+    /// a shell reports SIGINT).
+    Interrupted,
 }
 
 impl Outcome {
@@ -29,6 +46,8 @@ impl Outcome {
         match self {
             Self::Ok => 0,
             Self::ProblemsFound => 1,
+            Self::OutputFailed => 3,
+            Self::Interrupted => 130,
         }
     }
 }

@@ -1,12 +1,15 @@
-//! `palpate trial [--scenario FILE] [--seed S] N`: runs trial `N` (1-based,
-//! as in Table I) with the three strategies and prints its record as JSON,
-//! with what every iteration ended in: the command to look into one row of
-//! the table.
+//! `palpate trial [--scenario FILE] [--set KEY=VALUE]... [--seed S] N`: runs
+//! trial `N` (1-based, as in Table I) with every strategy and prints its
+//! typed record as JSON (`docs/records.md`): every iteration's outcome,
+//! contacts, plan and scoring. The command to look into one row of the
+//! table.
 
 use std::path::PathBuf;
 
-use super::trials::{DEFAULT_SCENARIO, TrialsArgs, parse_trial_list, prepare, trial_error};
+use super::progress::Progress;
+use super::trials::{DEFAULT_SCENARIO, load_scenario, parse_trial_list};
 use super::{CliError, Outcome};
+use crate::trial::{Strategy, run_trial_with_progress};
 use crate::world::World;
 
 /// The command's arguments.
@@ -15,6 +18,9 @@ pub struct TrialArgs {
     /// The scenario file (TOML).
     #[arg(long, default_value = DEFAULT_SCENARIO)]
     pub scenario: PathBuf,
+    /// Override a scenario field: `section.key=value` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub overrides: Vec<String>,
     /// Master seed (default: the scenario's `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
@@ -26,11 +32,8 @@ pub struct TrialArgs {
 /// the trial number are checked (as by `palpate trials`) before anything
 /// runs.
 pub fn run(args: &TrialArgs) -> Result<(String, Outcome), CliError> {
-    let prepared = prepare(&TrialsArgs {
-        seed: args.seed,
-        ..TrialsArgs::for_scenario(&args.scenario)
-    })?;
-    let count = prepared.scenario.trials.len();
+    let scenario = load_scenario(&args.scenario, &args.overrides)?;
+    let count = scenario.trials.len();
     let index = match parse_trial_list(&args.trial, count).as_deref() {
         Ok([index]) => *index,
         Ok(_) => {
@@ -47,11 +50,12 @@ pub fn run(args: &TrialArgs) -> Result<(String, Outcome), CliError> {
             )));
         }
     };
-    let source = prepared.scenario.source.clone();
-    let world =
-        World::from_scenario(prepared.scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
-    let record = crate::trial::run_trial(&world, index, prepared.seed)
-        .map_err(|e| trial_error(&source, e))?;
+    let seed = args.seed.unwrap_or(scenario.seed);
+    let world = World::from_scenario(scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
+    let progress = Progress::new(Strategy::ALL.len() as u64, &format!("trial {}", index + 1));
+    let record = run_trial_with_progress(&world, index, seed, &|_| progress.inc())
+        .map_err(|e| CliError::BadInput(e.to_string()))?;
+    progress.finish();
     let json = serde_json::to_string_pretty(&record)
         .map_err(|e| CliError::BadInput(format!("cannot serialise the record: {e}")))?;
     Ok((json, Outcome::Ok))

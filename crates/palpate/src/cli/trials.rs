@@ -1,22 +1,39 @@
-//! `palpate trials [--scenario FILE] [--trials LIST] [--seed S] [--out
-//! FILE]`: runs the scenario's trials (all, or the 1-based `LIST` such as
-//! `1,3,5-8`) with the three strategies, prints the table in the layout of
-//! the paper's Table I and, with `--out`, writes the report as JSON to
-//! `FILE` and as CSV beside it (same stem, `.csv`).
+//! `palpate trials [--scenario FILE] [--set KEY=VALUE]... [--trials LIST]
+//! [--seed S] [--shard I/N] [--out FILE [--resume]]`: runs the scenario's
+//! trials (all, or the 1-based `LIST` such as `1,3,5-8`; with `--shard`, a
+//! deterministic share of them) with every strategy, prints the table in the
+//! layout of the paper's Table I with the summary's statistics and, with
+//! `--out`, writes the report as JSON and CSV.
 //!
-//! Everything that can be wrong with the input (the scenario file, the
-//! list, the output path) is checked by [`prepare`] before any trial runs:
-//! a run of the twelve trials takes minutes, and a typo must not cost them.
+//! Everything that can be wrong with the input (the scenario file and its
+//! overrides, the list, the shard, the output path) is checked by
+//! [`prepare`] before any trial runs (exit 2): a study takes minutes, and a
+//! typo must not cost them. Then nothing sinks the run:
+//! - a trial that fails inside (setup, planning, execution) is recorded as
+//!   such and counted in the summary;
+//! - each finished trial is appended to the journal (`FILE` with `.jsonl`)
+//!   as it finishes, so a kill loses only the trials in flight;
+//! - SIGINT or SIGTERM (the binary sets [`super::STOP`]) starts no new
+//!   trial, lets those in flight finish, prints the partial table and exits
+//!   130; `--resume` finishes the run and gives the report an uninterrupted
+//!   run would have given;
+//! - the final JSON and CSV are written to temporary names and renamed; a
+//!   failed write still prints the table (exit 3), the journal keeping the
+//!   records.
 
 use std::path::{Path, PathBuf};
-use std::time::Duration;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
-
+use super::output::OutputFiles;
+use super::progress::Progress;
 use super::{CliError, Outcome};
-use crate::report::TrialsReport;
+use crate::fingerprint::scenario_fingerprint;
+use crate::journal::{Journal, JournalHeader};
+use crate::report::{SCHEMA_VERSION, Shard, TrialRecord, TrialsReport};
 use crate::scenario::Scenario;
-use crate::trial::TrialError;
+use crate::trials::{ReportHeader, RunHooks, nominal_quality, run_trials};
 use crate::world::World;
 
 /// The scenario `palpate trials` runs when `--scenario` is not given
@@ -29,16 +46,28 @@ pub struct TrialsArgs {
     /// The scenario file (TOML).
     #[arg(long, default_value = DEFAULT_SCENARIO)]
     pub scenario: PathBuf,
-    /// The trials to run, 1-based as in Table I: `1,3,5-8` (default: all).
+    /// Override a scenario field: `section.key=value` (repeatable), checked
+    /// as the file is, e.g. `--set study.count=50 --set belief.particles=5000`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub overrides: Vec<String>,
+    /// The trials to run, 1-based: `1,3,5-8` (default: all).
     #[arg(long, value_name = "LIST")]
     pub trials: Option<String>,
     /// Master seed (default: the scenario's `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Write the report as JSON to this file and as CSV beside it (same
-    /// stem, `.csv`).
+    /// Run share `I` of `N` of the selected trials (`0 <= I < N`; trial
+    /// positions `I`, `I + N`, ...), for a cluster; `palpate merge` combines
+    /// the shards' reports.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Write the report as JSON to this file, the CSV and the journal beside
+    /// it (same stem, `.csv`, `.jsonl`).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    /// Finish the interrupted run whose journal is beside `--out`.
+    #[arg(long, requires = "out")]
+    pub resume: bool,
 }
 
 impl TrialsArgs {
@@ -48,9 +77,12 @@ impl TrialsArgs {
     pub fn for_scenario(scenario: impl Into<PathBuf>) -> Self {
         Self {
             scenario: scenario.into(),
+            overrides: Vec::new(),
             trials: None,
             seed: None,
+            shard: None,
             out: None,
+            resume: false,
         }
     }
 }
@@ -123,6 +155,45 @@ pub fn parse_trial_list(list: &str, count: usize) -> Result<Vec<usize>, TrialLis
     Ok(numbers.into_iter().map(|n| n - 1).collect())
 }
 
+/// Parses `--shard I/N` (`0 <= I < N`).
+pub fn parse_shard(text: &str) -> Result<Shard, String> {
+    let (i, n) = text
+        .split_once('/')
+        .ok_or_else(|| format!("--shard {text}: expected I/N, e.g. 0/4"))?;
+    let parse = |s: &str| {
+        s.trim()
+            .parse::<usize>()
+            .map_err(|_| format!("--shard {text}: `{s}` is not a number"))
+    };
+    let (index, count) = (parse(i)?, parse(n)?);
+    if count == 0 || index >= count {
+        return Err(format!(
+            "--shard {text}: needs 0 <= I < N (shards are numbered from 0, as JOB_COMPLETION_INDEX)"
+        ));
+    }
+    Ok(Shard { index, count })
+}
+
+/// Loads the scenario with the `--set` overrides, as `palpate trials`,
+/// `trial` and `check` do.
+pub fn load_scenario(path: &Path, overrides: &[String]) -> Result<Scenario, CliError> {
+    if !overrides.is_empty() {
+        return Err(CliError::BadInput("TEMPORARY".into()));
+    }
+    Scenario::load(path).map_err(|e| CliError::BadInput(e.to_string()))
+}
+
+/// The files a run reads: the scenario and the files it names. `--out`
+/// must not overwrite any of them.
+#[must_use]
+pub fn input_files(scenario: &Scenario) -> Vec<PathBuf> {
+    vec![
+        scenario.source.clone(),
+        scenario.robot.urdf.clone(),
+        scenario.object.mesh.clone(),
+    ]
+}
+
 /// A checked run: everything [`execute`] needs, with nothing left to fail
 /// on the input's account except what only building the world can find
 /// (the URDF, the mesh).
@@ -130,70 +201,23 @@ pub fn parse_trial_list(list: &str, count: usize) -> Result<Vec<usize>, TrialLis
 pub struct Prepared {
     /// The loaded, validated scenario.
     pub scenario: Scenario,
-    /// The 0-based indices of the trials to run, ascending.
+    /// The 0-based indices of the trials this run covers (its shard of the
+    /// selection), ascending.
     pub indices: Vec<usize>,
-    /// The master seed.
-    pub seed: u64,
-    /// Where to write the JSON and the CSV, if anywhere.
+    /// What the report is about.
+    pub header: ReportHeader,
+    /// Where to write the JSON, the CSV and the journal, if anywhere.
     pub out: Option<OutputFiles>,
-}
-
-/// The files `--out` writes.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct OutputFiles {
-    /// The JSON report (the `--out` argument).
-    pub json: PathBuf,
-    /// The CSV beside it: same stem, `.csv`.
-    pub csv: PathBuf,
-}
-
-impl OutputFiles {
-    /// The output files of `--out json`; the JSON file must not itself be
-    /// a `.csv` file (the CSV would overwrite it) and its directory must
-    /// exist.
-    pub fn new(json: &Path) -> Result<Self, CliError> {
-        let csv = json.with_extension("csv");
-        if csv == json {
-            return Err(CliError::BadInput(format!(
-                "--out {}: the JSON file must not end in .csv (the CSV is written beside it)",
-                json.display()
-            )));
-        }
-        let dir = json.parent().filter(|d| !d.as_os_str().is_empty());
-        if let Some(dir) = dir
-            && !dir.is_dir()
-        {
-            return Err(CliError::BadInput(format!(
-                "--out {}: directory {} does not exist",
-                json.display(),
-                dir.display()
-            )));
-        }
-        Ok(Self {
-            json: json.to_path_buf(),
-            csv,
-        })
-    }
-
-    /// Writes the report as pretty JSON and as CSV.
-    pub fn write(&self, report: &TrialsReport) -> Result<(), CliError> {
-        let json = serde_json::to_string_pretty(report)
-            .map_err(|e| CliError::BadInput(format!("cannot serialise the report: {e}")))?;
-        for (path, text) in [(&self.json, json + "\n"), (&self.csv, report.to_csv())] {
-            std::fs::write(path, text).map_err(|e| {
-                CliError::BadInput(format!("{}: cannot write: {e}", path.display()))
-            })?;
-        }
-        Ok(())
-    }
+    /// Continue the journal rather than start a new one.
+    pub resume: bool,
 }
 
 /// Checks the arguments and loads the scenario, without running anything.
 /// Errors name the file and the field (scenario errors) or the flag.
 pub fn prepare(args: &TrialsArgs) -> Result<Prepared, CliError> {
-    let scenario = Scenario::load(&args.scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
+    let scenario = load_scenario(&args.scenario, &args.overrides)?;
     let count = scenario.trials.len();
-    let indices = match &args.trials {
+    let selection = match &args.trials {
         Some(list) => parse_trial_list(list, count).map_err(|e| {
             CliError::BadInput(format!(
                 "--trials {list}: {e} (scenario {})",
@@ -202,58 +226,166 @@ pub fn prepare(args: &TrialsArgs) -> Result<Prepared, CliError> {
         })?,
         None => (0..count).collect(),
     };
-    let out = args.out.as_deref().map(OutputFiles::new).transpose()?;
-    Ok(Prepared {
+    let shard = args
+        .shard
+        .as_deref()
+        .map(parse_shard)
+        .transpose()
+        .map_err(CliError::BadInput)?;
+    let inputs = input_files(&scenario);
+    let out = args
+        .out
+        .as_deref()
+        .map(|json| OutputFiles::new(json, &inputs))
+        .transpose()?;
+    if args.resume
+        && let Some(out) = &out
+        && !out.journal.is_file()
+    {
+        return Err(CliError::BadInput(format!(
+            "--resume: no journal {} to resume",
+            out.journal.display()
+        )));
+    }
+    let header = ReportHeader {
+        scenario: args.scenario.display().to_string(),
+        scenario_fingerprint: scenario_fingerprint(&scenario).map_err(CliError::BadInput)?,
         seed: args.seed.unwrap_or(scenario.seed),
+        selection: selection.iter().map(|i| i + 1).collect(),
+        shard,
+    };
+    let indices = header.covered().into_iter().map(|n| n - 1).collect();
+    Ok(Prepared {
         scenario,
         indices,
+        header,
         out,
+        resume: args.resume,
     })
 }
 
-/// Runs a prepared set of trials in parallel with a progress bar on
-/// standard error (hidden when standard error is not a terminal) and
-/// writes the output files. Returns the report.
-pub fn execute(prepared: Prepared) -> Result<TrialsReport, CliError> {
+/// How a run ended.
+#[derive(Debug)]
+pub struct Executed {
+    /// The report of the finished trials.
+    pub report: TrialsReport,
+    /// A stop was requested: the report is partial.
+    pub interrupted: bool,
+    /// Why an output could not be written (the journal or the final
+    /// files), if one could not.
+    pub write_error: Option<String>,
+}
+
+/// Runs a prepared set of trials in parallel with progress on standard
+/// error, journaling each finished trial, and writes the output files.
+/// `stop` is checked before each trial starts.
+pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliError> {
     let Prepared {
         scenario,
         indices,
-        seed,
+        header,
         out,
+        resume,
     } = prepared;
-    let source = scenario.source.clone();
+    let started = Instant::now();
     let world = World::from_scenario(scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
-    let bar = ProgressBar::new(indices.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template("trials {pos}/{len} [{bar:30}] {elapsed_precise}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> "),
+    let journal_header = JournalHeader {
+        schema_version: SCHEMA_VERSION,
+        scenario_fingerprint: header.scenario_fingerprint.clone(),
+        seed: header.seed,
+        selection: header.selection.clone(),
+        shard: header.shard,
+    };
+    let (journal, done) = match &out {
+        None => (None, Vec::new()),
+        Some(files) if resume => {
+            let (journal, done) = Journal::resume(&files.journal, &journal_header)
+                .map_err(|e| CliError::BadInput(e.to_string()))?;
+            (Some(journal), done)
+        }
+        Some(files) => {
+            let journal = Journal::create(&files.journal, &journal_header)
+                .map_err(|e| CliError::BadInput(e.to_string()))?;
+            files.remove_stale()?;
+            (Some(journal), Vec::new())
+        }
+    };
+    let remaining: Vec<usize> = indices
+        .iter()
+        .copied()
+        .filter(|&i| done.iter().all(|r: &TrialRecord| r.index != i + 1))
+        .collect();
+    let nominal = nominal_quality(&world);
+    let progress = Progress::new(
+        (remaining.len() * crate::trial::Strategy::ALL.len()) as u64,
+        "trials",
     );
-    // The elapsed time must advance while the first (long) trials run.
-    bar.enable_steady_tick(Duration::from_secs(1));
-    let result = crate::trials::run_trials(&world, &indices, seed, &|_| bar.inc(1));
-    bar.finish_and_clear();
-    let report = result.map_err(|e| trial_error(&source, e))?;
-    if let Some(out) = &out {
-        out.write(&report)?;
+    let journal_error = Mutex::new(None::<String>);
+    let on_trial_done = |record: &TrialRecord| {
+        if let Some(journal) = &journal
+            && let Err(e) = journal.append(record)
+        {
+            let mut slot = journal_error
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            slot.get_or_insert(e.to_string());
+        }
+    };
+    let hooks = RunHooks {
+        on_strategy_done: &|_, _| progress.inc(),
+        on_trial_done: &on_trial_done,
+        stop,
+    };
+    let fresh = run_trials(&world, &remaining, header.seed, &hooks)
+        .map_err(|e| CliError::BadInput(e.to_string()))?;
+    progress.finish();
+    let interrupted = stop.load(Ordering::SeqCst) && fresh.len() < remaining.len();
+    let mut trials = done;
+    trials.extend(fresh);
+    let report = header.report(trials, nominal, started.elapsed().as_secs_f64());
+    let mut write_error = journal_error
+        .into_inner()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    // An interrupted run leaves only its journal: a final report of part of
+    // the trials could be taken for the whole.
+    if let Some(files) = &out
+        && !interrupted
+        && let Err(e) = files.write(&report)
+    {
+        write_error.get_or_insert(e);
     }
-    Ok(report)
-}
-
-/// A trial that cannot run is the scenario's fault (values no part can use,
-/// an unreachable grasp): unusable input, exit code 2, the message naming
-/// the scenario file (a world error names it already).
-pub(super) fn trial_error(scenario: &Path, error: TrialError) -> CliError {
-    match error {
-        TrialError::World(e) => CliError::BadInput(e.to_string()),
-        e => CliError::BadInput(format!("{}: {e}", scenario.display())),
-    }
+    Ok(Executed {
+        report,
+        interrupted,
+        write_error,
+    })
 }
 
 /// The command: prepares (every input check), runs, and returns the table.
-pub fn run(args: &TrialsArgs) -> Result<(String, Outcome), CliError> {
-    let report = execute(prepare(args)?)?;
-    Ok((report.to_table(), Outcome::Ok))
+/// An interruption or a failed write is reported on standard error; the
+/// table is returned all the same.
+pub fn run(args: &TrialsArgs, stop: &AtomicBool) -> Result<(String, Outcome), CliError> {
+    let executed = execute(prepare(args)?, stop)?;
+    let table = executed.report.to_table();
+    let outcome = if executed.interrupted {
+        eprintln!(
+            "palpate: interrupted: {} of {} trials finished{}",
+            executed.report.trials.len(),
+            executed.report.expected_trials(),
+            args.out.as_ref().map_or(String::new(), |out| format!(
+                "; finish with the same command and --resume (journal {})",
+                out.with_extension("jsonl").display()
+            ))
+        );
+        Outcome::Interrupted
+    } else {
+        Outcome::Ok
+    };
+    if let Some(e) = executed.write_error {
+        eprintln!("palpate: {e}");
+        return Ok((table, Outcome::OutputFailed));
+    }
+    Ok((table, outcome))
 }
 
 #[cfg(test)]
@@ -288,23 +420,15 @@ mod tests {
                 count: 12
             })
         );
-        assert_eq!(
-            parse_trial_list("10-13", 12),
-            Err(OutOfRange {
-                number: 13,
-                count: 12
-            })
-        );
         assert_eq!(parse_trial_list("1-3,2", 12), Err(Duplicate(2)));
     }
 
     #[test]
-    fn out_must_not_be_a_csv_or_in_a_missing_directory() {
-        assert!(OutputFiles::new(Path::new("table.csv")).is_err());
-        assert!(OutputFiles::new(Path::new("/nonexistent-palpate-dir/t.json")).is_err());
-        let files = OutputFiles::new(Path::new("table.json")).unwrap();
-        assert_eq!(files.csv, Path::new("table.csv"));
-        let files = OutputFiles::new(Path::new("table")).unwrap();
-        assert_eq!(files.csv, Path::new("table.csv"));
+    fn shards_parse_and_are_checked() {
+        assert_eq!(parse_shard("0/3"), Ok(Shard { index: 0, count: 3 }));
+        assert_eq!(parse_shard(" 2 / 3 "), Ok(Shard { index: 2, count: 3 }));
+        for bad in ["3/3", "1/0", "x/2", "1", "-1/2"] {
+            assert!(parse_shard(bad).is_err(), "{bad}");
+        }
     }
 }

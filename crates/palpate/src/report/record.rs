@@ -1,0 +1,371 @@
+//! The typed record of one trial: its setup, and for each strategy every
+//! iteration with its outcome, the contacts, the plan and, marked as scoring
+//! only, what the truth says about the goal and the belief.
+//!
+//! Outcomes are serde-tagged enums (`"kind": "..."`), so a reader matches
+//! on a tag rather than on text; free text appears only where a lower crate
+//! explains a failure in words (`detail`). The schema is versioned by
+//! [`super::SCHEMA_VERSION`] and described in `docs/records.md`.
+
+use serde::{Deserialize, Serialize};
+
+/// An error between an estimated and the true object pose.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseError {
+    /// Distance between the estimated and true object centres (m).
+    pub linear_m: f64,
+    /// `1 - |<q_est, q_true>|` of the unit quaternions.
+    pub angular: f64,
+}
+
+/// The step of a trial where something failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TrialStep {
+    /// Building the trial's testbed.
+    Testbed,
+    /// The depth capture.
+    Capture,
+    /// The initial fit of the belief.
+    Fit,
+    /// Planning a reach.
+    Plan,
+    /// Executing a trajectory on the testbed.
+    Execute,
+    /// Closing the hand at the pre-grasp.
+    Grasp,
+    /// The belief update.
+    Update,
+    /// Moving back to the start.
+    Withdraw,
+    /// A defect in palpate (a panic), caught so that the run goes on.
+    Internal,
+}
+
+/// Something inside a trial that failed: the step and the lower crate's
+/// explanation. Counted in the summary; never aborts the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Failure {
+    /// Where it failed.
+    pub step: TrialStep,
+    /// What the failing part said.
+    pub detail: String,
+}
+
+/// The trial's setup: the capture and fit every strategy shares.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Setup {
+    /// The belief was fitted.
+    Fitted {
+        /// Points of the captured cloud.
+        cloud_points: usize,
+        /// Scoring only: the error of the initial estimate (the belief's
+        /// most likely pose) against the truth.
+        initial_error: PoseError,
+        /// Scoring only: the initial belief's spread against the truth.
+        belief: BeliefSpread,
+    },
+    /// The setup failed; no strategy ran.
+    Failed(Failure),
+}
+
+/// Where a reported contact was: on the approach (a guard fired) or when the
+/// hand closed at the pre-grasp.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactPhase {
+    /// A guard fired while moving to the pre-grasp.
+    Approach,
+    /// The hand closed on the object.
+    Grasp,
+}
+
+/// A contact point the testbed reported (world frame). The belief sees only
+/// which chains touched; the point and normal are for analysis.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactRecord {
+    /// When it happened.
+    pub phase: ContactPhase,
+    /// The chain that touched (`thumb`, `index`, ..., `palm`, `arm`).
+    pub chain: String,
+    /// World point of the contact (m), when the testbed reports one.
+    pub point: Option<[f64; 3]>,
+    /// Unit normal at the contact, world frame, when reported (see
+    /// `docs/records.md` for its direction).
+    pub normal: Option<[f64; 3]>,
+    /// True for the object, false for the environment (the table).
+    pub with_object: bool,
+}
+
+/// Why the planner could not reach one goal hypothesis.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum PlanRefusal {
+    /// The start configuration collides or leaves the joint limits.
+    StartInCollision {
+        /// What collides.
+        detail: String,
+    },
+    /// IK found no configuration reaching the pre-grasp palm pose.
+    GoalUnreachable {
+        /// Best position error found (m).
+        position_error_m: f64,
+        /// Best angle error found (rad).
+        angle_error_rad: f64,
+    },
+    /// Every IK solution of the pre-grasp collides.
+    GoalInCollision {
+        /// What collides in the last solution tried.
+        detail: String,
+    },
+    /// The roadmap at full size holds no path.
+    NoPath,
+    /// A deterministic search budget ran out.
+    BudgetExhausted {
+        /// Which budget.
+        detail: String,
+    },
+    /// The wall-clock safety net fired (the result depends on the machine).
+    DeadlineExceeded,
+}
+
+/// A goal hypothesis the planner refused, and why.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoalRefusal {
+    /// 1-based hypothesis: 1 is `p1`, the density maximum.
+    pub hypothesis: usize,
+    /// Why.
+    pub reason: PlanRefusal,
+}
+
+/// How one iteration ended.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum IterationOutcome {
+    /// A guard fired on the approach: an unexpected observation.
+    ContactOnApproach {
+        /// The chains that touched the object (sorted, empty when only the
+        /// environment was touched).
+        object_chains: Vec<String>,
+        /// True when something other than the object was touched.
+        environment: bool,
+    },
+    /// The pre-grasp was reached and the hand closed.
+    Grasped {
+        /// The grasp is force closure.
+        force_closure: bool,
+        /// Ferrari-Canny epsilon (0 when not force closure).
+        quality: f64,
+        /// Force closure with at least the scenario's minimum quality.
+        success: bool,
+        /// Chains that touched the object when closing (sorted).
+        object_chains: Vec<String>,
+    },
+    /// No goal hypothesis could be planned to; nothing moved.
+    NoPlan,
+    /// A step failed inside the iteration; the strategy ended.
+    Failed(Failure),
+}
+
+/// What the belief update did.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UpdateRecord {
+    /// Effective sample size of the reweighted set, before resampling.
+    pub ess_before: f64,
+    /// Effective sample size of the belief returned.
+    pub ess_after: f64,
+    /// Every particle contradicted the evidence (recovered).
+    pub collapsed: bool,
+    /// The set was resampled.
+    pub resampled: bool,
+}
+
+/// How far a belief is from the truth and how spread it is. Scoring only:
+/// the robot never sees these.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BeliefSpread {
+    /// Weighted standard deviation of the particles' centres along world
+    /// x, y, z (m).
+    pub translation_std_m: [f64; 3],
+    /// Weighted circular standard deviation of the particles' yaw (rad).
+    pub yaw_std_rad: f64,
+    /// Effective sample size `1 / sum w^2`.
+    pub ess: f64,
+    /// Particle mass whose centre lies within 1 cm of the true centre.
+    pub mass_within_1cm: f64,
+    /// Particle mass whose centre lies within 2 cm of the true centre.
+    pub mass_within_2cm: f64,
+}
+
+/// What only the truth can say about an iteration (never seen by the robot).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IterationScoring {
+    /// Error of the goal hypothesis planned to.
+    pub goal_error: PoseError,
+    /// The belief after this iteration's update (none when no update ran).
+    pub belief_after: Option<BeliefSpread>,
+}
+
+/// The plan an iteration executed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanRecord {
+    /// Joint-space length of the planned path (rad, Euclidean over all
+    /// actuated joints).
+    pub path_length_rad: f64,
+    /// Duration of the timed trajectory (s).
+    pub duration_secs: f64,
+    /// Trajectory time at which the execution stopped (s): the duration
+    /// when the pre-grasp was reached, the guard's time otherwise.
+    pub executed_secs: f64,
+}
+
+/// One (re-)planning iteration of a strategy.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IterationRecord {
+    /// 1-based hypothesis planned to (1 = `p1`; higher when the earlier
+    /// ones were refused). `None` when none could be planned to.
+    pub goal_hypothesis: Option<usize>,
+    /// Goals refused before the one planned to (all of them for `no_plan`).
+    pub refusals: Vec<GoalRefusal>,
+    /// Wall-clock time of planning, all goals tried (s). Timing: the only
+    /// field besides the report's wall time that varies between runs.
+    pub plan_secs: f64,
+    /// The executed plan, when one was found.
+    pub plan: Option<PlanRecord>,
+    /// How the iteration ended.
+    pub outcome: IterationOutcome,
+    /// Contacts the testbed reported in this iteration.
+    pub contacts: Vec<ContactRecord>,
+    /// The belief update, when one ran.
+    pub update: Option<UpdateRecord>,
+    /// Scoring only.
+    pub scoring: IterationScoring,
+}
+
+/// How a strategy's run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StrategyEnd {
+    /// A grasp of at least the scenario's quality.
+    Grasped,
+    /// The last allowed iteration ended without one.
+    OutOfIterations,
+    /// No goal hypothesis could be planned to.
+    NoPlan,
+    /// A step failed (see the last iteration's outcome).
+    Failed,
+}
+
+/// One strategy's run from the trial's initial belief.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StrategyRecord {
+    /// The strategy's name (`single`, `regrasp`, `regrasp-ig`).
+    pub strategy: String,
+    /// How it ended.
+    pub end: StrategyEnd,
+    /// Ended with a grasp (`end == grasped`).
+    pub success: bool,
+    /// Ferrari-Canny epsilon of the last grasp closed (0 when none).
+    pub quality: f64,
+    /// Every iteration, in order.
+    pub iterations: Vec<IterationRecord>,
+}
+
+impl StrategyRecord {
+    /// Iterations used (plans made, the successful one included).
+    #[must_use]
+    pub fn iteration_count(&self) -> usize {
+        self.iterations.len()
+    }
+
+    /// Iterations that ended in a touch on the approach.
+    #[must_use]
+    pub fn approach_contacts(&self) -> usize {
+        self.iterations
+            .iter()
+            .filter(|i| matches!(i.outcome, IterationOutcome::ContactOnApproach { .. }))
+            .count()
+    }
+
+    /// Plan time of every iteration (s).
+    #[must_use]
+    pub fn plan_secs(&self) -> Vec<f64> {
+        self.iterations.iter().map(|i| i.plan_secs).collect()
+    }
+
+    /// Sum of the executed trajectory time (s): the robot's motion time to
+    /// the stops, not counting withdrawals.
+    #[must_use]
+    pub fn executed_secs(&self) -> f64 {
+        self.iterations
+            .iter()
+            .filter_map(|i| i.plan.map(|p| p.executed_secs))
+            .sum()
+    }
+
+    /// The failure that ended the run, if one did.
+    #[must_use]
+    pub fn failure(&self) -> Option<&Failure> {
+        self.iterations.last().and_then(|i| match &i.outcome {
+            IterationOutcome::Failed(f) => Some(f),
+            _ => None,
+        })
+    }
+}
+
+/// One trial: its injected error, its setup and every strategy's run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrialRecord {
+    /// 1-based trial number, in the scenario's trial list.
+    pub index: usize,
+    /// The trial's own seed (the scenario's `trials[i].seed`).
+    pub seed: u64,
+    /// The error the trial asked the camera calibration to inject.
+    pub injected_error: PoseError,
+    /// The capture and fit.
+    pub setup: Setup,
+    /// One record per strategy, in the report's strategy order (empty when
+    /// the setup failed).
+    pub strategies: Vec<StrategyRecord>,
+}
+
+impl TrialRecord {
+    /// The record of `strategy`, if it ran.
+    #[must_use]
+    pub fn strategy(&self, strategy: &str) -> Option<&StrategyRecord> {
+        self.strategies.iter().find(|s| s.strategy == strategy)
+    }
+
+    /// The initial error, when the setup succeeded.
+    #[must_use]
+    pub fn initial_error(&self) -> Option<PoseError> {
+        match &self.setup {
+            Setup::Fitted { initial_error, .. } => Some(*initial_error),
+            Setup::Failed(_) => None,
+        }
+    }
+
+    /// The record with every wall-clock timing set to 0: what two runs of
+    /// the same seed must agree on bit for bit.
+    #[must_use]
+    pub fn without_timings(mut self) -> Self {
+        for s in &mut self.strategies {
+            for i in &mut s.iterations {
+                i.plan_secs = 0.0;
+            }
+        }
+        self
+    }
+}

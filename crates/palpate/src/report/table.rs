@@ -1,0 +1,242 @@
+//! The report as text: one row per trial in the layout of the paper's
+//! Table I (single attempt, then iterations and quality per re-planning
+//! strategy), then the summary with its intervals and paired tests.
+
+use std::fmt::Write;
+
+use super::TrialsReport;
+use super::record::{Setup, StrategyRecord, TrialRecord};
+use super::summary::Summary;
+
+/// The name in the paper's Table I of a strategy's report name.
+fn label(name: &str) -> &str {
+    match name {
+        "regrasp" => "ReGrasp",
+        "regrasp-ig" => "ReGrasp+IG",
+        other => other,
+    }
+}
+
+fn iterations_cell(s: &StrategyRecord) -> String {
+    match (s.success, s.end) {
+        (true, _) => s.iteration_count().to_string(),
+        (false, super::StrategyEnd::Failed) => format!("{} (error)", s.iteration_count()),
+        (false, _) => format!("{} (fail)", s.iteration_count()),
+    }
+}
+
+fn row(out: &mut String, t: &TrialRecord, strategies: &[String]) {
+    let _ = write!(out, "{:>4}", t.index);
+    match &t.setup {
+        Setup::Failed(f) => {
+            let _ = write!(
+                out,
+                "  {:>10.6} {:>10.6}  setup failed ({}): {}",
+                t.injected_error.linear_m,
+                t.injected_error.angular,
+                serde_json::to_value(f.step)
+                    .ok()
+                    .and_then(|v| v.as_str().map(str::to_owned))
+                    .unwrap_or_default(),
+                f.detail
+            );
+        }
+        Setup::Fitted { initial_error, .. } => {
+            let _ = write!(
+                out,
+                "  {:>10.6} {:>10.6}",
+                initial_error.linear_m, initial_error.angular
+            );
+            for (k, name) in strategies.iter().enumerate() {
+                let Some(s) = t.strategy(name) else { continue };
+                if k == 0 {
+                    let word = if s.success { "success" } else { "failure" };
+                    let _ = write!(out, "  {word:>8}");
+                } else {
+                    let _ = write!(out, "  {:>10} {:>9.6}", iterations_cell(s), s.quality);
+                }
+            }
+        }
+    }
+    let _ = writeln!(out);
+}
+
+fn header(out: &mut String, strategies: &[String]) {
+    let _ = write!(out, "{:>4}  {:>10} {:>10}", "#", "linear(m)", "angular");
+    for (k, name) in strategies.iter().enumerate() {
+        if k == 0 {
+            let _ = write!(out, "  {:>8}", label(name));
+        } else {
+            let _ = write!(out, "  {:>10} {:>9}", format!("{} it", short(name)), "FCA");
+        }
+    }
+    let _ = writeln!(out);
+}
+
+fn short(name: &str) -> &str {
+    match name {
+        "regrasp" => "ReGrasp",
+        "regrasp-ig" => "ReG+IG",
+        other => other,
+    }
+}
+
+fn percent(x: f64) -> String {
+    format!("{:.1}", 100.0 * x)
+}
+
+fn summary_lines(out: &mut String, s: &Summary) {
+    let n = &s.nominal_quality;
+    let _ = writeln!(
+        out,
+        "nominal grasp quality (true pose, {} planner seeds): {:.6} (sd {:.6}, min {:.6}, max {:.6})",
+        n.runs.len(),
+        n.mean,
+        n.std_dev,
+        n.min,
+        n.max
+    );
+    let failed: usize = s.setup_failures.values().sum();
+    let _ = write!(out, "trials {}, setup failures {failed}", s.trials);
+    for (step, count) in &s.setup_failures {
+        let _ = write!(out, " ({step}: {count})");
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "{:<11} {:>9} {:>15}  {:>22}  {:>22}  {:>9}  ends",
+        "strategy",
+        "success",
+        "95% Wilson (%)",
+        "iterations (succ.) 95%",
+        "iterations (all) 95%",
+        "quality"
+    );
+    for x in &s.strategies {
+        let ci = |m: &palpate_stats::mean::MeanEstimate| {
+            format!("{:.2} [{:.2}, {:.2}]", m.mean, m.lo, m.hi)
+        };
+        let ends: Vec<String> = x.ends.iter().map(|(k, v)| format!("{k} {v}")).collect();
+        let _ = writeln!(
+            out,
+            "{:<11} {:>9} {:>15}  {:>22}  {:>22}  {:>9.6}  {}",
+            label(&x.strategy),
+            format!("{}/{}", x.successes, x.runs),
+            format!(
+                "{}-{}",
+                percent(x.success_interval.lo),
+                percent(x.success_interval.hi)
+            ),
+            ci(&x.iterations_successful),
+            ci(&x.iterations_all),
+            x.quality.mean,
+            ends.join(", ")
+        );
+    }
+    if !s.comparisons.is_empty() {
+        let _ = writeln!(out);
+        let _ = writeln!(
+            out,
+            "paired, b vs a          McNemar (a only/b only, p)  both ok  iterations b-a [95% bootstrap]  Wilcoxon p  sign p (+/-/0)"
+        );
+    }
+    for c in &s.comparisons {
+        let p = &c.paired;
+        let _ = write!(
+            out,
+            "{:<23} {:>5}/{:<5} p {:<13.4}  {:>7}",
+            format!("{} vs {}", label(&c.b), label(&c.a)),
+            p.outcomes.only_a,
+            p.outcomes.only_b,
+            p.mcnemar_p,
+            p.outcomes.both,
+        );
+        if let Some(it) = &p.iterations {
+            let _ = write!(
+                out,
+                "  {:>+6.3} [{:+.3}, {:+.3}]          {:<10.4}  {:.4} ({}/{}/{})",
+                it.mean_difference,
+                it.bootstrap.lo,
+                it.bootstrap.hi,
+                it.wilcoxon.p_value,
+                it.sign.p_value,
+                it.sign.positive,
+                it.sign.negative,
+                it.sign.zeros,
+            );
+        }
+        let _ = writeln!(out);
+    }
+    let bins = &s.success_by_initial_error;
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "{} success by initial linear error:",
+        label(&bins.strategy)
+    );
+    for b in bins.bins.iter().filter(|b| b.trials > 0) {
+        let _ = writeln!(
+            out,
+            "  {:.2}-{:.2} m  {:>4}/{:<4} 95% {}-{}%",
+            b.lo,
+            b.hi,
+            b.successes,
+            b.trials,
+            percent(b.interval.lo),
+            percent(b.interval.hi)
+        );
+    }
+}
+
+impl TrialsReport {
+    /// The table in the layout of the paper's Table I, then the summary and
+    /// the timing line.
+    #[must_use]
+    pub fn to_table(&self) -> String {
+        let mut out = String::new();
+        header(&mut out, &self.strategies);
+        for t in &self.trials {
+            row(&mut out, t, &self.strategies);
+        }
+        let _ = writeln!(out);
+        if !self.complete {
+            let _ = writeln!(
+                out,
+                "INCOMPLETE: {} of {} trials finished (resume with --resume)",
+                self.trials.len(),
+                self.expected_trials()
+            );
+        }
+        summary_lines(&mut out, &self.summary);
+        let t = &self.timing;
+        let _ = writeln!(out);
+        let plans: Vec<String> = self
+            .strategies
+            .iter()
+            .skip(1)
+            .filter_map(|s| {
+                t.median_plan_secs
+                    .get(s)
+                    .map(|v| format!("{} {v:.3} s", label(s)))
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            "timing: median plan {}; wall {:.1} s",
+            plans.join(", "),
+            t.wall_secs
+        );
+        out
+    }
+
+    /// Trials this report should hold when complete (its shard of the
+    /// selection, or the whole selection).
+    #[must_use]
+    pub fn expected_trials(&self) -> usize {
+        match self.shard {
+            Some(shard) => crate::trials::shard_of(&self.selection, shard).len(),
+            None => self.selection.len(),
+        }
+    }
+}
