@@ -30,3 +30,16 @@ fn the_reference_scenario_holds_table_one() {
     assert_eq!(scenario.trials[0].linear_m, 0.055909);
     assert_eq!(scenario.trials[11].angular, 0.054883);
 }
+
+#[test]
+fn the_study_scenario_generates_its_trials_from_the_reference() {
+    let files = scenario_files().expect("scenarios/ is readable");
+    let study = files
+        .iter()
+        .find(|f| f.ends_with("justin_mug_study.toml"))
+        .expect("the study scenario is shipped");
+    let scenario = Scenario::load(study).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scenario.trials.len(), 200);
+    assert_eq!(scenario.generated_trials(), 0..200);
+    assert_eq!(scenario.bases, [palpate_tests::reference_scenario_path()]);
+}

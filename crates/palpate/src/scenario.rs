@@ -10,10 +10,19 @@
 //! [`verify`] checks that the grasp is real (fingertips on the surface,
 //! pre-grasp clear, IK reaches it, no table collision).
 //!
+//! A scenario may also generate its trials (`[study]`, [`StudySpec`]),
+//! build on a base file (`extends = "base.toml"`), and be changed from the
+//! command line ([`ScenarioOverride`], `--set key=value`):
+//! [`Scenario::load_with_overrides`]; `docs/scenarios.md` describes all
+//! three.
+//!
 //! `scenarios/justin_mug.toml` is the reference file; `docs/robot.md` and
 //! `docs/mug.md` describe the robot and the object it names.
 
+mod compose;
 mod error;
+mod overrides;
+pub mod study;
 pub mod verify;
 
 use std::collections::BTreeMap;
@@ -24,6 +33,14 @@ use palpate_kinematics::Model;
 use serde::{Deserialize, Serialize};
 
 pub use error::ScenarioError;
+pub use overrides::{OverrideSyntaxError, ScenarioOverride};
+pub use study::{ErrorDistribution, StudySpec};
+
+use compose::Layers;
+
+/// The fields holding paths, which resolve against the directory of the
+/// file (or, for a `--set`, the scenario file) that wrote them.
+const PATH_FIELDS: [&str; 2] = ["robot.urdf", "object.mesh"];
 
 /// A pose written as a translation (m) and roll-pitch-yaw angles (rad, URDF
 /// convention `R = Rz(yaw) Ry(pitch) Rx(roll)`).
@@ -202,8 +219,15 @@ pub struct Scenario {
     pub camera: CameraSpec,
     /// The grasp.
     pub grasp: GraspSpec,
-    /// The trials (Table I's initial errors).
+    /// The trials: the `[[trials]]` rows (Table I's initial errors), then,
+    /// after loading, the trials the `[study]` generated
+    /// ([`Self::generated_trials`]).
+    #[serde(default)]
     pub trials: Vec<TrialSpec>,
+    /// The generated trial set, if any; its trials follow the explicit
+    /// rows in [`Self::trials`].
+    #[serde(default)]
+    pub study: Option<StudySpec>,
     /// The contact observation model (Section IV-A) and J (eq. 7).
     /// Missing: its defaults (the authors' values).
     #[serde(default)]
@@ -228,6 +252,13 @@ pub struct Scenario {
     /// Where the scenario was loaded from (set by [`Scenario::load`]).
     #[serde(skip)]
     pub source: PathBuf,
+    /// The base files it `extends`, nearest first, as resolved (empty when
+    /// it extends none).
+    #[serde(skip)]
+    pub bases: Vec<PathBuf>,
+    /// The `--set` overrides applied when loading, in order.
+    #[serde(skip)]
+    pub overrides: Vec<ScenarioOverride>,
 }
 
 impl Scenario {
@@ -235,24 +266,76 @@ impl Scenario {
     /// absolute (resolved against the file's directory). Does not load the
     /// URDF or the mesh: see [`Self::robot_model`] and [`Self::object_mesh`].
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+        Self::load_with_overrides(path, &[])
+    }
+
+    /// [`Self::load`], then `overrides` applied in order over the composed
+    /// document (the file over its bases) before it is deserialised and
+    /// checked. An error caused by an override names it (`--set
+    /// planner.global_nodes=abc`); a relative path set by an override
+    /// resolves against the scenario file's directory.
+    pub fn load_with_overrides(
+        path: &Path,
+        overrides: &[ScenarioOverride],
+    ) -> Result<Self, ScenarioError> {
         let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
             path: path.to_path_buf(),
             source,
         })?;
-        Self::from_toml_str(&text, path)
+        Self::from_toml_str_with_overrides(&text, path, overrides)
     }
 
     /// Parses and checks scenario text; `path` names the file in errors and
-    /// its directory resolves relative paths.
+    /// its directory resolves relative paths and the base it `extends`.
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Self, ScenarioError> {
-        let mut scenario: Self = toml::from_str(text)
-            .map_err(|e| ScenarioError::from_toml(path.to_path_buf(), text, &e))?;
+        Self::from_toml_str_with_overrides(text, path, &[])
+    }
+
+    /// [`Self::from_toml_str`] with `overrides` (as in
+    /// [`Self::load_with_overrides`]).
+    pub fn from_toml_str_with_overrides(
+        text: &str,
+        path: &Path,
+        overrides: &[ScenarioOverride],
+    ) -> Result<Self, ScenarioError> {
+        let layers = Layers::read(text, path, overrides)?;
+        let mut scenario: Self = if layers.is_single_file() {
+            toml::from_str(text)
+                .map_err(|e| ScenarioError::from_toml(path.to_path_buf(), text, &e))?
+        } else {
+            layers.deserialize()?
+        };
         scenario.source = path.to_path_buf();
-        let dir = path.parent().unwrap_or_else(|| Path::new(""));
-        scenario.robot.urdf = dir.join(&scenario.robot.urdf);
-        scenario.object.mesh = dir.join(&scenario.object.mesh);
-        scenario.validate()?;
+        scenario.bases = layers.bases();
+        scenario.overrides = overrides.to_vec();
+        let [urdf, mesh] = PATH_FIELDS.map(|field| layers.dir_for(field));
+        scenario.robot.urdf = urdf.join(&scenario.robot.urdf);
+        scenario.object.mesh = mesh.join(&scenario.object.mesh);
+        if let Some(study) = &scenario.study {
+            // Checked before generating: the draws assume ordered bounds.
+            scenario.validate_study().map_err(|e| layers.blame(e))?;
+            scenario.trials.extend(study.trials());
+        }
+        scenario.validate().map_err(|e| layers.blame(e))?;
         Ok(scenario)
+    }
+
+    /// The indices in [`Self::trials`] of the trials the `[study]`
+    /// generated (empty without a study): they follow the explicit rows.
+    #[must_use]
+    pub fn generated_trials(&self) -> std::ops::Range<usize> {
+        let count = self.study.as_ref().map_or(0, |s| s.count);
+        self.trials.len().saturating_sub(count)..self.trials.len()
+    }
+
+    /// Checks the `[study]` section, if any.
+    fn validate_study(&self) -> Result<(), ScenarioError> {
+        match &self.study {
+            Some(study) => study.validate().map_err(|(field, reason)| {
+                ScenarioError::invalid(&self.source, format!("study.{field}"), reason)
+            }),
+            None => Ok(()),
+        }
     }
 
     /// Checks every value's domain and that referenced files exist.
@@ -366,8 +449,12 @@ impl Scenario {
             "testbed",
             self.testbed.validate().map_err(|e| e.to_string()),
         )?;
+        self.validate_study()?;
         if self.trials.is_empty() {
-            return invalid("trials", "at least one trial is needed");
+            return invalid(
+                "trials",
+                "at least one trial is needed: give [[trials]] rows or a [study]",
+            );
         }
         for (i, t) in self.trials.iter().enumerate() {
             non_negative(&format!("trials[{i}].linear_m"), t.linear_m)?;

@@ -51,6 +51,38 @@ pub enum ScenarioError {
         /// The resolved path that does not exist.
         file: PathBuf,
     },
+    /// A `--set` override gives a field a value the scenario rejects (an
+    /// unknown key, a wrong type, a value out of its domain), or reaches
+    /// inside a value that is not a table.
+    #[error("{path}: --set {set}: field `{field}`: {message}")]
+    Override {
+        /// The scenario file the override was applied to.
+        path: PathBuf,
+        /// The override as given (`planner.global_nodes=abc`).
+        set: String,
+        /// Dotted path of the field.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The base file named by `extends` cannot be read.
+    #[error("{path}: field `extends`: cannot read base scenario {base}: {source}")]
+    MissingBase {
+        /// The file that extends it.
+        path: PathBuf,
+        /// The base file, resolved against the extending file's directory.
+        base: PathBuf,
+        /// What the file system said.
+        source: std::io::Error,
+    },
+    /// The `extends` chain comes back to a file already in it.
+    #[error("{path}: field `extends`: cycle {}", display_chain(.chain))]
+    ExtendsCycle {
+        /// The file whose `extends` closes the cycle.
+        path: PathBuf,
+        /// The chain, from the scenario file to the repeated file.
+        chain: Vec<PathBuf>,
+    },
     /// The robot's URDF could not be loaded.
     #[error("{path}: field `robot.urdf`: {source}")]
     Robot {
@@ -83,6 +115,17 @@ impl ScenarioError {
         }
     }
 
+    /// What is wrong, without the file and the field (for re-targeting an
+    /// error on a field at the `--set` that wrote it).
+    pub(crate) fn reason(&self) -> String {
+        match self {
+            Self::Parse { message, .. } => message.clone(),
+            Self::Invalid { reason, .. } => reason.clone(),
+            Self::MissingFile { file, .. } => format!("file {} does not exist", file.display()),
+            other => other.to_string(),
+        }
+    }
+
     /// A value error on `field`.
     pub(crate) fn invalid(
         path: &std::path::Path,
@@ -97,8 +140,17 @@ impl ScenarioError {
     }
 }
 
+/// `a.toml -> b.toml -> a.toml`.
+fn display_chain(chain: &[PathBuf]) -> String {
+    chain
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect::<Vec<_>>()
+        .join(" -> ")
+}
+
 /// 1-based line and column (in characters) of byte `offset`.
-fn line_column(source: &str, offset: usize) -> (usize, usize) {
+pub(crate) fn line_column(source: &str, offset: usize) -> (usize, usize) {
     let offset = offset.min(source.len());
     let before = &source[..floor_char_boundary(source, offset)];
     let line = before.matches('\n').count() + 1;
