@@ -129,11 +129,12 @@ fn an_output_that_would_overwrite_the_scenario_is_refused() {
     let mut args = args_for(&reference_table(), "out_is_input");
     let scenario = args.scenario.clone();
     args.out = Some(scenario.clone());
+    let before = std::fs::read_to_string(&scenario).expect("the scenario");
     let error = run(&args, &AtomicBool::new(false)).expect_err("refused");
     assert_eq!(error.exit_code(), 2);
     assert_names(&error.to_string(), &["--out", "would overwrite the input"]);
-    let text = std::fs::read_to_string(&scenario).expect("the scenario is still there");
-    assert!(text.contains("[grasp]"), "the scenario was overwritten");
+    let after = std::fs::read_to_string(&scenario).expect("the scenario is still there");
+    assert_eq!(after, before, "the scenario was overwritten");
 }
 
 #[test]

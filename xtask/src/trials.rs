@@ -1,6 +1,6 @@
-//! `cargo xtask trials [--scenario FILE] [--trials LIST] [--seed S] [--out
-//! FILE]`: builds the `palpate` binary in release and runs `palpate trials`
-//! with the same flags from the workspace root, forwarding its exit code.
+//! `cargo xtask trials [FLAGS]`: builds the `palpate` binary in release and
+//! runs `palpate trials` with the same flags from the workspace root,
+//! forwarding its exit code.
 //!
 //! The trials are run by the binary, not by xtask itself, so that the
 //! physics and planning run optimised whatever profile xtask was built in,
@@ -9,49 +9,28 @@
 //! task.
 
 use std::ffi::OsString;
-use std::path::PathBuf;
 use std::process::Command;
 
 use anyhow::Context;
 
-/// Arguments of `cargo xtask trials` (those of `palpate trials`).
+/// Arguments of `cargo xtask trials`: those of `palpate trials`, forwarded
+/// as given (`palpate trials --help` lists them), so that every flag the
+/// binary gains works here too.
 #[derive(Debug, Clone, PartialEq, Eq, clap::Args)]
 pub struct TrialsArgs {
-    /// The scenario file (TOML).
-    #[arg(long, default_value = "scenarios/justin_mug.toml")]
-    scenario: PathBuf,
-    /// The trials to run, 1-based as in Table I: `1,3,5-8` (default: all).
-    #[arg(long, value_name = "LIST")]
-    trials: Option<String>,
-    /// Master seed (default: the scenario's `seed`).
-    #[arg(long)]
-    seed: Option<u64>,
-    /// Write the report as JSON to this file and as CSV beside it.
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
+    /// Flags of `palpate trials` (`--scenario`, `--set`, `--trials`,
+    /// `--seed`, `--shard`, `--out`, `--resume`).
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+    flags: Vec<OsString>,
 }
 
 /// The arguments of `cargo`: `run --release -p palpate -- trials <flags>`.
 fn cargo_arguments(args: &TrialsArgs) -> Vec<OsString> {
-    let mut argv: Vec<OsString> = ["run", "--release", "-p", "palpate", "--", "trials"]
+    ["run", "--release", "-p", "palpate", "--", "trials"]
         .into_iter()
         .map(OsString::from)
-        .collect();
-    argv.push("--scenario".into());
-    argv.push(args.scenario.clone().into());
-    if let Some(list) = &args.trials {
-        argv.push("--trials".into());
-        argv.push(list.into());
-    }
-    if let Some(seed) = args.seed {
-        argv.push("--seed".into());
-        argv.push(seed.to_string().into());
-    }
-    if let Some(out) = &args.out {
-        argv.push("--out".into());
-        argv.push(out.clone().into());
-    }
-    argv
+        .chain(args.flags.iter().cloned())
+        .collect()
 }
 
 /// Builds and runs `palpate trials`; exits with its exit code when it is
@@ -95,45 +74,30 @@ mod tests {
 
     #[test]
     fn defaults_run_the_reference_scenario() {
+        // palpate trials' own default scenario is the reference.
         assert_eq!(
             argv(&[]),
-            [
-                "run",
-                "--release",
-                "-p",
-                "palpate",
-                "--",
-                "trials",
-                "--scenario",
-                "scenarios/justin_mug.toml"
-            ]
+            ["run", "--release", "-p", "palpate", "--", "trials"]
         );
     }
 
     #[test]
     fn every_flag_is_forwarded() {
-        let a = argv(&[
+        let flags = [
             "--scenario",
             "s.toml",
+            "--set",
+            "study.count=5",
             "--trials",
             "1,3-4",
             "--seed",
             "7",
+            "--shard",
+            "0/2",
             "--out",
             "r.json",
-        ]);
-        assert_eq!(
-            a[6..],
-            [
-                "--scenario",
-                "s.toml",
-                "--trials",
-                "1,3-4",
-                "--seed",
-                "7",
-                "--out",
-                "r.json"
-            ]
-        );
+            "--resume",
+        ];
+        assert_eq!(argv(&flags)[6..], flags);
     }
 }

@@ -38,6 +38,9 @@ enum Command {
     Check {
         /// The scenario file (TOML).
         scenario: PathBuf,
+        /// Override a scenario field: `section.key=value` (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<palpate::scenario::ScenarioOverride>,
     },
     /// Ferrari-Canny grasp quality of contacts given as JSON (file or `-`).
     Quality {
@@ -69,7 +72,10 @@ fn main() -> ExitCode {
     install_signal_handler();
     let result: Result<(String, Outcome), CliError> = match Args::parse().command {
         Command::Fk { urdf, joints } => cli::fk::run(&urdf, &joints).map(|s| (s, Outcome::Ok)),
-        Command::Check { scenario } => cli::check::run(&scenario),
+        Command::Check {
+            scenario,
+            overrides,
+        } => cli::check::run(&scenario, &overrides),
         Command::Quality { input } => cli::quality::run(&input).map(|s| (s, Outcome::Ok)),
         Command::Trial(args) => cli::trial::run(&args),
         Command::Trials(args) => cli::trials::run(&args, &cli::STOP),

@@ -1,4 +1,4 @@
-//! `palpate check SCENARIO`: loads a scenario and reports what is wrong
+//! `palpate check [--set KEY=VALUE]... SCENARIO`: loads a scenario and reports what is wrong
 //! with it: schema and value errors, missing files, a URDF or mesh that
 //! does not load, joint names the robot lacks, and whether the grasp is
 //! real ([`crate::scenario::verify`]): fingertips on the surface, pre-grasp
@@ -15,11 +15,12 @@ use std::path::Path;
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
 
 use super::{CliError, Outcome, read_input};
-use crate::scenario::Scenario;
 use crate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
+use crate::scenario::{Scenario, ScenarioOverride};
 
-/// Runs the checks; returns the report text and the outcome.
-pub fn run(path: &Path) -> Result<(String, Outcome), CliError> {
+/// Runs the checks on the scenario with the `--set` overrides; returns the
+/// report text and the outcome.
+pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outcome), CliError> {
     let text = read_input(path)?;
     if let Err(e) = text.parse::<toml::Table>() {
         return Err(CliError::BadInput(format!(
@@ -33,7 +34,7 @@ pub fn run(path: &Path) -> Result<(String, Outcome), CliError> {
         let _ = writeln!(report, "problem: {what}");
         Ok((std::mem::take(report), Outcome::ProblemsFound))
     };
-    let scenario = match Scenario::from_toml_str(&text, path) {
+    let scenario = match Scenario::from_toml_str_with_overrides(&text, path, overrides) {
         Ok(s) => s,
         Err(e) => return problem(&mut report, &e),
     };

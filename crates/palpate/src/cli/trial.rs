@@ -13,14 +13,14 @@ use crate::trial::{Strategy, run_trial_with_progress};
 use crate::world::World;
 
 /// The command's arguments.
-#[derive(Debug, Clone, PartialEq, Eq, clap::Args)]
+#[derive(Debug, Clone, PartialEq, clap::Args)]
 pub struct TrialArgs {
     /// The scenario file (TOML).
     #[arg(long, default_value = DEFAULT_SCENARIO)]
     pub scenario: PathBuf,
     /// Override a scenario field: `section.key=value` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub overrides: Vec<String>,
+    pub overrides: Vec<crate::scenario::ScenarioOverride>,
     /// Master seed (default: the scenario's `seed`).
     #[arg(long)]
     pub seed: Option<u64>,

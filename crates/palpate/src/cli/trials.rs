@@ -32,7 +32,7 @@ use super::{CliError, Outcome};
 use crate::fingerprint::scenario_fingerprint;
 use crate::journal::{Journal, JournalHeader};
 use crate::report::{SCHEMA_VERSION, Shard, TrialRecord, TrialsReport};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, ScenarioOverride};
 use crate::trials::{ReportHeader, RunHooks, nominal_quality, run_trials};
 use crate::world::World;
 
@@ -41,7 +41,7 @@ use crate::world::World;
 pub const DEFAULT_SCENARIO: &str = "scenarios/justin_mug.toml";
 
 /// The command's arguments.
-#[derive(Debug, Clone, PartialEq, Eq, clap::Args)]
+#[derive(Debug, Clone, PartialEq, clap::Args)]
 pub struct TrialsArgs {
     /// The scenario file (TOML).
     #[arg(long, default_value = DEFAULT_SCENARIO)]
@@ -49,7 +49,7 @@ pub struct TrialsArgs {
     /// Override a scenario field: `section.key=value` (repeatable), checked
     /// as the file is, e.g. `--set study.count=50 --set belief.particles=5000`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub overrides: Vec<String>,
+    pub overrides: Vec<ScenarioOverride>,
     /// The trials to run, 1-based: `1,3,5-8` (default: all).
     #[arg(long, value_name = "LIST")]
     pub trials: Option<String>,
@@ -176,22 +176,21 @@ pub fn parse_shard(text: &str) -> Result<Shard, String> {
 
 /// Loads the scenario with the `--set` overrides, as `palpate trials`,
 /// `trial` and `check` do.
-pub fn load_scenario(path: &Path, overrides: &[String]) -> Result<Scenario, CliError> {
-    if !overrides.is_empty() {
-        return Err(CliError::BadInput("TEMPORARY".into()));
-    }
-    Scenario::load(path).map_err(|e| CliError::BadInput(e.to_string()))
+pub fn load_scenario(path: &Path, overrides: &[ScenarioOverride]) -> Result<Scenario, CliError> {
+    Scenario::load_with_overrides(path, overrides).map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 /// The files a run reads: the scenario and the files it names. `--out`
 /// must not overwrite any of them.
 #[must_use]
 pub fn input_files(scenario: &Scenario) -> Vec<PathBuf> {
-    vec![
+    let mut files = vec![
         scenario.source.clone(),
         scenario.robot.urdf.clone(),
         scenario.object.mesh.clone(),
-    ]
+    ];
+    files.extend(scenario.bases.iter().cloned());
+    files
 }
 
 /// A checked run: everything [`execute`] needs, with nothing left to fail
