@@ -22,11 +22,21 @@ pub(crate) fn two_sided_half(k: u64, n: u64) -> f64 {
 
 /// `P(X <= m)` for `X ~ Binomial(n, 1/2)`, `m < n / 2`.
 fn lower_tail(m: u64, n: u64) -> f64 {
-    // log pmf(m) = log C(n, m) - n log 2, with log C(n, m) summed term by
-    // term: the rounding grows like sqrt(m) ulps of log(n), far below the
-    // absolute error of a log-gamma of n (hundreds of ulps of n log n).
-    let log_choose: f64 = (0..m).map(|i| ((n - i) as f64 / (i + 1) as f64).ln()).sum();
-    let log_pmf = log_choose - n as f64 * std::f64::consts::LN_2;
+    // pmf(m) = C(n, m) 2^-n, with C(n, m) built as a product of the ratios
+    // (n - i) / (i + 1): each step rounds once, so the error grows like
+    // sqrt(m) ulps, where log-space (log C - n log 2, two numbers of size
+    // n) would lose ~n ulps to cancellation. Powers of two are kept apart
+    // so nothing overflows, and applied exactly at the end.
+    let mut choose = 1.0_f64;
+    let mut exponent: i64 = 0;
+    for i in 0..m {
+        choose *= (n - i) as f64 / (i + 1) as f64;
+        if choose > 2.0_f64.powi(512) {
+            choose *= 2.0_f64.powi(-512);
+            exponent += 512;
+        }
+    }
+    let pmf = scale_by_power_of_two(choose, exponent - n as i64);
     // The tail relative to pmf(m): pmf(j - 1) / pmf(j) = j / (n - j + 1),
     // below 1 for j <= m < n / 2, so the terms shrink geometrically.
     let mut term = 1.0_f64;
@@ -38,5 +48,11 @@ fn lower_tail(m: u64, n: u64) -> f64 {
             break;
         }
     }
-    log_pmf.exp() * sum
+    pmf * sum
+}
+
+/// `x 2^e`, exactly unless the result is subnormal; 0 when it underflows
+/// (as scipy's p-value does).
+fn scale_by_power_of_two(x: f64, e: i64) -> f64 {
+    libm::scalbn(x, e.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
 }

@@ -3,13 +3,16 @@
 //!
 //! statrs (0.19, without default features, so no second nalgebra and no
 //! rand) supplies the inverse normal CDF (a port of Boost's `erfc_inv`), the
-//! complementary error function and the Student t quantile (AS 64/109
-//! inverse incomplete beta). The t quantile is polished by Newton steps on
-//! the t tail, because the AS 109 iteration stops short of full double
-//! precision and scipy's `t.ppf` (Boost) does not.
+//! regularised incomplete beta and the Student t quantile (AS 64/109 inverse
+//! incomplete beta). The t quantile is polished by Newton steps on the t
+//! tail: AS 109 alone lands up to ~3e-13 (relative) from scipy's `t.ppf`
+//! (Boost), the polished root within ~5e-14, the accuracy of statrs'
+//! incomplete beta. The complementary error function is
+//! libm's (musl's, within an ulp): statrs 0.19's `erfc` is off by about
+//! 5e-11 relative above 0.5, which showed against scipy.
 
 use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
-use statrs::function::{beta::beta_reg, erf::erfc};
+use statrs::function::beta::beta_reg;
 
 /// Panics unless `confidence` is a level strictly between 0 and 1.
 pub(crate) fn check_confidence(confidence: f64) {
@@ -34,7 +37,7 @@ pub(crate) fn normal_critical(confidence: f64) -> f64 {
 pub(crate) fn normal_two_sided_p(z: f64) -> f64 {
     // erfc keeps relative precision deep in the tail, where 1 - cdf would
     // cancel to zero.
-    erfc(z.abs() / std::f64::consts::SQRT_2)
+    libm::erfc(z.abs() / std::f64::consts::SQRT_2)
 }
 
 /// Upper tail `P(T >= t)` of Student t with `df` degrees of freedom, `t >= 0`,
@@ -55,8 +58,8 @@ pub(crate) fn t_critical(confidence: f64, df: f64) -> f64 {
     let tail = 0.5 * (1.0 - confidence);
     let dist = StudentsT::new(0.0, 1.0, df).expect("df > 0 was checked");
     let mut t = dist.inverse_cdf(1.0 - tail);
-    // Newton on log(tail): the tail's derivative is -pdf. Two steps from
-    // AS 109's start reach double precision; a few more are harmless.
+    // Newton on log(tail), whose derivative is -pdf / tail; from AS 109's
+    // start one or two steps reach the precision of the tail itself.
     for _ in 0..4 {
         let upper = t_upper_tail(t, df);
         let density = statrs::distribution::Continuous::pdf(&dist, t);
