@@ -68,3 +68,21 @@ fn bin_index(edges: &[f64], x: f64) -> Option<usize> {
     let above = edges.partition_point(|&e| e <= x);
     Some((above - 1).min(edges.len() - 2))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bin_index_is_half_open_except_the_last() {
+        let edges = [0.0, 1.0, 2.0];
+        assert_eq!(bin_index(&edges, 0.0), Some(0));
+        assert_eq!(bin_index(&edges, 0.999), Some(0));
+        assert_eq!(bin_index(&edges, 1.0), Some(1));
+        assert_eq!(bin_index(&edges, 2.0), Some(1));
+        assert_eq!(bin_index(&edges, 2.001), None);
+        assert_eq!(bin_index(&edges, -0.1), None);
+        assert_eq!(bin_index(&edges, f64::NAN), None);
+        assert_eq!(bin_index(&[1.0], 1.0), None);
+    }
+}

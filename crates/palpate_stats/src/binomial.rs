@@ -56,3 +56,54 @@ fn lower_tail(m: u64, n: u64) -> f64 {
 fn scale_by_power_of_two(x: f64, e: i64) -> f64 {
     libm::scalbn(x, e.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `P(X <= m)` by summing exact integer binomial coefficients (n <= 60).
+    fn exact_lower_tail(m: u64, n: u64) -> f64 {
+        let mut choose = 1_u128;
+        let mut sum = 0_u128;
+        for i in 0..=m {
+            sum += choose;
+            choose = choose * (n - i) as u128 / (i + 1) as u128;
+        }
+        sum as f64 / 2.0_f64.powi(n as i32)
+    }
+
+    #[test]
+    fn small_cases_by_hand() {
+        assert_eq!(two_sided_half(0, 0), 1.0);
+        assert_eq!(two_sided_half(0, 1), 1.0);
+        assert_eq!(two_sided_half(0, 2), 0.5);
+        assert_eq!(two_sided_half(3, 3), 0.25);
+        assert_eq!(two_sided_half(2, 4), 1.0);
+        assert_eq!(two_sided_half(2, 5), 1.0);
+        // P(X <= 1) for n = 10 is 11 / 1024.
+        assert_eq!(two_sided_half(1, 10), 22.0 / 1024.0);
+    }
+
+    #[test]
+    fn tail_matches_integer_arithmetic() {
+        for n in 1..=60_u64 {
+            for m in 0..n.div_ceil(2) {
+                if 2 * m >= n - 1 {
+                    continue;
+                }
+                let (got, exact) = (lower_tail(m, n), exact_lower_tail(m, n));
+                assert!(
+                    (got - exact).abs() <= 1e-14 * exact,
+                    "m={m} n={n}: {got} vs {exact}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn far_tail_underflows_to_zero_without_overflow() {
+        assert_eq!(two_sided_half(0, 5000), 0.0);
+        let p = two_sided_half(2000, 5000);
+        assert!(p > 0.0 && p < 1e-40, "{p}");
+    }
+}

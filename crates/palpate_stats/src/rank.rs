@@ -29,3 +29,26 @@ pub(crate) fn average_ranks(values: &[f64]) -> (Vec<f64>, Vec<usize>) {
     }
     (ranks, groups)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ties_share_their_average_rank() {
+        let (ranks, groups) = average_ranks(&[3.0, 1.0, 3.0, 2.0, 3.0, 0.5]);
+        assert_eq!(ranks, vec![5.0, 2.0, 5.0, 3.0, 5.0, 1.0]);
+        assert_eq!(groups, vec![1, 1, 1, 3]);
+    }
+
+    #[test]
+    fn empty_input_has_no_ranks() {
+        assert_eq!(average_ranks(&[]), (vec![], vec![]));
+    }
+
+    #[test]
+    #[should_panic(expected = "NaN")]
+    fn nan_is_refused() {
+        average_ranks(&[1.0, f64::NAN]);
+    }
+}

@@ -52,3 +52,46 @@ pub(crate) fn two_sided_p(ranks: &[f64], w_plus: f64) -> f64 {
     let all = 2.0_f64.powi(ranks.len() as i32);
     (2.0 * below.min(above) as f64 / all).min(1.0)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The same p-value by listing all 2^n sign assignments.
+    fn brute_force(ranks: &[f64], w_plus: f64) -> f64 {
+        let sums: Vec<f64> = (0..1_u32 << ranks.len())
+            .map(|mask| {
+                ranks
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| mask >> i & 1 == 1)
+                    .map(|(_, r)| r)
+                    .sum()
+            })
+            .collect();
+        let below = sums.iter().filter(|&&s| s <= w_plus).count();
+        let above = sums.iter().filter(|&&s| s >= w_plus).count();
+        (2.0 * below.min(above) as f64 / sums.len() as f64).min(1.0)
+    }
+
+    #[test]
+    fn matches_enumeration_with_and_without_ties() {
+        let untied: Vec<f64> = (1..=9).map(f64::from).collect();
+        let tied = [1.5, 1.5, 3.0, 5.0, 5.0, 5.0, 7.5, 7.5, 9.0];
+        for ranks in [&untied[..], &tied[..]] {
+            let total: f64 = ranks.iter().sum();
+            let mut w = 0.0;
+            while w <= total {
+                assert_eq!(two_sided_p(ranks, w), brute_force(ranks, w), "w+ = {w}");
+                w += 0.5;
+            }
+        }
+    }
+
+    #[test]
+    fn all_positive_is_the_smallest_p() {
+        // n = 8, W+ = 36 = the maximum: 2 / 2^8.
+        let ranks: Vec<f64> = (1..=8).map(f64::from).collect();
+        assert_eq!(two_sided_p(&ranks, 36.0), 2.0 / 256.0);
+    }
+}

@@ -64,18 +64,16 @@ pub fn wilcoxon_signed_rank(differences: &[f64]) -> Wilcoxon {
     let nonzero: Vec<f64> = differences.iter().copied().filter(|&d| d != 0.0).collect();
     let magnitudes: Vec<f64> = nonzero.iter().map(|d| d.abs()).collect();
     let (ranks, groups) = average_ranks(&magnitudes);
-    let w_plus: f64 = nonzero
-        .iter()
-        .zip(&ranks)
-        .filter(|(d, _)| **d > 0.0)
-        .map(|(_, r)| r)
-        .sum();
-    let w_minus: f64 = nonzero
-        .iter()
-        .zip(&ranks)
-        .filter(|(d, _)| **d < 0.0)
-        .map(|(_, r)| r)
-        .sum();
+    // Folded from +0.0: an empty f64 sum is -0.0, which would print as a
+    // negative rank sum in reports.
+    let rank_sum = |positive: bool| {
+        nonzero
+            .iter()
+            .zip(&ranks)
+            .filter(|(d, _)| (**d > 0.0) == positive)
+            .fold(0.0, |sum, (_, r)| sum + r)
+    };
+    let (w_plus, w_minus) = (rank_sum(true), rank_sum(false));
     let n = nonzero.len();
     let has_ties = groups.iter().any(|&t| t > 1);
     let has_zeros = n < differences.len();
