@@ -20,6 +20,23 @@
 //! `proportion_ci(method="wilson")`) for inputs it writes beside them into
 //! `tests/reference/reference.json`; `tests/against_scipy.rs` checks every
 //! value without Python. docs/statistics.md states each convention.
+//!
+//! # Example
+//! ```
+//! use palpate_stats::paired::PairedComparison;
+//!
+//! // Strategy b re-plans with tactile information gain; a does not.
+//! let a_success = [true, true, false, true, false, true];
+//! let b_success = [true, true, true, true, false, true];
+//! let a_iterations = [12.0, 9.0, 30.0, 15.0, 30.0, 11.0];
+//! let b_iterations = [8.0, 9.0, 14.0, 10.0, 30.0, 7.0];
+//! let c = PairedComparison::new(&a_success, &b_success, &a_iterations, &b_iterations, 2000, 1)
+//!     .unwrap();
+//! assert_eq!((c.outcomes.both, c.outcomes.only_b), (4, 1));
+//! let iterations = c.iterations.unwrap();
+//! assert_eq!(iterations.mean_difference, -3.25);
+//! println!("{}", serde_json::to_string(&iterations.wilcoxon).unwrap());
+//! ```
 
 pub mod binned;
 pub mod bootstrap;
