@@ -1,15 +1,15 @@
 //! Two-sided critical values and tail probabilities of the normal and
 //! Student t distributions, on top of statrs' special functions.
 //!
-//! statrs (0.19, without default features, so no second nalgebra and no
-//! rand) supplies the inverse normal CDF (a port of Boost's `erfc_inv`), the
+//! statrs (0.19, without default features, so no nalgebra and no rand)
+//! supplies the inverse normal CDF (a port of Boost's `erfc_inv`), the
 //! regularised incomplete beta and the Student t quantile (AS 64/109 inverse
 //! incomplete beta). The t quantile is polished by Newton steps on the t
 //! tail: AS 109 alone lands up to ~3e-13 (relative) from scipy's `t.ppf`
 //! (Boost), the polished root within ~5e-14, the accuracy of statrs'
-//! incomplete beta. The complementary error function is
-//! libm's (musl's, within an ulp): statrs 0.19's `erfc` is off by about
-//! 5e-11 relative above 0.5, which showed against scipy.
+//! incomplete beta. The complementary error function is libm's (musl's,
+//! within an ulp): statrs 0.19's `erfc` is off by about 5e-11 relative above
+//! 0.5, which showed against scipy.
 
 use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
 use statrs::function::beta::beta_reg;
