@@ -88,7 +88,7 @@ fn the_json_report_round_trips_through_out() {
         "/nominal_quality/mean",
         "/strategies/1/success_interval/lo",
         "/strategies/1/iterations_successful/hi",
-        "/comparisons/2/mcnemar_p",
+        "/comparisons/2/paired/mcnemar_p",
         "/success_by_initial_error/bins",
     ] {
         assert!(
