@@ -131,8 +131,13 @@ pub fn pose_error(world: &World, estimate: &Pose, truth: &Pose) -> PoseError {
 }
 
 /// Captures a cloud through the miscalibrated camera, fits the initial
-/// belief and spreads it by the calibration prior.
-fn initial_belief(
+/// belief and spreads it by the calibration prior: the setup of trial
+/// `index` (0-based), which [`run_trial`] runs with
+/// `seeded_rng(derive_seed(derive_seed(seed, spec.seed), 0))`.
+///
+/// # Errors
+/// [`TrialError::Step`] (`setup`) when the capture or the fit fails.
+pub fn initial_belief(
     world: &World,
     testbed: &Testbed,
     index: usize,

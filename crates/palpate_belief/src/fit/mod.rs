@@ -24,8 +24,10 @@
 //!    the full-resolution points, then a free-space check (sphere tracing
 //!    along lines of sight in the signed distance): a pose that would hide
 //!    seen points, or cover the context seen past the object, is penalised.
-//!    A fit is accepted when it explains the cloud nearly as well as the
-//!    best fit of the call ([`FitParams::score_margin`]).
+//!    The call fails when too few fits explain the cloud on their own
+//!    ([`FitParams::min_success_fraction`]); of those, a fit is accepted
+//!    when it explains the cloud nearly as well as the best fit of the call
+//!    ([`FitParams::score_margin`]).
 //! 4. **Refits** for the remaining particles: an accepted fit drawn at random,
 //!    perturbed, re-refined by a short ICP on a fresh random subset. A refit
 //!    costs a fraction of a full fit (see `docs/decisions.md`).
@@ -114,12 +116,14 @@ pub enum FitError {
         /// [`FitParams::min_scene_points`].
         required: usize,
     },
-    /// Too many fits failed (too few points on the surface, or no vote).
+    /// Too many fits failed on their own (too few points on the surface,
+    /// points hidden, or no vote).
     #[error(
         "only {accepted} of {tried} fits explained the cloud (at least {required_fraction} of them needed)"
     )]
     TooFewFits {
-        /// Fits accepted.
+        /// Fits that passed the absolute acceptance test (inliers, hidden
+        /// points, covered context), before the margin to the best fit.
         accepted: usize,
         /// Fits tried.
         tried: usize,
@@ -135,6 +139,10 @@ pub struct FitOutcome {
     pub particles: Vec<Pose>,
     /// Full PPF fits run.
     pub fits_tried: usize,
+    /// Full fits that explain the cloud on their own (the absolute
+    /// acceptance test, before the margin to the best fit): the count
+    /// [`FitParams::min_success_fraction`] applies to.
+    pub fits_explained: usize,
     /// Full fits accepted (acceptable on their own and within
     /// [`FitParams::score_margin`] of the best); their results seed the
     /// refits.
@@ -249,9 +257,23 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
             fit.full_fit(scratch, &mut rng)
         })
         .collect();
+    // Whether the cloud is explained at all is asked of the fits on their
+    // own (`full_fit` returns only fits that pass the absolute thresholds):
+    // the fraction of fits that also reach the best pose is no measure of
+    // it, since on a mug whose handle is in view that fraction ranges from
+    // 10 % to 90 % with the discretisation of model and scene (docs/fit.md).
+    let explained = fits.iter().flatten().count();
+    if (explained as Real) < params.min_success_fraction * full_fits as Real || explained == 0 {
+        return Err(FitError::TooFewFits {
+            accepted: explained,
+            tried: full_fits,
+            required_fraction: params.min_success_fraction,
+        });
+    }
     // A fit is kept when it explains the cloud nearly as well as the best
     // fit of the call: the absolute thresholds only weed out nonsense, the
-    // margin separates the right pose from a mug slid along its axis.
+    // margin separates the right pose from a mug slid along its axis or
+    // turned to hide a handle that was seen.
     let best_score = fits
         .iter()
         .flatten()
@@ -264,15 +286,6 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
         .filter(|r| good_enough(r))
         .map(|r| r.pose)
         .collect();
-    if (accepted.len() as Real) < params.min_success_fraction * full_fits as Real
-        || accepted.is_empty()
-    {
-        return Err(FitError::TooFewFits {
-            accepted: accepted.len(),
-            tried: full_fits,
-            required_fraction: params.min_success_fraction,
-        });
-    }
 
     // A refit starts a few millimetres from a fit that passed the free-space
     // check and returns near it: the march, most of a refit's cost, is not
@@ -337,6 +350,7 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
     Ok(FitOutcome {
         particles,
         fits_tried: full_fits,
+        fits_explained: explained,
         fits_accepted,
         refits_tried,
         refits_accepted,

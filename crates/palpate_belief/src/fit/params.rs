@@ -111,9 +111,12 @@ pub struct FitParams {
     /// Default 0.05 (three binomial standard deviations of a 200-point
     /// fraction near 0.95).
     pub score_margin: f64,
-    /// The fit fails when fewer than this fraction of the full fits are
-    /// accepted. Default 0.2: on a mug a third to a half of the fits find
-    /// the right pose, the others a pose slid along the axis or turned.
+    /// The fit fails when fewer than this fraction of the full fits explain
+    /// the cloud on their own (pass the inlier and hidden-point tests,
+    /// before [`Self::score_margin`] is applied). Default 0.2: over the 400 setups
+    /// of docs/fit.md 42-100 % of the fits do; the fraction that also finds
+    /// the best pose ranges from 10 % to 93 % with the discretisation, so
+    /// it is not what this tests.
     pub min_success_fraction: f64,
 
     // --- particles -----------------------------------------------------
