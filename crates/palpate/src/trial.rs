@@ -107,9 +107,14 @@ fn panic_detail(payload: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Captures a cloud through the miscalibrated camera, fits the initial
-/// belief and spreads it by the calibration prior. Returns the belief and
-/// the number of cloud points.
-fn initial_belief(
+/// belief and spreads it by the calibration prior: the setup of trial
+/// `index` (0-based), which [`run_trial`] runs with
+/// `seeded_rng(derive_seed(derive_seed(seed, spec.seed), 0))`. Returns the
+/// belief and the number of cloud points.
+///
+/// # Errors
+/// A [`Failure`] of the capture or the fit.
+pub fn initial_belief(
     world: &World,
     testbed: &Testbed,
     index: usize,
