@@ -13,7 +13,7 @@
 //! the number is a constant, not the thread count, so the search is the same
 //! whatever the number of threads.
 
-use crate::problem::Termination;
+use crate::problem::{Limit, Termination};
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
 
@@ -34,6 +34,13 @@ pub trait Graph {
         valid.clear();
         valid.resize(edges.len(), true);
     }
+
+    /// Edge validations this graph has run for the current search (cache
+    /// hits excluded), counted against [`Termination::max_motion_checks`].
+    /// The default, 0, suits a graph whose edges need no validation.
+    fn edges_validated(&self) -> usize {
+        0
+    }
 }
 
 /// Open entries validated together with the selected one (see the module
@@ -53,8 +60,8 @@ pub enum SearchStatus {
     /// Every node reachable from the start was expanded; the goal is not
     /// among them.
     Exhausted,
-    /// The termination condition stopped the search.
-    Stopped,
+    /// The termination condition stopped the search at this limit.
+    Stopped(Limit),
 }
 
 /// The result of [`astar`]: how it ended and the search tree it grew.
@@ -134,7 +141,8 @@ impl PartialOrd for Entry {
 
 /// Lazy A* from `start` to `goal` over `graph`, stopping when
 /// `termination` is reached (counting node expansions as iterations,
-/// starting from `iterations_spent`).
+/// starting from `iterations_spent`, and [`Graph::edges_validated`] as motion
+/// checks). The limits are tested before each expansion.
 ///
 /// A node is expanded once, through the cheapest entry whose edge is valid
 /// when it is selected; with a consistent heuristic the returned path is of
@@ -195,8 +203,10 @@ pub fn astar<G: Graph + ?Sized>(
                 cost: entry.g,
             };
         }
-        if termination.reached(iterations_spent + expansions) {
-            break SearchStatus::Stopped;
+        if let Some(limit) =
+            termination.reached(iterations_spent + expansions, graph.edges_validated())
+        {
+            break SearchStatus::Stopped(limit);
         }
         expansions += 1;
         successors.clear();
@@ -231,6 +241,7 @@ pub fn astar<G: Graph + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::problem::Budget;
     use proptest::prelude::*;
     use proptest::test_runner::RngSeed;
 
@@ -302,6 +313,9 @@ mod tests {
             valid.clear();
             valid.extend(edges.iter().map(|e| !self.blocked.contains(e)));
         }
+        fn edges_validated(&self) -> usize {
+            self.validated
+        }
     }
 
     #[test]
@@ -368,8 +382,47 @@ mod tests {
             &Termination::none().with_max_iterations(5),
             0,
         );
-        assert_eq!(result.status, SearchStatus::Stopped);
+        assert_eq!(
+            result.status,
+            SearchStatus::Stopped(Limit::Budget(Budget::Iterations))
+        );
         assert_eq!(result.expansions, 5);
+    }
+
+    #[test]
+    fn motion_check_cap_stops() {
+        let n = 50;
+        let edges = (0..n)
+            .map(|i| {
+                if i + 1 < n {
+                    vec![(i + 1, 1.0)]
+                } else {
+                    vec![]
+                }
+            })
+            .collect();
+        let mut graph = Blocked {
+            inner: Explicit {
+                edges,
+                h: vec![0.0; n],
+            },
+            blocked: Vec::new(),
+            validated: 0,
+        };
+        let result = astar(
+            &mut graph,
+            0,
+            n - 1,
+            &Termination::none().with_max_motion_checks(4),
+            0,
+        );
+        assert_eq!(
+            result.status,
+            SearchStatus::Stopped(Limit::Budget(Budget::MotionChecks))
+        );
+        // One edge per selection on a chain: the fourth validation is that
+        // of node 4, which is then not expanded.
+        assert_eq!((graph.validated, result.expansions), (4, 4));
     }
 
     proptest! {

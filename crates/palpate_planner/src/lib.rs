@@ -8,7 +8,9 @@
 //! - [`validity`]: [`ValidityChecker`] (`Sync`, per-thread scratch),
 //!   [`MotionValidator`] and [`DiscreteMotionValidator`].
 //! - [`objective`]: [`Objective`] (motion cost plus heuristic).
-//! - [`problem`]: [`Problem`], [`Termination`], [`PlanOutcome`], [`Planner`].
+//! - [`problem`]: [`Problem`], [`Termination`] (deterministic budgets
+//!   [`Budget`] and a wall-clock deadline, [`Limit`]), [`PlanOutcome`],
+//!   [`Planner`].
 //! - [`astar`]: lazy A* as a free function over a [`astar::Graph`].
 //! - [`prm`]: [`Prm`], a multi-query roadmap (`grow_roadmap`,
 //!   `clear_query`) whose edges are connected and validated lazily during
@@ -57,6 +59,6 @@ pub mod validity;
 
 pub use objective::{Objective, PathLength};
 pub use prm::{Prm, PrmParams, PrmStats};
-pub use problem::{PlanOutcome, Planner, Problem, Termination};
+pub use problem::{Budget, Limit, PlanOutcome, Planner, Problem, Termination};
 pub use space::{RealVectorSpace, StateSpace};
 pub use validity::{DiscreteMotionValidator, MotionValidator, ValidityChecker};

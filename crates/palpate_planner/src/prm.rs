@@ -392,6 +392,9 @@ where
 struct QueryGraph<'a, S, V, M, O> {
     prm: &'a mut Prm<S, V, M, O>,
     heuristics: HashMap<usize, f64>,
+    /// The PRM's motion-check count when the query started: the budget
+    /// counts the query's checks, over every roadmap growth.
+    motion_checks_before: usize,
 }
 
 impl<S, V, M, O> Graph for QueryGraph<'_, S, V, M, O>
@@ -407,6 +410,10 @@ where
 
     fn validate_edges(&mut self, edges: &[(usize, usize)], valid: &mut Vec<bool>) {
         self.prm.validate(edges, valid);
+    }
+
+    fn edges_validated(&self) -> usize {
+        self.prm.stats.motion_checks - self.motion_checks_before
     }
 
     fn heuristic(&mut self, node: usize) -> f64 {
@@ -452,10 +459,12 @@ where
             self.link_query();
         }
         let mut iterations = 0;
+        let motion_checks_before = self.stats.motion_checks;
         loop {
             let mut graph = QueryGraph {
                 prm: self,
                 heuristics: HashMap::new(),
+                motion_checks_before,
             };
             let result = astar(&mut graph, START, GOAL, termination, iterations);
             iterations += result.expansions;
@@ -465,7 +474,7 @@ where
                     let path = path.iter().map(|&id| self.state(id).to_vec()).collect();
                     return PlanOutcome::Found { path, cost };
                 }
-                SearchStatus::Stopped => {
+                SearchStatus::Stopped(limit) => {
                     let goal = self.state(GOAL);
                     let best = result
                         .reached()
@@ -481,8 +490,9 @@ where
                                 .map(|&n| self.state(n).to_vec())
                                 .collect(),
                             distance_to_goal,
+                            limit,
                         },
-                        _ => PlanOutcome::Timeout,
+                        _ => PlanOutcome::Stopped { limit },
                     };
                 }
                 SearchStatus::Exhausted => {
@@ -490,8 +500,9 @@ where
                     if room == 0 {
                         return PlanOutcome::NoPath;
                     }
-                    if termination.reached(iterations) {
-                        return PlanOutcome::Timeout;
+                    let motion_checks = self.stats.motion_checks - motion_checks_before;
+                    if let Some(limit) = termination.reached(iterations, motion_checks) {
+                        return PlanOutcome::Stopped { limit };
                     }
                     self.grow_roadmap(self.params.batch_nodes.clamp(1, room), rng);
                 }

@@ -12,9 +12,30 @@ pub struct Problem {
     pub goal: Vec<f64>,
 }
 
-/// When a planner stops searching. Either limit may be absent; with both
+/// A deterministic work budget of a [`Termination`]: the same query, seed and
+/// budget stop at the same point on every machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Budget {
+    /// [`Termination::max_iterations`] (A* node expansions).
+    Iterations,
+    /// [`Termination::max_motion_checks`] (motions validated).
+    MotionChecks,
+}
+
+/// The limit of a [`Termination`] that stopped a planner.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Limit {
+    /// A deterministic budget was spent.
+    Budget(Budget),
+    /// The wall-clock deadline passed: where the planner stopped depends on
+    /// the machine and its load.
+    Deadline,
+}
+
+/// When a planner stops searching. Every limit may be absent; with all
 /// absent a planner stops only when it finds a path or exhausts its own
-/// capacity (e.g. the PRM's maximum number of samples).
+/// capacity (e.g. the PRM's maximum number of samples). Counts are per
+/// query (per call of [`Planner::solve`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Termination {
     /// Wall-clock instant after which the planner stops.
@@ -22,6 +43,8 @@ pub struct Termination {
     /// Maximum number of search iterations (A* node expansions for the
     /// planners of this crate).
     pub max_iterations: Option<usize>,
+    /// Maximum number of motions validated (cached validations are free).
+    pub max_motion_checks: Option<usize>,
 }
 
 impl Termination {
@@ -36,7 +59,7 @@ impl Termination {
     pub fn after(duration: Duration) -> Self {
         Self {
             deadline: Instant::now().checked_add(duration),
-            max_iterations: None,
+            ..Self::default()
         }
     }
 
@@ -49,12 +72,36 @@ impl Termination {
         }
     }
 
-    /// True when `iterations` iterations have been spent or the deadline has
-    /// passed.
+    /// The same termination with a cap on motion validations.
     #[must_use]
-    pub fn reached(&self, iterations: usize) -> bool {
-        self.max_iterations.is_some_and(|m| iterations >= m)
-            || self.deadline.is_some_and(|d| Instant::now() >= d)
+    pub fn with_max_motion_checks(self, max_motion_checks: usize) -> Self {
+        Self {
+            max_motion_checks: Some(max_motion_checks),
+            ..self
+        }
+    }
+
+    /// The limit reached after `iterations` iterations and `motion_checks`
+    /// motion validations, if any. The budgets are tested before the
+    /// deadline, so that a search stopped by both reports the deterministic
+    /// reason.
+    #[must_use]
+    pub fn reached(&self, iterations: usize, motion_checks: usize) -> Option<Limit> {
+        if self.max_iterations.is_some_and(|m| iterations >= m) {
+            Some(Limit::Budget(Budget::Iterations))
+        } else if self.max_motion_checks.is_some_and(|m| motion_checks >= m) {
+            Some(Limit::Budget(Budget::MotionChecks))
+        } else if self.deadline_passed() {
+            Some(Limit::Deadline)
+        } else {
+            None
+        }
+    }
+
+    /// True when the deadline is set and has passed.
+    #[must_use]
+    pub fn deadline_passed(&self) -> bool {
+        self.deadline.is_some_and(|d| Instant::now() >= d)
     }
 }
 
@@ -77,9 +124,15 @@ pub enum PlanOutcome {
         path: Vec<Vec<f64>>,
         /// Distance, in the planner's space, from its last state to the goal.
         distance_to_goal: f64,
+        /// The limit that stopped it.
+        limit: Limit,
     },
-    /// The planner stopped before it got anywhere from the start.
-    Timeout,
+    /// The planner stopped (termination) before it got anywhere from the
+    /// start.
+    Stopped {
+        /// The limit that stopped it.
+        limit: Limit,
+    },
     /// The start state is invalid, outside the space, of the wrong dimension
     /// or not finite.
     InvalidStart,

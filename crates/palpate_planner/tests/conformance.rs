@@ -1,14 +1,17 @@
 //! Conformance suite run against every planner of the crate on small 2-D
 //! maps (OMPL's planner-conformance idea): it finds a path through a maze and
 //! never through a wall (the returned path is checked densely), reports no
-//! path when there is none, rejects invalid starts and goals, and gives the
-//! same path for the same seed whatever the number of threads.
+//! path when there is none, rejects invalid starts and goals, stops at its
+//! deterministic budgets (the same way every run) and reports a passed
+//! deadline as such, and gives the same path for the same seed whatever the
+//! number of threads.
 
 use palpate_geometry::rng::{SeededRng, seeded_rng};
 use palpate_planner::{
-    DiscreteMotionValidator, PathLength, PlanOutcome, Planner, Prm, PrmParams, Problem,
-    RealVectorSpace, StateSpace, Termination, ValidityChecker,
+    Budget, DiscreteMotionValidator, Limit, PathLength, PlanOutcome, Planner, Prm, PrmParams,
+    Problem, RealVectorSpace, StateSpace, Termination, ValidityChecker,
 };
+use std::time::Duration;
 
 /// Axis-aligned rectangular obstacles `[x0, x1] x [y0, y1]` in the unit
 /// square.
@@ -202,18 +205,58 @@ fn a_tight_iteration_cap_stops_without_a_path() {
             PlanOutcome::Approximate {
                 path,
                 distance_to_goal,
+                limit,
             } => {
+                assert_eq!(limit, ITERATIONS, "{name}");
                 assert_eq!(path.first(), Some(&query.start), "{name}");
                 assert!(distance_to_goal > 0.0, "{name}");
                 assert_densely_free(&Map::maze(), &path);
             }
-            PlanOutcome::Timeout => {}
+            PlanOutcome::Stopped { limit } => assert_eq!(limit, ITERATIONS, "{name}"),
             other => panic!("{name}: {other:?}"),
         }
         let zero = Termination::none().with_max_iterations(0);
         assert_eq!(
             planner.solve(&query, &zero, &mut seeded_rng(5)),
-            PlanOutcome::Timeout,
+            PlanOutcome::Stopped { limit: ITERATIONS },
+            "{name}"
+        );
+    }
+}
+
+const ITERATIONS: Limit = Limit::Budget(Budget::Iterations);
+
+#[test]
+fn a_motion_check_cap_stops_at_the_same_state_every_run() {
+    for (name, make) in PLANNERS {
+        let termination = Termination::none().with_max_motion_checks(20);
+        let query = problem([0.1, 0.05], [0.1, 0.95]);
+        let run = || make(Map::maze()).solve(&query, &termination, &mut seeded_rng(5));
+        let first = run();
+        match &first {
+            PlanOutcome::Approximate { limit, .. } | PlanOutcome::Stopped { limit } => {
+                assert_eq!(*limit, Limit::Budget(Budget::MotionChecks), "{name}");
+            }
+            other => panic!("{name}: {other:?}"),
+        }
+        assert_eq!(run(), first, "{name}");
+    }
+}
+
+#[test]
+fn a_passed_deadline_is_reported_as_the_deadline() {
+    for (name, make) in PLANNERS {
+        let mut planner = make(Map::maze());
+        // Budgets that cannot be spent: only the deadline can stop it.
+        let termination = Termination::after(Duration::ZERO)
+            .with_max_iterations(usize::MAX)
+            .with_max_motion_checks(usize::MAX);
+        let query = problem([0.1, 0.05], [0.1, 0.95]);
+        assert_eq!(
+            planner.solve(&query, &termination, &mut seeded_rng(5)),
+            PlanOutcome::Stopped {
+                limit: Limit::Deadline
+            },
             "{name}"
         );
     }

@@ -2,8 +2,10 @@
 //! (`scenarios/justin_mug.toml`): it reaches the pre-grasp, never touches the
 //! table or the mug at `p1` (checked at 1 cm workspace resolution against an
 //! independent oracle), respects the velocity limits, prefers informative
-//! paths with information gain, is deterministic for a seed, and answers an
-//! unreachable goal with an outcome.
+//! paths with information gain, is deterministic for a seed (also when a
+//! tight budget cuts it short), reports a spent budget and the wall-clock
+//! safety net as distinct outcomes, and answers an unreachable goal with an
+//! outcome.
 
 mod common;
 
@@ -12,10 +14,10 @@ use palpate_geometry::math::{Point3, Pose, Vector3, pose_from_xyz_rpy};
 use palpate_geometry::metrics::{rotation_angle, translation_distance};
 use palpate_geometry::rng::seeded_rng;
 use palpate_kinematics::{CollisionGeometry, FkScratch, IkOptions, IkProblem, LinkId, solve_ik};
-use palpate_planner::ValidityChecker;
 use palpate_planner::reach::{
     PlannerParams, ReachError, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery,
 };
+use palpate_planner::{Budget, ValidityChecker};
 use std::sync::OnceLock;
 
 fn scenario() -> &'static Justin {
@@ -234,6 +236,9 @@ fn plan_reaches_the_pregrasp_collision_free_within_limits() {
     let query = nominal_query(false);
     let mut planner = planner();
     let plan = plan(&mut planner, &query, 1);
+    // The default budgets and deadline do not bind on the nominal query.
+    assert_eq!(plan.stats.local_budget_exhausted, 0);
+    assert!(!plan.stats.deadline_fired);
     let trajectory = &plan.trajectory;
     let model = &scenario().model;
     trajectory.validate(model.dof()).unwrap();
@@ -395,4 +400,83 @@ fn a_start_at_the_pregrasp_gives_a_trivial_plan() {
         "{}",
         again.trajectory.duration_secs()
     );
+}
+
+fn planner_with(params: PlannerParams) -> ReachPlanner {
+    ReachPlanner::new(scenario().model.clone(), params).unwrap()
+}
+
+#[test]
+fn a_tight_budget_gives_the_same_path_every_run() {
+    // 40 expansions per search: enough for the global search of this query,
+    // not for every local pass (measured), so the budget decides the path.
+    let params = PlannerParams {
+        max_expansions: 40,
+        ..PlannerParams::default()
+    };
+    let query = nominal_query(true);
+    let one_thread = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let a = one_thread.install(|| plan(&mut planner_with(params.clone()), &query, 7));
+    let b = plan(&mut planner_with(params), &query, 7);
+    assert!(a.stats.local_budget_exhausted > 0, "{:?}", a.stats);
+    assert!(!a.stats.deadline_fired);
+    assert_eq!(
+        a.stats.local_budget_exhausted,
+        b.stats.local_budget_exhausted
+    );
+    assert_eq!(a.path, b.path);
+    assert_eq!(a.trajectory, b.trajectory);
+    assert_collision_free_at_1cm(&a.path);
+}
+
+#[test]
+fn a_tiny_budget_is_exhausted_the_same_way_every_run() {
+    let query = nominal_query(false);
+    let cases = [
+        (
+            PlannerParams {
+                max_expansions: 5,
+                ..PlannerParams::default()
+            },
+            Budget::Iterations,
+        ),
+        (
+            PlannerParams {
+                max_motion_checks: 5,
+                ..PlannerParams::default()
+            },
+            Budget::MotionChecks,
+        ),
+    ];
+    for (params, which) in cases {
+        for _ in 0..2 {
+            let outcome = planner_with(params.clone())
+                .plan(&query, &scenario().environment, &mut seeded_rng(8))
+                .unwrap();
+            assert_eq!(outcome, ReachOutcome::BudgetExhausted { which });
+        }
+    }
+}
+
+#[test]
+fn a_short_deadline_with_huge_budgets_fires_the_safety_net() {
+    // IK alone takes longer than a nanosecond, so the global search starts
+    // after the deadline, and no budget can be spent first.
+    let params = PlannerParams {
+        max_expansions: usize::MAX,
+        max_motion_checks: usize::MAX,
+        deadline_secs: 1e-9,
+        ..PlannerParams::default()
+    };
+    let outcome = planner_with(params)
+        .plan(
+            &nominal_query(false),
+            &scenario().environment,
+            &mut seeded_rng(9),
+        )
+        .unwrap();
+    assert_eq!(outcome, ReachOutcome::DeadlineExceeded);
 }

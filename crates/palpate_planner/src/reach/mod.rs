@@ -29,6 +29,16 @@
 //! between links at least `self_collision_min_joints` joints apart, except
 //! hand-hand pairs. Motions are checked so that no collision point moves more
 //! than `collision_resolution_m` between checked states ([`WorkspaceBound`]).
+//!
+//! **Budgets.** The work of a plan is bounded deterministically, so that a
+//! seed gives the same plan on every machine: `max_expansions` and
+//! `max_motion_checks` per PRM query (the global search and each local
+//! pass), the roadmap capacities and the fixed smoothing iteration counts.
+//! A global search that spends a budget answers
+//! [`ReachOutcome::BudgetExhausted`]; a local pass that does is discarded
+//! and counted ([`ReachStats::local_budget_exhausted`]). The wall-clock
+//! `deadline_secs` is only a safety net, and says when it fires
+//! ([`ReachOutcome::DeadlineExceeded`], [`ReachStats::deadline_fired`]).
 
 mod collision;
 mod costs;
@@ -58,7 +68,7 @@ use std::time::{Duration, Instant};
 
 use crate::objective::Objective;
 use crate::prm::{Prm, PrmParams};
-use crate::problem::{PlanOutcome, Planner, Problem, Termination};
+use crate::problem::{Budget, Limit, PlanOutcome, Planner, Problem, Termination};
 use crate::space::{RealVectorSpace, StateSpace, euclidean, lerp};
 use crate::validity::{DiscreteMotionValidator, ValidityChecker};
 use smoothing::Smoother;
@@ -123,6 +133,14 @@ pub struct ReachStats {
     pub costs: [Real; 3],
     /// Seconds spent in IK, the global PRM, the local PRMs, smoothing.
     pub phase_secs: [Real; 4],
+    /// Local passes stopped by a deterministic budget (`max_expansions`,
+    /// `max_motion_checks`) before reaching the goal; their partial search is
+    /// discarded and the previous path kept, the same on every machine.
+    pub local_budget_exhausted: usize,
+    /// True when the wall-clock safety net (`deadline_secs`) cut the local
+    /// passes short (a pass stopped, or the remaining ones skipped): the plan
+    /// is still valid, but which path it holds depends on the machine.
+    pub deadline_fired: bool,
 }
 
 /// A planned reach.
@@ -164,8 +182,18 @@ pub enum ReachOutcome {
     },
     /// The global roadmap at full size holds no path.
     NoPath,
-    /// The deadline passed before a path was found.
-    Timeout,
+    /// The global search spent a deterministic budget of
+    /// [`PlannerParams`] (`max_expansions` or `max_motion_checks`) before
+    /// reaching the goal: the same query, seed and roadmap give this outcome
+    /// on every machine.
+    BudgetExhausted {
+        /// The budget spent.
+        which: Budget,
+    },
+    /// The wall-clock safety net (`deadline_secs`) fired during the global
+    /// search: a machine-dependent outcome, which the default budgets and
+    /// deadline are meant never to produce.
+    DeadlineExceeded,
 }
 
 type GlobalPrm = Prm<
@@ -280,9 +308,12 @@ impl ReachPlanner {
         rng: &mut SeededRng,
     ) -> Result<ReachOutcome, ReachError> {
         let started = Instant::now();
+        // Budgets bound the work deterministically; the deadline is only a
+        // safety net against pathological inputs, reported when it fires.
         let termination = Termination {
             deadline: started.checked_add(Duration::from_secs_f64(self.params.deadline_secs)),
-            max_iterations: None,
+            max_iterations: Some(self.params.max_expansions),
+            max_motion_checks: Some(self.params.max_motion_checks),
         };
         let goal_hand = self.validate(query, environment)?;
         let checker = self.checker(environment);
@@ -356,7 +387,8 @@ impl ReachPlanner {
         stats.costs[0] = cost;
         let mut radius = self.params.local_radius_rad;
         for _ in 0..self.params.local_passes {
-            if termination.reached(0) {
+            if termination.deadline_passed() {
+                stats.deadline_fired = true;
                 break;
             }
             let refined = self.local_pass(
@@ -648,7 +680,12 @@ impl ReachPlanner {
                 Ok(full)
             }
             PlanOutcome::NoPath => Err(ReachOutcome::NoPath),
-            PlanOutcome::Timeout | PlanOutcome::Approximate { .. } => Err(ReachOutcome::Timeout),
+            PlanOutcome::Stopped { limit } | PlanOutcome::Approximate { limit, .. } => {
+                Err(match limit {
+                    Limit::Budget(which) => ReachOutcome::BudgetExhausted { which },
+                    Limit::Deadline => ReachOutcome::DeadlineExceeded,
+                })
+            }
             // Start and goal were checked as full configurations already;
             // a lifted state equals them exactly, so these cannot happen
             // unless the box excludes them, which `global_box` prevents.
@@ -738,7 +775,14 @@ impl ReachPlanner {
         stats.motion_checks += prm.stats().motion_checks;
         match outcome {
             PlanOutcome::Found { path, .. } => Some(path),
-            _ => None,
+            PlanOutcome::Stopped { limit } | PlanOutcome::Approximate { limit, .. } => {
+                match limit {
+                    Limit::Budget(_) => stats.local_budget_exhausted += 1,
+                    Limit::Deadline => stats.deadline_fired = true,
+                }
+                None
+            }
+            PlanOutcome::NoPath | PlanOutcome::InvalidStart | PlanOutcome::InvalidGoal => None,
         }
     }
 

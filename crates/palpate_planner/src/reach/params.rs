@@ -113,7 +113,25 @@ pub struct PlannerParams {
     pub ik: IkOptions,
     /// IK solutions tried when one collides. Default 4.
     pub ik_attempts: usize,
-    /// Wall-clock budget of one plan (s). Default 10.
+    /// Deterministic budget: A* node expansions per PRM query (the global
+    /// search, including its roadmap growths, and each local pass). A
+    /// global search that spends it ends the plan with
+    /// [`super::ReachOutcome::BudgetExhausted`]; a local pass that spends it
+    /// is discarded (counted in `ReachStats::local_budget_exhausted`).
+    /// Default 20000: the shipped scenario's largest search expands 244
+    /// nodes, and a search over the default capacity (`global_max_nodes`
+    /// 800, grown 200 at a time) at most about 2000.
+    pub max_expansions: usize,
+    /// Deterministic budget: motions validated per PRM query (cached
+    /// validations are free), with the same consequences as
+    /// `max_expansions`. Default 100000: the shipped scenario's largest
+    /// search validates 482 motions.
+    pub max_motion_checks: usize,
+    /// Wall-clock safety net of one plan (s), measured from the start of
+    /// [`super::ReachPlanner::plan`]. The budgets above, not this, bound a
+    /// plan: it only stops a pathological plan, and says so
+    /// ([`super::ReachOutcome::DeadlineExceeded`] during the global search,
+    /// `ReachStats::deadline_fired` during the local passes). Default 60.
     pub deadline_secs: Real,
 }
 
@@ -153,7 +171,9 @@ impl Default for PlannerParams {
             samples_per_segment: 8,
             ik: IkOptions::default(),
             ik_attempts: 4,
-            deadline_secs: 10.0,
+            max_expansions: 20_000,
+            max_motion_checks: 100_000,
+            deadline_secs: 60.0,
         }
     }
 }
@@ -210,6 +230,12 @@ impl PlannerParams {
         if self.global_nodes == 0 || self.global_max_nodes < self.global_nodes {
             return bad("global_nodes", "must be > 0 and <= global_max_nodes");
         }
+        if self.max_expansions == 0 {
+            return bad("max_expansions", "must be > 0");
+        }
+        if self.max_motion_checks == 0 {
+            return bad("max_motion_checks", "must be > 0");
+        }
         if self.neighbours == 0 {
             return bad("neighbours", "must be > 0");
         }
@@ -239,6 +265,22 @@ mod tests {
         };
         let err = p.validate().unwrap_err().to_string();
         assert!(err.contains("zeta"), "{err}");
+        for p in [
+            PlannerParams {
+                max_expansions: 0,
+                ..PlannerParams::default()
+            },
+            PlannerParams {
+                max_motion_checks: 0,
+                ..PlannerParams::default()
+            },
+            PlannerParams {
+                deadline_secs: 0.0,
+                ..PlannerParams::default()
+            },
+        ] {
+            assert!(p.validate().is_err(), "{p:?}");
+        }
     }
 
     #[test]
