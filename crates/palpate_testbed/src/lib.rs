@@ -15,7 +15,10 @@
 //!   the simulated joint axes (module `sensing`), never derived from the true
 //!   pose by geometry. The [`ExecutionReport`] gives the time-stamped
 //!   configurations reached and the [`SensedContact`]s: chain, joint, torque,
-//!   and whether the touch was on the object or the environment.
+//!   and whether the touch was on the object or the environment. It also
+//!   records the physical contact points at the stop ([`Touch`]: link, world
+//!   point, normal, normal force), the testbed's ground truth for scoring and
+//!   traces, which a torque-sensing robot does not measure.
 //! - [`Testbed::close_hand`] closes the fingers under a torque limit until
 //!   they stop and judges the grasp from rapier's contact manifolds with
 //!   `palpate_grasp` ([`GraspReport`], [`GraspOutcome`]).
@@ -73,5 +76,5 @@ pub use error::TestbedError;
 pub use grasp::{GraspContact, GraspOutcome, GraspReport};
 pub use palpate_grasp::GraspQuality;
 pub use params::{ObjectMode, PdGains, RobotGravity, TestbedParams};
-pub use sensing::SensedContact;
+pub use sensing::{SensedContact, Touch};
 pub use testbed::{ExecutionReport, TableBox, Testbed, TestbedSetup};

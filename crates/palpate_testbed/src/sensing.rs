@@ -192,6 +192,53 @@ pub struct SensedContact {
     pub with_object: bool,
 }
 
+/// One physical contact point between the robot and the object or the table,
+/// as the physics solver had it: the testbed's ground truth of where the
+/// robot touched, for scoring and traces. A robot sensing by joint torque
+/// does not measure it (it has only the [`SensedContact`]s); nothing the
+/// belief update reads may use it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Touch {
+    /// The touched link's chain, as [`SensedContact::chain`] names it
+    /// (`thumb`, `index`, `middle`, `ring`, `palm`, `arm`, `torso`, or
+    /// `base` for links fixed to the root).
+    pub chain: String,
+    /// The touched robot link (`index_tip`, `palm`, ...).
+    pub link: String,
+    /// The contact point on the robot link's surface (world frame).
+    pub point: Point3<Real>,
+    /// Unit contact normal pointing from the robot into the touched body
+    /// (the object or the table), world frame: the push on the robot is
+    /// along its negative.
+    pub normal: Vector3<Real>,
+    /// Magnitude of the normal force at this point (N), from the solver's
+    /// normal impulse over the step.
+    pub normal_force_n: Real,
+    /// True on the object, false on the table (the robot's colliders touch
+    /// nothing else: no self-collision).
+    pub with_object: bool,
+}
+
+/// The contact forces as [`Touch`]es, in the order the solver gave them.
+pub(crate) fn touches(
+    robot: &RobotBodies,
+    forces: &[ContactForce],
+    link_label: &[usize],
+    labels: &[String],
+) -> Vec<Touch> {
+    forces
+        .iter()
+        .map(|f| Touch {
+            chain: labels[link_label[f.link]].clone(),
+            link: robot.spec.links[f.link].name.clone(),
+            point: f.point,
+            normal: f.normal_into_other,
+            normal_force_n: f.normal_force,
+            with_object: f.with_object,
+        })
+        .collect()
+}
+
 /// The joints whose external torque exceeds their guard.
 pub(crate) fn tripped_guards(
     robot: &RobotBodies,

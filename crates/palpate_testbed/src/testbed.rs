@@ -22,8 +22,8 @@ use crate::params::{ObjectMode, TestbedParams};
 use crate::robot::RobotBodies;
 use crate::robot_spec::RobotSpec;
 use crate::sensing::{
-    ContactForce, JointTorques, SensedContact, external_torques, robot_contact_forces,
-    tripped_guards,
+    ContactForce, JointTorques, SensedContact, Touch, external_torques, robot_contact_forces,
+    touches, tripped_guards,
 };
 
 /// Standard gravity (m/s^2), along -z of the world (z up).
@@ -88,6 +88,13 @@ pub struct ExecutionReport {
     pub traversed: Vec<(Real, Vec<Real>)>,
     /// The guards that fired at the stop (empty when completed).
     pub contacts: Vec<SensedContact>,
+    /// Every robot-object and robot-table contact point of the physics step
+    /// at which the motion stopped (the step a guard fired, or the last
+    /// step of a completed trajectory, where a light touch below the guards
+    /// may remain; empty for a trajectory that took no step). Ground truth
+    /// for scoring and traces only: a robot sensing by joint torque does not
+    /// measure it, and the belief must never see it.
+    pub touches: Vec<Touch>,
 }
 
 /// The physics testbed.
@@ -452,25 +459,31 @@ impl Testbed {
         trajectory.sample(t0, &mut q_prev);
         let mut q_t = vec![0.0; dof];
         let mut qd = vec![0.0; dof];
+        let mut last_forces = Vec::new();
         for k in 1..=steps {
             let t = (t0 + k as Real * dt).min(t_end);
             trajectory.sample(t, &mut q_t);
             for i in 0..dof {
                 qd[i] = (q_t[i] - q_prev[i]) / dt;
             }
-            let (_, torques) = self.step_tracking(&q_t, &qd, None);
+            let (forces, torques) = self.step_tracking(&q_t, &qd, None);
             let tripped = tripped_guards(&self.robot, &torques, &self.labels);
             let reached = self.configuration();
             if !tripped.is_empty() {
                 traversed.push((t, reached));
+                // Read before the hold: the touch as it was when the guard
+                // fired, not after the contact relaxed.
+                let touches = touches(&self.robot, &forces, &self.link_label, &self.labels);
                 self.hold(STOP_HOLD_SECS);
                 return Ok(ExecutionReport {
                     completed: false,
                     stopped_at_secs: t,
                     traversed,
                     contacts: tripped,
+                    touches,
                 });
             }
+            last_forces = forces;
             if k == steps || t - last_record >= self.params.trace_interval_secs - 1e-12 {
                 traversed.push((t, reached));
                 last_record = t;
@@ -482,6 +495,7 @@ impl Testbed {
             stopped_at_secs: t_end,
             traversed,
             contacts: Vec::new(),
+            touches: touches(&self.robot, &last_forces, &self.link_label, &self.labels),
         })
     }
 }

@@ -1,6 +1,7 @@
 //! Joint-torque contact sensing measured from the simulation: a known static
 //! load read within 5%, a finger swept into a fixed box trips that finger's
-//! guard only, free motion trips none, and the same inputs give the same trace.
+//! guard only and reports its touches on the box face it struck, free motion
+//! trips none and touches nothing, and the same inputs give the same trace.
 
 mod common;
 
@@ -153,6 +154,42 @@ fn finger_swept_into_a_fixed_box_trips_that_finger_only() {
 }
 
 #[test]
+fn a_finger_swept_into_a_box_face_reports_touches_on_that_face() {
+    let probe = common::justin_with_cube(pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]), 0.02);
+    let (tip, pad) = index_pad(&probe);
+    let (gap, half) = (0.012, 0.008);
+    // The cube turned so that its +x face looks back at the pad: the face's
+    // outward normal is -pad.
+    let rotation = UnitQuaternion::rotation_between(&Vector3::x(), &-pad).unwrap();
+    let centre = tip + pad * (gap + half);
+    let mut testbed =
+        common::justin_with_cube(Pose::from_parts(Translation3::from(centre), rotation), half);
+    let trajectory = sweep(&testbed, &[("index_joint_1", 0.8)], 1.0);
+    let report = testbed.execute(&trajectory).unwrap();
+    assert!(!report.completed, "the box is in the way");
+    assert!(!report.touches.is_empty());
+    for t in &report.touches {
+        assert_eq!(t.chain, "index", "{t:?}");
+        assert!(t.link.starts_with("index_"), "{t:?}");
+        assert!(t.with_object, "{t:?}");
+        assert!((t.normal.norm() - 1.0).abs() < 1e-9, "{t:?}");
+        // From the robot into the cube: against the face's outward normal.
+        assert!(t.normal.dot(&pad) > 0.99, "{t:?}");
+        // On the face's plane (up to the contact's penetration) and within
+        // its square.
+        let local = rotation.inverse() * (t.point.coords - centre);
+        assert!((local.x - half).abs() < 1e-3, "{t:?} at {local:?}");
+        assert!(
+            local.y.abs() < half + 1e-3 && local.z.abs() < half + 1e-3,
+            "{t:?} at {local:?}"
+        );
+        assert!(t.normal_force_n >= 0.0, "{t:?}");
+    }
+    let pressing: f64 = report.touches.iter().map(|t| t.normal_force_n).sum();
+    assert!(pressing > 0.0, "the finger presses on the face");
+}
+
+#[test]
 fn a_finger_swept_into_the_table_senses_the_environment() {
     let probe = common::justin_with_cube(pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]), 0.02);
     let (tip, normal) = index_pad(&probe);
@@ -179,6 +216,11 @@ fn a_finger_swept_into_the_table_senses_the_environment() {
     for c in &report.contacts {
         assert_eq!(c.chain, "index", "{c:?}");
         assert!(!c.with_object, "the table is not the object: {c:?}");
+    }
+    assert!(!report.touches.is_empty());
+    for t in &report.touches {
+        assert_eq!(t.chain, "index", "{t:?}");
+        assert!(!t.with_object, "the table is not the object: {t:?}");
     }
 }
 
@@ -224,6 +266,7 @@ fn free_motion_trips_no_guard() {
     let report = testbed.execute(&trajectory).unwrap();
     assert!(report.completed, "{:?}", report.contacts);
     assert!(report.contacts.is_empty());
+    assert!(report.touches.is_empty(), "{:?}", report.touches);
     assert_eq!(report.stopped_at_secs, 1.0);
     // The PD law tracked the motion.
     let (t, q) = report.traversed.last().unwrap();
