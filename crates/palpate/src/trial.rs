@@ -27,6 +27,7 @@ use std::time::Instant;
 use palpate_belief::{Belief, Evidence, fit::fit_particles};
 use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
+use palpate_planner::Budget;
 use palpate_planner::reach::{HandGoal, InformationGain, ReachOutcome, ReachPlanner, ReachQuery};
 use palpate_testbed::Testbed;
 use rand::RngExt;
@@ -425,18 +426,21 @@ impl StrategyRun<'_> {
             path_length_rad: path_length(&plan.path),
             duration_secs,
             executed_secs: report.stopped_at_secs,
+            deadline_fired: plan.stats.deadline_fired,
         });
         let traversed: Vec<Vec<Real>> = report.traversed.iter().map(|(_, q)| q.clone()).collect();
         if !report.completed {
             rec.contacts = report
-                .contacts
+                .touches
                 .iter()
-                .map(|c| ContactRecord {
+                .map(|t| ContactRecord {
                     phase: ContactPhase::Approach,
-                    chain: c.chain.clone(),
-                    point: None,
-                    normal: None,
-                    with_object: c.with_object,
+                    chain: t.chain.clone(),
+                    link: t.link.clone(),
+                    point: t.point.coords.into(),
+                    normal: t.normal.into(),
+                    normal_force_n: t.normal_force_n,
+                    with_object: t.with_object,
                 })
                 .collect();
             let object_chains = chains_with_object(
@@ -467,8 +471,10 @@ impl StrategyRun<'_> {
             .map(|c| ContactRecord {
                 phase: ContactPhase::Grasp,
                 chain: c.chain.clone(),
-                point: Some(c.point.coords.into()),
-                normal: Some(c.normal.into()),
+                link: c.link.clone(),
+                point: c.point.coords.into(),
+                normal: c.normal.into(),
+                normal_force_n: c.normal_force_n,
                 with_object: true,
             })
             .collect();
@@ -572,6 +578,13 @@ fn refusal(outcome: ReachOutcome) -> PlanRefusal {
         },
         ReachOutcome::GoalInCollision { reason } => PlanRefusal::GoalInCollision { detail: reason },
         ReachOutcome::NoPath => PlanRefusal::NoPath,
-        ReachOutcome::Timeout => PlanRefusal::DeadlineExceeded,
+        ReachOutcome::BudgetExhausted { which } => PlanRefusal::BudgetExhausted {
+            budget: match which {
+                Budget::Iterations => "expansions",
+                Budget::MotionChecks => "motion_checks",
+            }
+            .into(),
+        },
+        ReachOutcome::DeadlineExceeded => PlanRefusal::DeadlineExceeded,
     }
 }

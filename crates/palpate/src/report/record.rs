@@ -83,8 +83,11 @@ pub enum ContactPhase {
     Grasp,
 }
 
-/// A contact point the testbed reported (world frame). The belief sees only
-/// which chains touched; the point and normal are for analysis.
+/// A contact point the testbed reported (world frame): on the approach, each
+/// solver contact at the step the guard fired; at a grasp, one per hand link
+/// (force-weighted). The belief sees only which chains touched the object:
+/// a robot sensing by joint torque does not measure points and normals, so
+/// they are the testbed's ground truth, for analysis only.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactRecord {
@@ -92,11 +95,15 @@ pub struct ContactRecord {
     pub phase: ContactPhase,
     /// The chain that touched (`thumb`, `index`, ..., `palm`, `arm`).
     pub chain: String,
-    /// World point of the contact (m), when the testbed reports one.
-    pub point: Option<[f64; 3]>,
-    /// Unit normal at the contact, world frame, when reported (see
-    /// `docs/records.md` for its direction).
-    pub normal: Option<[f64; 3]>,
+    /// The robot link that touched.
+    pub link: String,
+    /// World point of the contact (m).
+    pub point: [f64; 3],
+    /// Unit normal, world frame, pointing from the robot into the touched
+    /// body.
+    pub normal: [f64; 3],
+    /// Normal force (N).
+    pub normal_force_n: f64,
     /// True for the object, false for the environment (the table).
     pub with_object: bool,
 }
@@ -126,8 +133,8 @@ pub enum PlanRefusal {
     NoPath,
     /// A deterministic search budget ran out.
     BudgetExhausted {
-        /// Which budget.
-        detail: String,
+        /// Which budget: `expansions` or `motion_checks`.
+        budget: String,
     },
     /// The wall-clock safety net fired (the result depends on the machine).
     DeadlineExceeded,
@@ -226,6 +233,9 @@ pub struct PlanRecord {
     /// Trajectory time at which the execution stopped (s): the duration
     /// when the pre-grasp was reached, the guard's time otherwise.
     pub executed_secs: f64,
+    /// The planner's wall-clock safety net cut the plan's refinement short
+    /// (the plan then depends on the machine's speed).
+    pub deadline_fired: bool,
 }
 
 /// One (re-)planning iteration of a strategy.
