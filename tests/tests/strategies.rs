@@ -29,7 +29,9 @@ fn check_run(s: &StrategyRecord, max_iterations: usize) {
     // observation: a touch on the approach or a grasp that did not hold.
     for it in &s.iterations[..n - 1] {
         match &it.outcome {
-            IterationOutcome::ContactOnApproach { .. } => {}
+            IterationOutcome::ContactOnApproach { probe, .. } => {
+                assert!(probe.as_ref().is_none_or(|p| !p.success), "{name}");
+            }
             IterationOutcome::Grasped { success, .. } => assert!(!success, "{name}"),
             other => panic!("{name}: re-planned after {other:?}"),
         }
@@ -112,6 +114,23 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     check_run(single, 1);
     check_run(record.strategy("regrasp").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-ig").expect("ran"), MAX_ITERATIONS);
+    let probe = record.strategy("regrasp-probe").expect("ran");
+    check_run(probe, MAX_ITERATIONS);
+    // Only the probing strategy probes, and it probes after every touch of
+    // the object.
+    for s in &record.strategies {
+        for it in &s.iterations {
+            if let IterationOutcome::ContactOnApproach {
+                object_chains,
+                probe,
+                ..
+            } = &it.outcome
+            {
+                let probes = s.strategy == "regrasp-probe" && !object_chains.is_empty();
+                assert_eq!(probe.is_some(), probes, "{}", s.strategy);
+            }
+        }
+    }
     // The single attempt is ReGrasp's first iteration.
     let regrasp = record.strategy("regrasp").expect("ran");
     assert_eq!(

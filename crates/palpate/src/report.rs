@@ -16,9 +16,9 @@ pub mod table;
 use serde::{Deserialize, Serialize};
 
 pub use record::{
-    BeliefSpread, ContactPhase, ContactRecord, Failure, GoalRefusal, IterationOutcome,
-    IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup, StrategyEnd,
-    StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
+    BeliefSpread, ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal,
+    IterationOutcome, IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError,
+    ProbeRecord, Setup, StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
 };
 pub use summary::{NominalQuality, Summary, Timing};
 

@@ -34,9 +34,9 @@ use rand::RngExt;
 
 use crate::calibration;
 use crate::report::{
-    ContactPhase, ContactRecord, Failure, GoalRefusal, IterationOutcome, IterationRecord,
-    IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup, StrategyEnd, StrategyRecord,
-    TrialRecord, TrialStep, UpdateRecord,
+    ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal, IterationOutcome,
+    IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, ProbeRecord, Setup,
+    StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
 };
 use crate::scoring::{belief_spread, pose_error};
 use crate::world::World;
@@ -51,11 +51,28 @@ pub enum Strategy {
     ReGrasp,
     /// Re-plan with the information-gain cost (eqs. 6-7).
     ReGraspIg,
+    /// Beyond the paper: ReGrasp's plans, but a touch on the approach is
+    /// followed by closing the hand where it stopped (a probing grasp)
+    /// before withdrawing: the closing sweeps every finger through the
+    /// object's region, and holds the object when it closes in force
+    /// closure (docs/information.md).
+    ReGraspProbe,
+    /// Beyond the paper: ReGrasp's cost, but every hypothesis is planned to
+    /// and the plan with the highest expected success under the belief is
+    /// executed (the approach touches nothing and every fingertip closes on
+    /// the object; docs/information.md).
+    ReGraspExpected,
 }
 
 impl Strategy {
     /// Every strategy, in the order of the report and the table.
-    pub const ALL: [Self; 3] = [Self::Single, Self::ReGrasp, Self::ReGraspIg];
+    pub const ALL: [Self; 5] = [
+        Self::Single,
+        Self::ReGrasp,
+        Self::ReGraspIg,
+        Self::ReGraspProbe,
+        Self::ReGraspExpected,
+    ];
 
     /// The name used on the command line and in reports.
     #[must_use]
@@ -64,6 +81,8 @@ impl Strategy {
             Self::Single => "single",
             Self::ReGrasp => "regrasp",
             Self::ReGraspIg => "regrasp-ig",
+            Self::ReGraspProbe => "regrasp-probe",
+            Self::ReGraspExpected => "regrasp-es",
         }
     }
 
@@ -74,6 +93,8 @@ impl Strategy {
             Self::Single => "single",
             Self::ReGrasp => "ReGrasp",
             Self::ReGraspIg => "ReGrasp+IG",
+            Self::ReGraspProbe => "ReGrasp+probe",
+            Self::ReGraspExpected => "ReGrasp+ES",
         }
     }
 }
@@ -252,6 +273,7 @@ fn failed_iteration(failure: Failure, goal_error: PoseError) -> IterationRecord 
     IterationRecord {
         goal_hypothesis: None,
         refusals: Vec::new(),
+        candidates: Vec::new(),
         plan_secs: 0.0,
         plan: None,
         outcome: IterationOutcome::Failed(failure),
@@ -378,6 +400,7 @@ impl StrategyRun<'_> {
         // are tried in turn as the goal, each moved to the front so that J
         // compares against it: the robot still learns by moving.
         let mut plan = None;
+        let mut planned = Vec::new();
         for goal in 0..hypotheses.len() {
             let mut ordered = hypotheses.clone();
             ordered.swap(0, goal);
@@ -400,6 +423,9 @@ impl StrategyRun<'_> {
                 .map_err(|e| failure(TrialStep::Plan)(e.to_string()));
             rec.plan_secs = started.elapsed().as_secs_f64();
             match outcome? {
+                ReachOutcome::Planned(found) if self.strategy == Strategy::ReGraspExpected => {
+                    planned.push((goal, p1, found));
+                }
                 ReachOutcome::Planned(found) => {
                     rec.goal_hypothesis = Some(goal + 1);
                     plan = Some(found);
@@ -410,6 +436,13 @@ impl StrategyRun<'_> {
                     reason: refusal(other),
                 }),
             }
+        }
+        if !planned.is_empty() {
+            let (goal, p1, found) = self.most_likely_to_succeed(rec, planned)?;
+            rec.goal_hypothesis = Some(goal + 1);
+            rec.scoring.goal_error = pose_error(&centroid, &p1, &self.truth);
+            rec.plan_secs = started.elapsed().as_secs_f64();
+            plan = Some(found);
         }
         let Some(plan) = plan else {
             // Nothing was executed, so nothing was observed: the belief is
@@ -449,14 +482,28 @@ impl StrategyRun<'_> {
                     .iter()
                     .map(|c| (c.chain.as_str(), c.with_object)),
             );
+            let environment = report.contacts.iter().any(|c| !c.with_object);
             rec.outcome = IterationOutcome::ContactOnApproach {
-                environment: report.contacts.iter().any(|c| !c.with_object),
+                environment,
                 object_chains: object_chains.clone(),
+                probe: None,
             };
             // A touch of the environment alone says nothing about the
             // object: no update (Section IV-D).
             if !object_chains.is_empty() {
-                self.update(rec, traversed, object_chains)?;
+                self.update(rec, traversed, object_chains.clone())?;
+                if self.strategy == Strategy::ReGraspProbe {
+                    let probe = self.probe(rec)?;
+                    let success = probe.success;
+                    rec.outcome = IterationOutcome::ContactOnApproach {
+                        environment,
+                        object_chains,
+                        probe: Some(probe),
+                    };
+                    if success {
+                        return Ok(Next::End(StrategyEnd::Grasped));
+                    }
+                }
             }
             self.withdraw()?;
             return Ok(Next::Replan);
@@ -500,6 +547,126 @@ impl StrategyRun<'_> {
         Ok(Next::Replan)
     }
 
+    /// Of the plans to the hypotheses, the one whose execution is most
+    /// likely to succeed under the belief (ties: the earlier hypothesis):
+    /// `sum_b w_b p(no touch on the approach | b) p(every sensor touches at
+    /// the grasp | b)`, both factors the update's own likelihoods
+    /// ([`palpate_belief::score_particles`]) of the evidence the plan would
+    /// give if it went as hoped, over [`EXPECTED_SUCCESS_PARTICLES`]
+    /// particles drawn by weight. Records each candidate's value.
+    fn most_likely_to_succeed(
+        &mut self,
+        rec: &mut IterationRecord,
+        planned: Vec<(usize, Pose, Box<palpate_planner::reach::ReachPlan>)>,
+    ) -> Result<(usize, Pose, Box<palpate_planner::reach::ReachPlan>), Failure> {
+        let world = self.world;
+        let scenario = world.scenario();
+        let sample = draw_particles(&self.belief, EXPECTED_SUCCESS_PARTICLES, &mut self.rng)?;
+        let sensed: Vec<String> = {
+            let mut chains: Vec<String> = world
+                .observed_robot()
+                .sensors()
+                .iter()
+                .map(|s| s.chain.clone())
+                .collect();
+            chains.sort();
+            chains.dedup();
+            chains
+        };
+        let score = |evidence: &Evidence| {
+            palpate_belief::score_particles(
+                &sample,
+                evidence,
+                world.observed_robot(),
+                world.contact_model(),
+                &scenario.belief,
+            )
+            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
+        };
+        let mut best: Option<(f64, usize)> = None;
+        for (k, (goal, _, plan)) in planned.iter().enumerate() {
+            let approach = Evidence {
+                traversed: sample_trajectory(&plan.trajectory, EXPECTED_SUCCESS_CONFIGURATIONS),
+                contacts: Vec::new(),
+            };
+            let mut closed = plan.goal_configuration.clone();
+            for &(i, v) in world.grasp() {
+                closed[i] = v;
+            }
+            let grasp = Evidence {
+                traversed: vec![closed],
+                contacts: sensed.clone(),
+            };
+            let (a, g) = (score(&approach)?, score(&grasp)?);
+            let value = a
+                .iter()
+                .zip(&g)
+                .map(|(a, g)| (a.log_likelihood + g.log_likelihood).exp())
+                .sum::<f64>()
+                / a.len().max(1) as f64;
+            rec.candidates.push(GoalCandidate {
+                hypothesis: goal + 1,
+                expected_success: value,
+            });
+            if best.is_none_or(|(v, _)| value > v) {
+                best = Some((value, k));
+            }
+        }
+        let k = best.map_or(0, |(_, k)| k);
+        Ok(planned
+            .into_iter()
+            .nth(k)
+            .unwrap_or_else(|| unreachable!("a candidate was planned")))
+    }
+
+    /// Closes the hand where the approach stopped (the probing grasp of
+    /// [`Strategy::ReGraspProbe`]) and, unless it holds the object, updates
+    /// the belief with the closed hand: the chains that touched the object,
+    /// and every other finger closed through free space. The closed
+    /// configuration is the update's only one, since the belief reads
+    /// contacts at the last configuration of the evidence and every earlier
+    /// one as contact-free (the touch that stopped the approach was the
+    /// previous update's).
+    fn probe(&mut self, rec: &mut IterationRecord) -> Result<ProbeRecord, Failure> {
+        let world = self.world;
+        let grasp = self
+            .testbed
+            .close_hand(world.grasp())
+            .map_err(|e| failure(TrialStep::Grasp)(e.to_string()))?;
+        rec.contacts
+            .extend(grasp.contacts.iter().map(|c| ContactRecord {
+                phase: ContactPhase::Probe,
+                chain: c.chain.clone(),
+                link: c.link.clone(),
+                point: c.point.coords.into(),
+                normal: c.normal.into(),
+                normal_force_n: c.normal_force_n,
+                with_object: true,
+            }));
+        let quality = grasp.quality.map_or(0.0, |q| q.epsilon);
+        let force_closure = grasp.quality.is_some_and(|q| q.force_closure);
+        let success = force_closure && quality >= world.scenario().min_grasp_quality;
+        let object_chains =
+            chains_with_object(grasp.contacts.iter().map(|c| (c.chain.as_str(), true)));
+        let mut probe = ProbeRecord {
+            force_closure,
+            quality,
+            success,
+            object_chains: object_chains.clone(),
+            update: None,
+        };
+        if success {
+            self.quality = quality;
+            return Ok(probe);
+        }
+        let approach_update = rec.update;
+        self.update(rec, vec![grasp.final_configuration.clone()], object_chains)?;
+        // The iteration's `update` stays the approach's; the probe's is its
+        // own.
+        probe.update = std::mem::replace(&mut rec.update, approach_update);
+        Ok(probe)
+    }
+
     fn update(
         &mut self,
         rec: &mut IterationRecord,
@@ -540,6 +707,44 @@ impl StrategyRun<'_> {
             .set_configuration(self.world.start())
             .map_err(|e| failure(TrialStep::Withdraw)(e.to_string()))
     }
+}
+
+/// Particles the expected success of a plan is computed over.
+pub const EXPECTED_SUCCESS_PARTICLES: usize = 1_000;
+/// Configurations of a planned trajectory the expected success reads.
+pub const EXPECTED_SUCCESS_CONFIGURATIONS: usize = 40;
+
+/// `n` particles drawn from `belief` by weight (systematic: one uniform
+/// offset, `n` evenly spaced points on the cumulative weights), equally
+/// weighted: the belief's distribution with fewer particles.
+fn draw_particles(belief: &Belief, n: usize, rng: &mut SeededRng) -> Result<Belief, Failure> {
+    let weights = belief.normalized_weights();
+    let offset: Real = rng.random::<Real>() / n as Real;
+    let mut poses = Vec::with_capacity(n);
+    let (mut cumulative, mut i) = (0.0, 0);
+    for k in 0..n {
+        let target = offset + k as Real / n as Real;
+        while i + 1 < weights.len() && cumulative + weights[i] < target {
+            cumulative += weights[i];
+            i += 1;
+        }
+        poses.push(belief.poses()[i]);
+    }
+    Belief::from_particles(poses).map_err(|e| failure(TrialStep::Plan)(e.to_string()))
+}
+
+/// `n` configurations evenly spaced in time along `trajectory`, its last
+/// waypoint included.
+fn sample_trajectory(trajectory: &palpate_kinematics::JointTrajectory, n: usize) -> Vec<Vec<Real>> {
+    let duration = trajectory.duration_secs();
+    let dof = trajectory.configurations.first().map_or(0, Vec::len);
+    (1..=n)
+        .map(|i| {
+            let mut q = vec![0.0; dof];
+            trajectory.sample(duration * i as Real / n as Real, &mut q);
+            q
+        })
+        .collect()
 }
 
 fn chains_with_object<'a>(contacts: impl Iterator<Item = (&'a str, bool)>) -> Vec<String> {

@@ -79,8 +79,11 @@ pub enum Setup {
 pub enum ContactPhase {
     /// A guard fired while moving to the pre-grasp.
     Approach,
-    /// The hand closed on the object.
+    /// The hand closed on the object at the pre-grasp.
     Grasp,
+    /// The hand closed where a touch stopped the approach (the probing
+    /// grasp of `regrasp-probe`).
+    Probe,
 }
 
 /// A contact point the testbed reported (world frame): on the approach, each
@@ -150,6 +153,17 @@ pub struct GoalRefusal {
     pub reason: PlanRefusal,
 }
 
+/// A goal hypothesis planned to, and how likely its plan was to succeed
+/// under the belief.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoalCandidate {
+    /// 1-based hypothesis.
+    pub hypothesis: usize,
+    /// Expected success of its plan (see `palpate::trial`).
+    pub expected_success: f64,
+}
+
 /// How one iteration ended.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
@@ -161,6 +175,9 @@ pub enum IterationOutcome {
         object_chains: Vec<String>,
         /// True when something other than the object was touched.
         environment: bool,
+        /// The probing grasp closed where the approach stopped
+        /// (`regrasp-probe` only, after a touch of the object).
+        probe: Option<ProbeRecord>,
     },
     /// The pre-grasp was reached and the hand closed.
     Grasped {
@@ -177,6 +194,24 @@ pub enum IterationOutcome {
     NoPlan,
     /// A step failed inside the iteration; the strategy ended.
     Failed(Failure),
+}
+
+/// The hand closed where a touch stopped the approach.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProbeRecord {
+    /// The closing is force closure.
+    pub force_closure: bool,
+    /// Ferrari-Canny epsilon (0 when not force closure).
+    pub quality: f64,
+    /// Force closure with at least the scenario's minimum quality: the
+    /// object is held, and the strategy ends with this grasp.
+    pub success: bool,
+    /// Chains that touched the object when closing (sorted).
+    pub object_chains: Vec<String>,
+    /// The update with the closed hand (none when the probe held the
+    /// object). `scoring.belief_after` of the iteration is after it.
+    pub update: Option<UpdateRecord>,
 }
 
 /// What the belief update did.
@@ -247,6 +282,9 @@ pub struct IterationRecord {
     pub goal_hypothesis: Option<usize>,
     /// Goals refused before the one planned to (all of them for `no_plan`).
     pub refusals: Vec<GoalRefusal>,
+    /// Every goal planned to and its expected success, when the strategy
+    /// chooses among them (`regrasp-es`); empty otherwise.
+    pub candidates: Vec<GoalCandidate>,
     /// Wall-clock time of planning, all goals tried (s). Timing: the only
     /// field besides the report's wall time that varies between runs.
     pub plan_secs: f64,

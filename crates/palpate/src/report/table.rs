@@ -13,6 +13,8 @@ fn label(name: &str) -> &str {
     match name {
         "regrasp" => "ReGrasp",
         "regrasp-ig" => "ReGrasp+IG",
+        "regrasp-probe" => "ReGrasp+probe",
+        "regrasp-es" => "ReGrasp+ES",
         other => other,
     }
 }
@@ -77,6 +79,8 @@ fn short(name: &str) -> &str {
     match name {
         "regrasp" => "ReGrasp",
         "regrasp-ig" => "ReG+IG",
+        "regrasp-probe" => "ReG+P",
+        "regrasp-es" => "ReG+ES",
         other => other,
     }
 }
@@ -105,7 +109,7 @@ fn summary_lines(out: &mut String, s: &Summary) {
     let _ = writeln!(out);
     let _ = writeln!(
         out,
-        "{:<11} {:>9} {:>15}  {:>22}  {:>22}  {:>9}  ends",
+        "{:<14} {:>9} {:>15}  {:>22}  {:>22}  {:>9}  ends",
         "strategy",
         "success",
         "95% Wilson (%)",
@@ -120,7 +124,7 @@ fn summary_lines(out: &mut String, s: &Summary) {
         let ends: Vec<String> = x.ends.iter().map(|(k, v)| format!("{k} {v}")).collect();
         let _ = writeln!(
             out,
-            "{:<11} {:>9} {:>15}  {:>22}  {:>22}  {:>9.6}  {}",
+            "{:<14} {:>9} {:>15}  {:>22}  {:>22}  {:>9.6}  {}",
             label(&x.strategy),
             format!("{}/{}", x.successes, x.runs),
             format!(
@@ -138,14 +142,14 @@ fn summary_lines(out: &mut String, s: &Summary) {
         let _ = writeln!(out);
         let _ = writeln!(
             out,
-            "paired, b vs a          McNemar (a only/b only, p)  both ok  iterations b-a [95% bootstrap]  Wilcoxon p  sign p (+/-/0)"
+            "paired, b vs a               McNemar (a only/b only, p)  both ok  iterations b-a [95% bootstrap]  Wilcoxon p  sign p (+/-/0)"
         );
     }
     for c in &s.comparisons {
         let p = &c.paired;
         let _ = write!(
             out,
-            "{:<23} {:>5}/{:<5} p {:<13.4}  {:>7}",
+            "{:<28} {:>5}/{:<5} p {:<13.4}  {:>7}",
             format!("{} vs {}", label(&c.b), label(&c.a)),
             p.outcomes.only_a,
             p.outcomes.only_b,
