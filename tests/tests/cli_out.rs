@@ -99,10 +99,11 @@ fn the_json_report_round_trips_through_out() {
 
     let csv = std::fs::read_to_string(dir.join("report.csv")).expect("the CSV was written");
     assert_eq!(csv, report.to_csv().expect("CSV"));
+    let strategies = palpate::trial::Strategy::ALL.len();
     assert_eq!(
         csv.lines().count(),
-        1 + 2 * 3,
-        "header and 3 strategies x 2 trials:\n{csv}"
+        1 + 2 * strategies,
+        "header and a row per strategy and trial:\n{csv}"
     );
     assert!(csv.lines().nth(1).is_some_and(|l| l.starts_with("2,")));
 

@@ -29,9 +29,7 @@ fn check_run(s: &StrategyRecord, max_iterations: usize) {
     // observation: a touch on the approach or a grasp that did not hold.
     for it in &s.iterations[..n - 1] {
         match &it.outcome {
-            IterationOutcome::ContactOnApproach { probe, .. } => {
-                assert!(probe.as_ref().is_none_or(|p| !p.success), "{name}");
-            }
+            IterationOutcome::ContactOnApproach { .. } => {}
             IterationOutcome::Grasped { success, .. } => assert!(!success, "{name}"),
             other => panic!("{name}: re-planned after {other:?}"),
         }
@@ -114,21 +112,34 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     check_run(single, 1);
     check_run(record.strategy("regrasp").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-ig").expect("ran"), MAX_ITERATIONS);
-    let probe = record.strategy("regrasp-probe").expect("ran");
-    check_run(probe, MAX_ITERATIONS);
-    // Only the probing strategy probes, and it probes after every touch of
-    // the object.
+    check_run(record.strategy("regrasp-es").expect("ran"), MAX_ITERATIONS);
+    // Only regrasp-es weighs candidates; it weighs every goal it planned to
+    // and executes the one of highest expected success.
     for s in &record.strategies {
         for it in &s.iterations {
-            if let IterationOutcome::ContactOnApproach {
-                object_chains,
-                probe,
-                ..
-            } = &it.outcome
-            {
-                let probes = s.strategy == "regrasp-probe" && !object_chains.is_empty();
-                assert_eq!(probe.is_some(), probes, "{}", s.strategy);
+            if s.strategy != "regrasp-es" {
+                assert!(it.candidates.is_empty(), "{}", s.strategy);
+                continue;
             }
+            let Some(goal) = it.goal_hypothesis else {
+                continue;
+            };
+            let best = it
+                .candidates
+                .iter()
+                .map(|c| c.expected_success)
+                .fold(f64::NEG_INFINITY, f64::max);
+            let chosen = it.candidates.iter().find(|c| c.hypothesis == goal);
+            assert!(
+                chosen.is_some_and(|c| c.expected_success == best),
+                "{:?}",
+                it.candidates
+            );
+            assert!(
+                it.candidates
+                    .iter()
+                    .all(|c| (0.0..=1.0).contains(&c.expected_success))
+            );
         }
     }
     // The single attempt is ReGrasp's first iteration.

@@ -17,8 +17,8 @@ use serde::{Deserialize, Serialize};
 
 pub use record::{
     BeliefSpread, ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal,
-    IterationOutcome, IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError,
-    ProbeRecord, Setup, StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
+    IterationOutcome, IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup,
+    StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
 };
 pub use summary::{NominalQuality, Summary, Timing};
 

@@ -35,8 +35,8 @@ use rand::RngExt;
 use crate::calibration;
 use crate::report::{
     ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal, IterationOutcome,
-    IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, ProbeRecord, Setup,
-    StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
+    IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup, StrategyEnd,
+    StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
 };
 use crate::scoring::{belief_spread, pose_error};
 use crate::world::World;
@@ -51,12 +51,6 @@ pub enum Strategy {
     ReGrasp,
     /// Re-plan with the information-gain cost (eqs. 6-7).
     ReGraspIg,
-    /// Beyond the paper: ReGrasp's plans, but a touch on the approach is
-    /// followed by closing the hand where it stopped (a probing grasp)
-    /// before withdrawing: the closing sweeps every finger through the
-    /// object's region, and holds the object when it closes in force
-    /// closure (docs/information.md).
-    ReGraspProbe,
     /// Beyond the paper: ReGrasp's cost, but every hypothesis is planned to
     /// and the plan with the highest expected success under the belief is
     /// executed (the approach touches nothing and every fingertip closes on
@@ -66,11 +60,10 @@ pub enum Strategy {
 
 impl Strategy {
     /// Every strategy, in the order of the report and the table.
-    pub const ALL: [Self; 5] = [
+    pub const ALL: [Self; 4] = [
         Self::Single,
         Self::ReGrasp,
         Self::ReGraspIg,
-        Self::ReGraspProbe,
         Self::ReGraspExpected,
     ];
 
@@ -81,7 +74,6 @@ impl Strategy {
             Self::Single => "single",
             Self::ReGrasp => "regrasp",
             Self::ReGraspIg => "regrasp-ig",
-            Self::ReGraspProbe => "regrasp-probe",
             Self::ReGraspExpected => "regrasp-es",
         }
     }
@@ -93,7 +85,6 @@ impl Strategy {
             Self::Single => "single",
             Self::ReGrasp => "ReGrasp",
             Self::ReGraspIg => "ReGrasp+IG",
-            Self::ReGraspProbe => "ReGrasp+probe",
             Self::ReGraspExpected => "ReGrasp+ES",
         }
     }
@@ -482,28 +473,14 @@ impl StrategyRun<'_> {
                     .iter()
                     .map(|c| (c.chain.as_str(), c.with_object)),
             );
-            let environment = report.contacts.iter().any(|c| !c.with_object);
             rec.outcome = IterationOutcome::ContactOnApproach {
-                environment,
+                environment: report.contacts.iter().any(|c| !c.with_object),
                 object_chains: object_chains.clone(),
-                probe: None,
             };
             // A touch of the environment alone says nothing about the
             // object: no update (Section IV-D).
             if !object_chains.is_empty() {
-                self.update(rec, traversed, object_chains.clone())?;
-                if self.strategy == Strategy::ReGraspProbe {
-                    let probe = self.probe(rec)?;
-                    let success = probe.success;
-                    rec.outcome = IterationOutcome::ContactOnApproach {
-                        environment,
-                        object_chains,
-                        probe: Some(probe),
-                    };
-                    if success {
-                        return Ok(Next::End(StrategyEnd::Grasped));
-                    }
-                }
+                self.update(rec, traversed, object_chains)?;
             }
             self.withdraw()?;
             return Ok(Next::Replan);
@@ -617,54 +594,6 @@ impl StrategyRun<'_> {
             .into_iter()
             .nth(k)
             .unwrap_or_else(|| unreachable!("a candidate was planned")))
-    }
-
-    /// Closes the hand where the approach stopped (the probing grasp of
-    /// [`Strategy::ReGraspProbe`]) and, unless it holds the object, updates
-    /// the belief with the closed hand: the chains that touched the object,
-    /// and every other finger closed through free space. The closed
-    /// configuration is the update's only one, since the belief reads
-    /// contacts at the last configuration of the evidence and every earlier
-    /// one as contact-free (the touch that stopped the approach was the
-    /// previous update's).
-    fn probe(&mut self, rec: &mut IterationRecord) -> Result<ProbeRecord, Failure> {
-        let world = self.world;
-        let grasp = self
-            .testbed
-            .close_hand(world.grasp())
-            .map_err(|e| failure(TrialStep::Grasp)(e.to_string()))?;
-        rec.contacts
-            .extend(grasp.contacts.iter().map(|c| ContactRecord {
-                phase: ContactPhase::Probe,
-                chain: c.chain.clone(),
-                link: c.link.clone(),
-                point: c.point.coords.into(),
-                normal: c.normal.into(),
-                normal_force_n: c.normal_force_n,
-                with_object: true,
-            }));
-        let quality = grasp.quality.map_or(0.0, |q| q.epsilon);
-        let force_closure = grasp.quality.is_some_and(|q| q.force_closure);
-        let success = force_closure && quality >= world.scenario().min_grasp_quality;
-        let object_chains =
-            chains_with_object(grasp.contacts.iter().map(|c| (c.chain.as_str(), true)));
-        let mut probe = ProbeRecord {
-            force_closure,
-            quality,
-            success,
-            object_chains: object_chains.clone(),
-            update: None,
-        };
-        if success {
-            self.quality = quality;
-            return Ok(probe);
-        }
-        let approach_update = rec.update;
-        self.update(rec, vec![grasp.final_configuration.clone()], object_chains)?;
-        // The iteration's `update` stays the approach's; the probe's is its
-        // own.
-        probe.update = std::mem::replace(&mut rec.update, approach_update);
-        Ok(probe)
     }
 
     fn update(

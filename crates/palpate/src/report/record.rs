@@ -81,9 +81,6 @@ pub enum ContactPhase {
     Approach,
     /// The hand closed on the object at the pre-grasp.
     Grasp,
-    /// The hand closed where a touch stopped the approach (the probing
-    /// grasp of `regrasp-probe`).
-    Probe,
 }
 
 /// A contact point the testbed reported (world frame): on the approach, each
@@ -175,9 +172,6 @@ pub enum IterationOutcome {
         object_chains: Vec<String>,
         /// True when something other than the object was touched.
         environment: bool,
-        /// The probing grasp closed where the approach stopped
-        /// (`regrasp-probe` only, after a touch of the object).
-        probe: Option<ProbeRecord>,
     },
     /// The pre-grasp was reached and the hand closed.
     Grasped {
@@ -194,24 +188,6 @@ pub enum IterationOutcome {
     NoPlan,
     /// A step failed inside the iteration; the strategy ended.
     Failed(Failure),
-}
-
-/// The hand closed where a touch stopped the approach.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ProbeRecord {
-    /// The closing is force closure.
-    pub force_closure: bool,
-    /// Ferrari-Canny epsilon (0 when not force closure).
-    pub quality: f64,
-    /// Force closure with at least the scenario's minimum quality: the
-    /// object is held, and the strategy ends with this grasp.
-    pub success: bool,
-    /// Chains that touched the object when closing (sorted).
-    pub object_chains: Vec<String>,
-    /// The update with the closed hand (none when the probe held the
-    /// object). `scoring.belief_after` of the iteration is after it.
-    pub update: Option<UpdateRecord>,
 }
 
 /// What the belief update did.

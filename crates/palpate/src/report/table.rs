@@ -13,7 +13,6 @@ fn label(name: &str) -> &str {
     match name {
         "regrasp" => "ReGrasp",
         "regrasp-ig" => "ReGrasp+IG",
-        "regrasp-probe" => "ReGrasp+probe",
         "regrasp-es" => "ReGrasp+ES",
         other => other,
     }
@@ -79,7 +78,6 @@ fn short(name: &str) -> &str {
     match name {
         "regrasp" => "ReGrasp",
         "regrasp-ig" => "ReG+IG",
-        "regrasp-probe" => "ReG+P",
         "regrasp-es" => "ReG+ES",
         other => other,
     }
