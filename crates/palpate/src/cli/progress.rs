@@ -1,5 +1,5 @@
-//! Progress of a run on standard error, counted in strategy runs (three per
-//! trial): a bar with the elapsed time and an ETA on a terminal, and a plain
+//! Progress of a run on standard error, counted in strategy runs (one per
+//! strategy and trial): a bar with the elapsed time and an ETA on a terminal, and a plain
 //! line every [`PLAIN_INTERVAL`] otherwise (a CI log, a cluster job's
 //! output file), so that a long study shows it is alive wherever it runs.
 
