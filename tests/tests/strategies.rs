@@ -113,11 +113,15 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     check_run(record.strategy("regrasp").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-ig").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-es").expect("ran"), MAX_ITERATIONS);
-    // Only regrasp-es weighs candidates; it weighs every goal it planned to
-    // and executes the one of highest expected success.
+    // Only regrasp-es weighs candidates, and only once the belief has been
+    // updated by a touch; then it weighs every goal it planned to and
+    // executes the one of highest expected success.
     for s in &record.strategies {
+        let mut touched = false;
         for it in &s.iterations {
-            if s.strategy != "regrasp-es" {
+            let weighs = s.strategy == "regrasp-es" && touched;
+            touched |= it.update.is_some();
+            if !weighs {
                 assert!(it.candidates.is_empty(), "{}", s.strategy);
                 continue;
             }

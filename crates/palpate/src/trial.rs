@@ -51,10 +51,12 @@ pub enum Strategy {
     ReGrasp,
     /// Re-plan with the information-gain cost (eqs. 6-7).
     ReGraspIg,
-    /// Beyond the paper: ReGrasp's cost, but every hypothesis is planned to
-    /// and the plan with the highest expected success under the belief is
-    /// executed (the approach touches nothing and every fingertip closes on
-    /// the object; docs/information.md).
+    /// Beyond the paper: ReGrasp's cost, but once the belief holds a
+    /// tactile observation every hypothesis is planned to and the plan with
+    /// the highest expected success under the belief is executed (the
+    /// approach touches nothing and every fingertip closes on the object;
+    /// docs/information.md). Before the first observation it plans to `p1`
+    /// as ReGrasp does.
     ReGraspExpected,
 }
 
@@ -295,6 +297,8 @@ struct StrategyRun<'a> {
     rng: SeededRng,
     truth: Pose,
     quality: Real,
+    /// The belief has been updated with a tactile observation.
+    touched: bool,
 }
 
 /// Runs one strategy from `belief` on a fresh testbed; every failure is in
@@ -342,6 +346,7 @@ pub fn run_strategy(
         rng: seeded_rng(seed),
         truth: *truth,
         quality: 0.0,
+        touched: false,
     };
     let max_iterations = match strategy {
         Strategy::Single => 1,
@@ -414,7 +419,7 @@ impl StrategyRun<'_> {
                 .map_err(|e| failure(TrialStep::Plan)(e.to_string()));
             rec.plan_secs = started.elapsed().as_secs_f64();
             match outcome? {
-                ReachOutcome::Planned(found) if self.strategy == Strategy::ReGraspExpected => {
+                ReachOutcome::Planned(found) if self.weighs_candidates() => {
                     planned.push((goal, p1, found));
                 }
                 ReachOutcome::Planned(found) => {
@@ -524,6 +529,16 @@ impl StrategyRun<'_> {
         Ok(Next::Replan)
     }
 
+    /// True when this iteration chooses among the plans to every hypothesis
+    /// ([`Strategy::ReGraspExpected`] once the belief holds a tactile
+    /// observation). Before the first, the belief is the fit spread by the
+    /// calibration prior: its hypotheses are draws of that prior around
+    /// `p1`, and a 1,000-particle estimate of a sharp criterion only adds
+    /// noise to the choice of `p1` (docs/information.md).
+    fn weighs_candidates(&self) -> bool {
+        self.strategy == Strategy::ReGraspExpected && self.touched
+    }
+
     /// Of the plans to the hypotheses, the one whose execution is most
     /// likely to succeed under the belief (ties: the earlier hypothesis):
     /// `sum_b w_b p(no touch on the approach | b) p(every sensor touches at
@@ -622,6 +637,7 @@ impl StrategyRun<'_> {
             collapsed: report.collapsed,
             resampled: report.resampled,
         });
+        self.touched = true;
         rec.scoring.belief_after = Some(belief_spread(
             &self.belief,
             &world.object().centroid(),
