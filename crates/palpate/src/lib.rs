@@ -11,4 +11,5 @@ pub mod scenario;
 pub mod scoring;
 pub mod trial;
 pub mod trials;
+pub mod withdraw;
 pub mod world;

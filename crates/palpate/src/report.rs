@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 pub use record::{
     BeliefSpread, ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal,
     IterationOutcome, IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup,
-    StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
+    StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord, WithdrawalRecord,
 };
 pub use summary::{NominalQuality, Summary, Timing};
 

@@ -198,6 +198,33 @@ pub struct TrialSpec {
     pub seed: u64,
 }
 
+/// Where the robot goes after an unexpected observation, before it plans
+/// again (docs/information.md, "Withdraw policies"). Either way the motion
+/// is executed on the testbed back along the approach it came by.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WithdrawPolicy {
+    /// The paper's: all the way back to the start configuration, and the
+    /// next reach is planned from the start.
+    #[default]
+    Start,
+    /// Back along the last [`crate::withdraw::RETREAT_FRACTION`] of the
+    /// approach's executed time only, and the next reach is planned from
+    /// where the robot then is.
+    Retreat,
+}
+
+impl WithdrawPolicy {
+    /// The name in the scenario file and the records.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Start => "start",
+            Self::Retreat => "retreat",
+        }
+    }
+}
+
 /// A scenario file.
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -209,6 +236,10 @@ pub struct Scenario {
     /// A grasp succeeds when it is force closure with a Ferrari-Canny
     /// epsilon of at least this value.
     pub min_grasp_quality: Real,
+    /// Where the robot withdraws to before re-planning. Missing: `start`,
+    /// the paper's (Table I).
+    #[serde(default)]
+    pub withdraw: WithdrawPolicy,
     /// The robot.
     pub robot: RobotSpec,
     /// The object.

@@ -11,7 +11,9 @@
 //!    is an unexpected observation too;
 //! 5. on an unexpected observation, update the belief with everything
 //!    observed on the way (contact and no-contact) unless the contact was
-//!    with the environment, withdraw to the start, and go to 1.
+//!    with the environment, withdraw (executed on the testbed: re-open the
+//!    hand, then back along the approach, to the start or, with the
+//!    `retreat` policy, part of the way, [`crate::withdraw`]), and go to 1.
 //!
 //! Nothing that fails inside a trial aborts it: a failed setup, plan,
 //! execution or update becomes the trial's recorded outcome
@@ -28,16 +30,19 @@ use palpate_belief::{Belief, Evidence, fit::fit_particles};
 use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
 use palpate_planner::Budget;
-use palpate_planner::reach::{HandGoal, InformationGain, ReachOutcome, ReachPlanner, ReachQuery};
-use palpate_testbed::Testbed;
+use palpate_planner::reach::{
+    HandGoal, InformationGain, ReachOutcome, ReachPlanner, ReachQuery, time_parameterise,
+};
+use palpate_testbed::{ExecutionReport, Testbed};
 use rand::RngExt;
 
 use crate::calibration;
 use crate::report::{
     ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal, IterationOutcome,
     IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup, StrategyEnd,
-    StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
+    StrategyRecord, TrialRecord, TrialStep, UpdateRecord, WithdrawalRecord,
 };
+use crate::scenario::WithdrawPolicy;
 use crate::scoring::{belief_spread, pose_error};
 use crate::world::World;
 
@@ -226,6 +231,7 @@ pub fn run_trial_with_progress(
             end: StrategyEnd::Failed,
             success: false,
             quality: 0.0,
+            simulated_secs: 0.0,
             iterations: vec![failed_iteration(
                 failure(TrialStep::Internal)(panic_detail(p.as_ref())),
                 PoseError {
@@ -270,6 +276,7 @@ fn failed_iteration(failure: Failure, goal_error: PoseError) -> IterationRecord 
         outcome: IterationOutcome::Failed(failure),
         contacts: Vec::new(),
         update: None,
+        withdrawal: None,
         scoring: IterationScoring {
             goal_error,
             belief_after: None,
@@ -295,6 +302,9 @@ struct StrategyRun<'a> {
     rng: SeededRng,
     truth: Pose,
     quality: Real,
+    /// Where the next reach starts: the start configuration, or where a
+    /// `retreat` withdrawal left the robot.
+    next_start: Vec<Real>,
 }
 
 /// Runs one strategy from `belief` on a fresh testbed; every failure is in
@@ -312,6 +322,7 @@ pub fn run_strategy(
         end: StrategyEnd::OutOfIterations,
         success: false,
         quality: 0.0,
+        simulated_secs: 0.0,
         iterations: Vec::new(),
     };
     let scenario = world.scenario();
@@ -333,6 +344,7 @@ pub fn run_strategy(
             return record;
         }
     };
+    let clock_started = testbed.time_secs();
     let mut run = StrategyRun {
         world,
         strategy,
@@ -342,6 +354,7 @@ pub fn run_strategy(
         rng: seeded_rng(seed),
         truth: *truth,
         quality: 0.0,
+        next_start: world.start().to_vec(),
     };
     let max_iterations = match strategy {
         Strategy::Single => 1,
@@ -364,6 +377,7 @@ pub fn run_strategy(
     }
     record.success = record.end == StrategyEnd::Grasped;
     record.quality = run.quality;
+    record.simulated_secs = run.testbed.time_secs() - clock_started;
     record
 }
 
@@ -397,7 +411,7 @@ impl StrategyRun<'_> {
             ordered.swap(0, goal);
             let p1 = ordered[0];
             let query = ReachQuery {
-                start: world.start().to_vec(),
+                start: self.next_start.clone(),
                 world_from_palm_goal: p1 * scenario.grasp.object_from_palm.pose(),
                 pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
                 covariance_diagonal: covariance,
@@ -482,7 +496,7 @@ impl StrategyRun<'_> {
             if !object_chains.is_empty() {
                 self.update(rec, traversed, object_chains)?;
             }
-            self.withdraw()?;
+            self.withdraw(rec, &report, false)?;
             return Ok(Next::Replan);
         }
         let grasp = self
@@ -520,7 +534,7 @@ impl StrategyRun<'_> {
         let mut traversed = traversed;
         traversed.push(grasp.final_configuration.clone());
         self.update(rec, traversed, object_chains)?;
-        self.withdraw()?;
+        self.withdraw(rec, &report, true)?;
         Ok(Next::Replan)
     }
 
@@ -630,11 +644,81 @@ impl StrategyRun<'_> {
         Ok(())
     }
 
-    /// Back to the start configuration, as in the paper's experiments.
-    fn withdraw(&mut self) -> Result<(), Failure> {
-        self.testbed
-            .set_configuration(self.world.start())
-            .map_err(|e| failure(TrialStep::Withdraw)(e.to_string()))
+    /// The measured configuration within the joint limits: fingers that
+    /// closed on the object are pressed up to a few mrad past their limits,
+    /// where the testbed refuses a trajectory's waypoint and the planner a
+    /// start.
+    fn measured(&self) -> Vec<Real> {
+        let mut q = self.testbed.configuration();
+        self.world.model().clamp_to_limits(&mut q);
+        q
+    }
+
+    /// Withdraws by the scenario's policy, executing the motion with the
+    /// guards off (it leads away from the contact): re-opens the hand to
+    /// the pre-grasp when it `closed`, then goes back along the
+    /// configurations `approach` traversed, timed with the planner's motion
+    /// limits. When the robot does not end within
+    /// [`crate::withdraw::ARRIVAL_TOLERANCE_RAD`] of the target it is set
+    /// there, and the record says so. Sets where the next reach starts.
+    fn withdraw(
+        &mut self,
+        rec: &mut IterationRecord,
+        approach: &ExecutionReport,
+        closed: bool,
+    ) -> Result<(), Failure> {
+        let world = self.world;
+        let policy = world.scenario().withdraw;
+        let limits = self.planner.motion_limits();
+        let samples = self.planner.params().samples_per_segment;
+        let fail = failure(TrialStep::Withdraw);
+        let mut executed_secs = 0.0;
+        let mut run = |testbed: &mut Testbed, path: &[Vec<Real>]| -> Result<(), Failure> {
+            let trajectory = time_parameterise(path, &limits, samples);
+            // A path whose states all coincide needs no motion.
+            if trajectory.configurations.len() < 2 {
+                return Ok(());
+            }
+            let report = testbed
+                .execute_unguarded(&trajectory)
+                .map_err(|e| fail(e.to_string()))?;
+            executed_secs += report.stopped_at_secs - trajectory.times_secs[0];
+            Ok(())
+        };
+        if closed {
+            let current = self.measured();
+            let mut open = current.clone();
+            for &(i, v) in world.pregrasp() {
+                open[i] = v;
+            }
+            run(&mut self.testbed, &[current, open])?;
+        }
+        let (path, target) = crate::withdraw::path_back(
+            &approach.traversed,
+            policy,
+            &self.measured(),
+            world.start(),
+        );
+        run(&mut self.testbed, &path)?;
+        let teleported = !crate::withdraw::arrived(&self.testbed.configuration(), &target);
+        if teleported {
+            self.testbed
+                .set_configuration(&target)
+                .map_err(|e| fail(e.to_string()))?;
+        }
+        let end_configuration = self.measured();
+        self.next_start = match policy {
+            // The paper plans every reach from the start.
+            WithdrawPolicy::Start => world.start().to_vec(),
+            WithdrawPolicy::Retreat => end_configuration.clone(),
+        };
+        rec.withdrawal = Some(WithdrawalRecord {
+            policy,
+            executed_secs,
+            teleported,
+            end_configuration,
+        });
+        Ok(())
     }
 }
 

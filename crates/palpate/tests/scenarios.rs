@@ -87,6 +87,35 @@ fn a_malformed_value_names_the_field() {
 }
 
 #[test]
+fn the_withdraw_policy_defaults_to_start_and_a_bad_one_is_named() {
+    use palpate::scenario::WithdrawPolicy;
+    let reference = reference_text();
+    assert_eq!(parse(&reference).unwrap().withdraw, WithdrawPolicy::Start);
+    let text = reference.replace("withdraw = \"start\"\n", "");
+    assert_ne!(text, reference, "the reference scenario sets withdraw");
+    assert_eq!(parse(&text).unwrap().withdraw, WithdrawPolicy::Start);
+    let text = reference.replace("withdraw = \"start\"", "withdraw = \"retreat\"");
+    assert_eq!(parse(&text).unwrap().withdraw, WithdrawPolicy::Retreat);
+
+    let text = reference.replace("withdraw = \"start\"", "withdraw = \"home\"");
+    let err = parse(&text).unwrap_err();
+    let message = err.to_string();
+    assert!(
+        message.contains("mutated.toml") && message.contains("home"),
+        "{message}"
+    );
+    let ScenarioError::Parse { line, field, .. } = err else {
+        panic!("{err:?}")
+    };
+    let expected_line = text
+        .lines()
+        .position(|l| l.starts_with("withdraw"))
+        .unwrap()
+        + 1;
+    assert_eq!((line, field.as_str()), (expected_line, "withdraw"));
+}
+
+#[test]
 fn a_missing_field_names_its_table() {
     let text = reference_text().replace("subsample = 2\n", "");
     let message = parse(&text).unwrap_err().to_string();

@@ -428,6 +428,28 @@ impl Testbed {
         &mut self,
         trajectory: &JointTrajectory,
     ) -> Result<ExecutionReport, TestbedError> {
+        self.follow(trajectory, true)
+    }
+
+    /// [`Testbed::execute`] with the guards off: the whole trajectory runs
+    /// (the report is always `completed`). For a withdrawal back along a
+    /// path the robot came by: it starts in the contact that stopped the
+    /// approach (or with the hand on the object), so a guard would fire at
+    /// once and keep the robot where the contact is, although the motion
+    /// leads away from it. The PD law and the physics still act, so a real
+    /// obstruction shows as a robot that did not reach the trajectory's end.
+    pub fn execute_unguarded(
+        &mut self,
+        trajectory: &JointTrajectory,
+    ) -> Result<ExecutionReport, TestbedError> {
+        self.follow(trajectory, false)
+    }
+
+    fn follow(
+        &mut self,
+        trajectory: &JointTrajectory,
+        guarded: bool,
+    ) -> Result<ExecutionReport, TestbedError> {
         let dof = self.dof();
         trajectory
             .validate(dof)
@@ -467,7 +489,11 @@ impl Testbed {
                 qd[i] = (q_t[i] - q_prev[i]) / dt;
             }
             let (forces, torques) = self.step_tracking(&q_t, &qd, None);
-            let tripped = tripped_guards(&self.robot, &torques, &self.labels);
+            let tripped = if guarded {
+                tripped_guards(&self.robot, &torques, &self.labels)
+            } else {
+                Vec::new()
+            };
             let reached = self.configuration();
             if !tripped.is_empty() {
                 traversed.push((t, reached));

@@ -154,6 +154,33 @@ fn finger_swept_into_a_fixed_box_trips_that_finger_only() {
 }
 
 #[test]
+fn an_unguarded_retreat_from_a_stop_completes_and_leaves_the_box() {
+    let mut testbed = cube_in_front_of_index(0.012, 0.008);
+    let start = testbed.configuration();
+    let report = testbed
+        .execute(&sweep(&testbed, &[("index_joint_1", 0.8)], 1.0))
+        .unwrap();
+    assert!(!report.completed, "the box is in the way");
+    // Back to where the sweep began, the guards off: the finger starts
+    // pressed on the box and moves away from it.
+    let back = JointTrajectory {
+        times_secs: vec![0.0, 0.5],
+        configurations: vec![testbed.configuration(), start.clone()],
+    };
+    let retreat = testbed.execute_unguarded(&back).unwrap();
+    assert!(retreat.completed);
+    assert!((retreat.stopped_at_secs - 0.5).abs() < 1e-12);
+    let i = joint(&testbed, "index_joint_1");
+    let reached = testbed.configuration();
+    assert!(
+        (reached[i] - start[i]).abs() < 0.02,
+        "{} vs {}",
+        reached[i],
+        start[i]
+    );
+}
+
+#[test]
 fn a_finger_swept_into_a_box_face_reports_touches_on_that_face() {
     let probe = common::justin_with_cube(pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]), 0.02);
     let (tip, pad) = index_pad(&probe);

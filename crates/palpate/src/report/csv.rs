@@ -30,6 +30,7 @@ struct Row<'a> {
     final_goal_linear_m: Option<f64>,
     final_goal_angular: Option<f64>,
     executed_secs: Option<f64>,
+    simulated_secs: Option<f64>,
     total_plan_secs: Option<f64>,
 }
 
@@ -61,6 +62,7 @@ fn rows<'a>(t: &'a TrialRecord) -> Vec<Row<'a>> {
         final_goal_linear_m: None,
         final_goal_angular: None,
         executed_secs: None,
+        simulated_secs: None,
         total_plan_secs: None,
     };
     let (initial_error, cloud_points) = match &t.setup {
@@ -115,6 +117,7 @@ fn rows<'a>(t: &'a TrialRecord) -> Vec<Row<'a>> {
                 final_goal_linear_m: last.map(|i| i.scoring.goal_error.linear_m),
                 final_goal_angular: last.map(|i| i.scoring.goal_error.angular),
                 executed_secs: Some(s.executed_secs()),
+                simulated_secs: Some(s.simulated_secs),
                 total_plan_secs: Some(s.plan_secs().iter().sum()),
                 ..base(s.strategy.as_str())
             }

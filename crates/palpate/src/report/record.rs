@@ -249,6 +249,25 @@ pub struct PlanRecord {
     pub deadline_fired: bool,
 }
 
+/// The withdrawal that ended a re-planned iteration, executed on the
+/// testbed (docs/information.md, "Withdraw policies").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WithdrawalRecord {
+    /// Where the robot withdrew to (the scenario's `withdraw`).
+    pub policy: crate::scenario::WithdrawPolicy,
+    /// Trajectory time of the executed withdrawal (s): re-opening the hand
+    /// after a failed grasp, then back along the approach.
+    pub executed_secs: f64,
+    /// The executed withdrawal did not end within the tolerance of its
+    /// target, and the robot was set there (teleported) instead.
+    pub teleported: bool,
+    /// The measured configuration the robot ended in (the order of the
+    /// model's actuated joints): where the next reach starts under
+    /// `retreat`.
+    pub end_configuration: Vec<f64>,
+}
+
 /// One (re-)planning iteration of a strategy.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -272,6 +291,12 @@ pub struct IterationRecord {
     pub contacts: Vec<ContactRecord>,
     /// The belief update, when one ran.
     pub update: Option<UpdateRecord>,
+    /// The withdrawal after an unexpected observation (none when the
+    /// iteration grasped, found no plan or failed before it; the last
+    /// iteration of a run out of iterations withdrew too). Missing in
+    /// records written before it existed.
+    #[serde(default)]
+    pub withdrawal: Option<WithdrawalRecord>,
     /// Scoring only.
     pub scoring: IterationScoring,
 }
@@ -302,6 +327,11 @@ pub struct StrategyRecord {
     pub success: bool,
     /// Ferrari-Canny epsilon of the last grasp closed (0 when none).
     pub quality: f64,
+    /// Simulated time the testbed ran for this strategy (s): the
+    /// approaches, the holds after a guard stop, the hand closures and the
+    /// withdrawals. 0 in records written before it existed.
+    #[serde(default)]
+    pub simulated_secs: f64,
     /// Every iteration, in order.
     pub iterations: Vec<IterationRecord>,
 }

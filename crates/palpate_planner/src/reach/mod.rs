@@ -786,8 +786,11 @@ impl ReachPlanner {
         }
     }
 
-    /// Per-joint velocity and acceleration limits of the trajectory.
-    fn motion_limits(&self) -> MotionLimits {
+    /// Per-joint velocity and acceleration limits the planner times its
+    /// trajectories with: public so that a caller timing a motion of its
+    /// own (a withdrawal) moves as fast as the planned ones.
+    #[must_use]
+    pub fn motion_limits(&self) -> MotionLimits {
         let velocity: Vec<Real> = self
             .geometry
             .model
