@@ -87,17 +87,25 @@ fn a_malformed_value_names_the_field() {
 }
 
 #[test]
-fn the_withdraw_policy_defaults_to_start_and_a_bad_one_is_named() {
+fn the_withdraw_policy_defaults_to_teleport_and_a_bad_one_is_named() {
     use palpate::scenario::WithdrawPolicy;
     let reference = reference_text();
-    assert_eq!(parse(&reference).unwrap().withdraw, WithdrawPolicy::Start);
-    let text = reference.replace("withdraw = \"start\"\n", "");
+    assert_eq!(
+        parse(&reference).unwrap().withdraw,
+        WithdrawPolicy::Teleport
+    );
+    let text = reference.replace("withdraw = \"teleport\"\n", "");
     assert_ne!(text, reference, "the reference scenario sets withdraw");
-    assert_eq!(parse(&text).unwrap().withdraw, WithdrawPolicy::Start);
-    let text = reference.replace("withdraw = \"start\"", "withdraw = \"retreat\"");
-    assert_eq!(parse(&text).unwrap().withdraw, WithdrawPolicy::Retreat);
+    assert_eq!(parse(&text).unwrap().withdraw, WithdrawPolicy::Teleport);
+    for (name, policy) in [
+        ("start", WithdrawPolicy::Start),
+        ("retreat", WithdrawPolicy::Retreat),
+    ] {
+        let text = reference.replace("withdraw = \"teleport\"", &format!("withdraw = \"{name}\""));
+        assert_eq!(parse(&text).unwrap().withdraw, policy);
+    }
 
-    let text = reference.replace("withdraw = \"start\"", "withdraw = \"home\"");
+    let text = reference.replace("withdraw = \"teleport\"", "withdraw = \"home\"");
     let err = parse(&text).unwrap_err();
     let message = err.to_string();
     assert!(
