@@ -9,7 +9,7 @@ use crate::error::BeliefError;
 #[derive(Debug, Clone, serde::Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct BeliefParams {
-    /// Number of particles N. Default 10000, the authors' default (NOTES.md).
+    /// Number of particles N. Default 10000, the authors' default (docs/authors.md).
     /// A scenario may use fewer (e.g. 2000-5000) to keep a trial's update and
     /// fit short; the update is linear in N.
     pub particles: usize,
@@ -77,7 +77,7 @@ pub struct BeliefParams {
     /// Exponent applied to every no-contact term `1 - h` (tempering).
     /// Default 1, Section IV-D as specified. `0` drops the no-contact terms
     /// and keeps only the penetration test, which is what the authors' code
-    /// did (NOTES.md); values in between weaken the terms, which are far
+    /// did (docs/authors.md); values in between weaken the terms, which are far
     /// from independent along a trajectory.
     pub no_contact_exponent: f64,
     /// Log-likelihood added per configuration at which some robot link

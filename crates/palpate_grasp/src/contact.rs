@@ -26,7 +26,7 @@ impl Contact {
 #[serde(deny_unknown_fields, default)]
 pub struct QualityParams {
     /// Coulomb friction coefficient, `>= 0`. Default 0.4: the friction the
-    /// authors' grasp simulator used (NOTES.md).
+    /// authors' grasp simulator used (docs/authors.md).
     pub mu: f64,
     /// Number of edges of the linearised friction cone, `>= 3`. Default 8, as
     /// GraspIt! uses for point contacts with friction.

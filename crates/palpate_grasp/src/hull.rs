@@ -2,7 +2,7 @@
 //!
 //! The Ferrari-Canny quality needs the facets of a 6-D hull; `chull` panics
 //! above 3-D, parry's hull is 3-D only and qhull needs a system libclang to
-//! build (NOTES.md), hence this module. It is the classic Quickhull of Barber,
+//! build (docs/dependencies.md), hence this module. It is the classic Quickhull of Barber,
 //! Dobkin and Huhdanpaa (1996) with simplicial facets:
 //!
 //! 1. The affine rank of the input is measured first by an SVD of the centred

@@ -14,7 +14,7 @@ pub enum JVariant {
     /// within reach of a sensor. The default.
     #[default]
     Paper,
-    /// The authors' code (NOTES.md): one exponential of the norm of all
+    /// The authors' code (docs/authors.md): one exponential of the norm of all
     /// stacked differences, divided by `k-1`: `J = exp(-||[h(x',p_2) -
     /// h(x',p_1); ...; h(x',p_k) - h(x',p_1)]||_2) / (k-1)`. In
     /// `(0, 1/(k-1)]`: it equals `1/(k-1)`, not 1, where nothing is within
@@ -75,10 +75,10 @@ impl Sensor {
 #[serde(deny_unknown_fields, default)]
 pub struct ObservationParams {
     /// Decay rate of the contact likelihood with distance (1/m), `>= 0`.
-    /// Default 1, the authors' value (NOTES.md).
+    /// Default 1, the authors' value (docs/authors.md).
     pub lambda: Real,
     /// Range (m) beyond which the contact likelihood is 0, `> 0`. Default
-    /// 0.10, the authors' value (NOTES.md).
+    /// 0.10, the authors' value (docs/authors.md).
     pub d_max_m: Real,
     /// The normaliser eta: the likelihood at the surface, in `(0, 1]`.
     /// Default 1, so that a touch is certain to be sensed and the
@@ -105,7 +105,7 @@ impl Default for ObservationParams {
 }
 
 impl ObservationParams {
-    /// The authors' normaliser `1 - exp(-lambda d_max)` (NOTES.md), to set
+    /// The authors' normaliser `1 - exp(-lambda d_max)` (docs/authors.md), to set
     /// [`Self::eta`] to when reproducing their code.
     #[must_use]
     pub fn authors_eta(&self) -> Real {

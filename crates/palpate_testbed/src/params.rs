@@ -1,5 +1,5 @@
 //! The testbed's parameters (the `[testbed]` section of a scenario), with the
-//! authors' values where NOTES.md gives them and palpate's choices otherwise.
+//! authors' values where docs/authors.md gives them and palpate's choices otherwise.
 
 use serde::{Deserialize, Serialize};
 
@@ -62,7 +62,7 @@ pub struct TestbedParams {
     /// Constraint-solver iterations (substeps) per step. Default 4 (rapier's).
     pub solver_iterations: usize,
     /// Guard on the external torque of each actuated finger joint (Nm).
-    /// Default 0.3, the authors' value (NOTES.md).
+    /// Default 0.3, the authors' value (docs/authors.md).
     pub finger_torque_guard_nm: f64,
     /// Guard on the external torque of each arm joint (Nm). Default 6.0
     /// (palpate's choice): a fingertip force that trips a 0.3 Nm finger guard
@@ -80,7 +80,7 @@ pub struct TestbedParams {
     /// PD gains of the torso joints. Default 10000 Nm/rad, 400 Nm s/rad, 400 Nm.
     pub torso_gains: PdGains,
     /// Coulomb friction coefficient of every contact. Default 0.4, as the
-    /// authors' grasp simulator (NOTES.md).
+    /// authors' grasp simulator (docs/authors.md).
     pub friction: f64,
     /// Torque limit of the finger motors while closing a grasp (Nm). Default 1.0.
     pub grasp_torque_limit_nm: f64,

@@ -11,7 +11,7 @@
 //! motion's own torques. A coupled (mimic) joint's torque loads its leader's
 //! actuator through the coupling (virtual work): `tau_leader += m tau_mimic`.
 //!
-//! rapier 0.36 writes no motor impulse back for multibody joints (NOTES.md),
+//! rapier 0.36 writes no motor impulse back for multibody joints (docs/dependencies.md),
 //! which is why the torque is assembled from the contact impulses.
 
 use palpate_geometry::convert::{point_from_glam, pose_from_glam, vec_from_glam};

@@ -5,7 +5,7 @@
 //!    between two of its states when that motion is valid and costs no more
 //!    under the planner's objective.
 //! 2. **Simulated annealing** of the waypoints (the authors' optimiser,
-//!    NOTES.md): the path is subdivided, then random perturbations of one
+//!    docs/authors.md): the path is subdivided, then random perturbations of one
 //!    waypoint are accepted when they lower the cost, or raise it by `d` with
 //!    probability `exp(-d / T)` with `T` falling linearly to 0. Under the
 //!    information-gain objective this bends the path towards where touching
