@@ -61,7 +61,10 @@ fn check_run(s: &StrategyRecord, max_iterations: usize) {
         (end, outcome) => panic!("{name}: ended {end:?} after {outcome:?}"),
     }
     for it in &s.iterations {
-        let e = it.scoring.goal_error;
+        let e = it
+            .scoring
+            .goal_error
+            .expect("an iteration that planned has a goal");
         assert!(
             e.linear_m.is_finite() && (0.0..=1.0).contains(&e.angular),
             "{e:?}"

@@ -22,6 +22,21 @@ pub use record::{
 };
 pub use summary::{NominalQuality, Summary, Timing};
 
+/// The name serde writes for a unit variant (`fit`, `out_of_iterations`) or
+/// the `kind` tag of a tagged one (`no_path`): how tables and CSV name an
+/// enum value, so that they say what the JSON says.
+pub(crate) fn variant_name<T: Serialize>(value: &T) -> String {
+    match serde_json::to_value(value) {
+        Ok(serde_json::Value::String(name)) => name,
+        Ok(serde_json::Value::Object(map)) => map
+            .get("kind")
+            .and_then(serde_json::Value::as_str)
+            .unwrap_or_default()
+            .to_owned(),
+        _ => String::new(),
+    }
+}
+
 /// Version of the report's JSON schema (`docs/records.md`). Raised whenever
 /// a field changes meaning or disappears; a reader refuses other versions.
 pub const SCHEMA_VERSION: u32 = 2;

@@ -193,36 +193,32 @@ pub fn run_trial_with_progress(
         index,
         count: scenario.trials.len(),
     })?;
-    let mut record = TrialRecord {
+    let record = |setup| TrialRecord {
         index: index + 1,
         seed: spec.seed,
         injected_error: PoseError {
             linear_m: spec.linear_m,
             angular: spec.angular,
         },
-        setup: Setup::Failed(failure(TrialStep::Internal)("not run".into())),
+        setup,
         strategies: Vec::new(),
     };
     let trial_seed = derive_seed(seed, spec.seed);
     let setup = catch_unwind(AssertUnwindSafe(|| setup(world, index, trial_seed)))
         .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))));
-    let (belief, truth) = match setup {
-        Ok((setup, belief, truth)) => {
-            record.setup = setup;
-            (belief, truth)
-        }
+    let (mut record, belief, truth) = match setup {
+        Ok((setup, belief, truth)) => (record(setup), belief, truth),
         Err(f) => {
-            record.setup = Setup::Failed(f);
             for strategy in Strategy::ALL {
                 on_strategy_done(strategy);
             }
-            return Ok(record);
+            return Ok(record(Setup::Failed(f)));
         }
     };
 
     // Every strategy starts from the same belief and the same random stream,
-    // so the single attempt is exactly ReGrasp's first iteration and the two
-    // re-planning strategies differ only by their cost.
+    // so the single attempt is exactly ReGrasp's first iteration and the
+    // re-planning strategies differ only by how they plan.
     let strategy_seed = derive_seed(trial_seed, 1);
     for strategy in Strategy::ALL {
         let run = catch_unwind(AssertUnwindSafe(|| {
@@ -234,13 +230,9 @@ pub fn run_trial_with_progress(
             success: false,
             quality: 0.0,
             simulated_secs: 0.0,
-            iterations: vec![failed_iteration(
-                failure(TrialStep::Internal)(panic_detail(p.as_ref())),
-                PoseError {
-                    linear_m: f64::NAN,
-                    angular: f64::NAN,
-                },
-            )],
+            iterations: vec![failed_iteration(failure(TrialStep::Internal)(
+                panic_detail(p.as_ref()),
+            ))],
         });
         record.strategies.push(run);
         on_strategy_done(strategy);
@@ -268,7 +260,7 @@ fn setup(world: &World, index: usize, trial_seed: u64) -> Result<(Setup, Belief,
     Ok((setup, belief, truth))
 }
 
-fn failed_iteration(failure: Failure, goal_error: PoseError) -> IterationRecord {
+fn failed_iteration(failure: Failure) -> IterationRecord {
     IterationRecord {
         goal_hypothesis: None,
         refusals: Vec::new(),
@@ -280,7 +272,7 @@ fn failed_iteration(failure: Failure, goal_error: PoseError) -> IterationRecord 
         update: None,
         withdrawal: None,
         scoring: IterationScoring {
-            goal_error,
+            goal_error: None,
             belief_after: None,
         },
     }
@@ -342,9 +334,7 @@ pub fn run_strategy(
         Ok(parts) => parts,
         Err(f) => {
             record.end = StrategyEnd::Failed;
-            record
-                .iterations
-                .push(failed_iteration(f, pose_error_nan()));
+            record.iterations.push(failed_iteration(f));
             return record;
         }
     };
@@ -366,10 +356,8 @@ pub fn run_strategy(
         _ => scenario.max_iterations,
     };
     while record.iterations.len() < max_iterations {
-        let mut iteration = failed_iteration(
-            failure(TrialStep::Internal)("unfinished".into()),
-            pose_error_nan(),
-        );
+        // Overwritten by `iterate` or by its failure below.
+        let mut iteration = failed_iteration(failure(TrialStep::Internal)("unfinished".into()));
         let next = run.iterate(&mut iteration).unwrap_or_else(|f| {
             iteration.outcome = IterationOutcome::Failed(f);
             Next::End(StrategyEnd::Failed)
@@ -384,13 +372,6 @@ pub fn run_strategy(
     record.quality = run.quality;
     record.simulated_secs = run.testbed.time_secs() - clock_started;
     record
-}
-
-fn pose_error_nan() -> PoseError {
-    PoseError {
-        linear_m: f64::NAN,
-        angular: f64::NAN,
-    }
 }
 
 impl StrategyRun<'_> {
@@ -426,7 +407,7 @@ impl StrategyRun<'_> {
                     sensors: world.sensors().clone(),
                 }),
             };
-            rec.scoring.goal_error = pose_error(&centroid, &p1, &self.truth);
+            rec.scoring.goal_error = Some(pose_error(&centroid, &p1, &self.truth));
             let outcome = self
                 .planner
                 .plan(&query, &world.environment(p1), &mut self.rng)
@@ -450,7 +431,7 @@ impl StrategyRun<'_> {
         if !planned.is_empty() {
             let (goal, p1, found) = self.most_likely_to_succeed(rec, planned)?;
             rec.goal_hypothesis = Some(goal + 1);
-            rec.scoring.goal_error = pose_error(&centroid, &p1, &self.truth);
+            rec.scoring.goal_error = Some(pose_error(&centroid, &p1, &self.truth));
             rec.plan_secs = started.elapsed().as_secs_f64();
             plan = Some(found);
         }

@@ -5,8 +5,8 @@
 
 use serde::Serialize;
 
-use super::TrialsReport;
 use super::record::{IterationOutcome, Setup, TrialRecord};
+use super::{TrialsReport, variant_name};
 
 /// One CSV row.
 #[derive(Debug, Serialize)]
@@ -32,13 +32,6 @@ struct Row<'a> {
     executed_secs: Option<f64>,
     simulated_secs: Option<f64>,
     total_plan_secs: Option<f64>,
-}
-
-fn tag<T: Serialize>(value: &T) -> String {
-    serde_json::to_value(value)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_owned))
-        .unwrap_or_default()
 }
 
 fn rows<'a>(t: &'a TrialRecord) -> Vec<Row<'a>> {
@@ -69,7 +62,7 @@ fn rows<'a>(t: &'a TrialRecord) -> Vec<Row<'a>> {
         Setup::Failed(f) => {
             return vec![Row {
                 setup: "failed",
-                setup_failure: format!("{}: {}", tag(&f.step), f.detail),
+                setup_failure: format!("{}: {}", variant_name(&f.step), f.detail),
                 ..base("")
             }];
         }
@@ -84,20 +77,14 @@ fn rows<'a>(t: &'a TrialRecord) -> Vec<Row<'a>> {
         .map(|s| {
             let last = s.iterations.last();
             let end_detail = match last.map(|i| &i.outcome) {
-                Some(IterationOutcome::Failed(f)) => format!("{}: {}", tag(&f.step), f.detail),
+                Some(IterationOutcome::Failed(f)) => {
+                    format!("{}: {}", variant_name(&f.step), f.detail)
+                }
                 Some(IterationOutcome::NoPlan) => last
                     .map(|i| {
                         i.refusals
                             .iter()
-                            .map(|r| {
-                                let kind = serde_json::to_value(&r.reason)
-                                    .ok()
-                                    .and_then(|v| {
-                                        v.get("kind").and_then(|k| k.as_str()).map(str::to_owned)
-                                    })
-                                    .unwrap_or_default();
-                                format!("p{}: {kind}", r.hypothesis)
-                            })
+                            .map(|r| format!("p{}: {}", r.hypothesis, variant_name(&r.reason)))
                             .collect::<Vec<_>>()
                             .join("; ")
                     })
@@ -109,13 +96,13 @@ fn rows<'a>(t: &'a TrialRecord) -> Vec<Row<'a>> {
                 initial_angular: Some(initial_error.angular),
                 cloud_points: Some(cloud_points),
                 success: Some(s.success),
-                end: tag(&s.end),
+                end: variant_name(&s.end),
                 end_detail,
                 iterations: Some(s.iteration_count()),
                 approach_contacts: Some(s.approach_contacts()),
                 quality: Some(s.quality),
-                final_goal_linear_m: last.map(|i| i.scoring.goal_error.linear_m),
-                final_goal_angular: last.map(|i| i.scoring.goal_error.angular),
+                final_goal_linear_m: last.and_then(|i| i.scoring.goal_error).map(|e| e.linear_m),
+                final_goal_angular: last.and_then(|i| i.scoring.goal_error).map(|e| e.angular),
                 executed_secs: Some(s.executed_secs()),
                 simulated_secs: Some(s.simulated_secs),
                 total_plan_secs: Some(s.plan_secs().iter().sum()),

@@ -226,8 +226,10 @@ pub struct BeliefSpread {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IterationScoring {
-    /// Error of the goal hypothesis planned to.
-    pub goal_error: PoseError,
+    /// Error of the goal hypothesis planned to (of the last one tried when
+    /// none could be); `None` when the iteration failed before any goal was
+    /// tried.
+    pub goal_error: Option<PoseError>,
     /// The belief after this iteration's update (none when no update ran).
     pub belief_after: Option<BeliefSpread>,
 }
@@ -421,5 +423,46 @@ impl TrialRecord {
             }
         }
         self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A strategy that failed before trying any goal (as a caught panic
+    /// does) must read back from the journal: a NaN error would be written
+    /// as `null` and refused when read.
+    #[test]
+    fn a_strategy_that_failed_before_planning_round_trips() {
+        let record = StrategyRecord {
+            strategy: "regrasp".into(),
+            end: StrategyEnd::Failed,
+            success: false,
+            quality: 0.0,
+            simulated_secs: 0.0,
+            iterations: vec![IterationRecord {
+                goal_hypothesis: None,
+                refusals: Vec::new(),
+                candidates: Vec::new(),
+                plan_secs: 0.0,
+                plan: None,
+                outcome: IterationOutcome::Failed(Failure {
+                    step: TrialStep::Internal,
+                    detail: "panic: test".into(),
+                }),
+                contacts: Vec::new(),
+                update: None,
+                withdrawal: None,
+                scoring: IterationScoring {
+                    goal_error: None,
+                    belief_after: None,
+                },
+            }],
+        };
+        let json = serde_json::to_string(&record).expect("serialises");
+        let back: StrategyRecord = serde_json::from_str(&json).expect("reads back");
+        assert_eq!(back, record);
+        assert_eq!(back.failure().map(|f| f.step), Some(TrialStep::Internal));
     }
 }

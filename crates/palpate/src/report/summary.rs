@@ -16,6 +16,7 @@ use palpate_stats::proportion::wilson_interval;
 use serde::{Deserialize, Serialize};
 
 use super::record::TrialRecord;
+use super::variant_name;
 
 /// Confidence of every interval in the summary.
 pub const CONFIDENCE: f64 = 0.95;
@@ -149,13 +150,6 @@ fn median(mut values: Vec<f64>) -> f64 {
     }
 }
 
-fn snake_case<T: Serialize>(value: &T) -> String {
-    serde_json::to_value(value)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_owned))
-        .unwrap_or_default()
-}
-
 impl Timing {
     /// Timings of `trials` and the run's wall time.
     #[must_use]
@@ -191,7 +185,7 @@ impl Summary {
         let mut setup_failures = BTreeMap::new();
         for t in trials {
             if let super::Setup::Failed(f) = &t.setup {
-                *setup_failures.entry(snake_case(&f.step)).or_insert(0) += 1;
+                *setup_failures.entry(variant_name(&f.step)).or_insert(0) += 1;
             }
         }
         // Only trials in which every strategy ran are compared, so that the
@@ -266,7 +260,7 @@ fn summarise(name: &str, trials: &[&TrialRecord], nominal: f64) -> StrategySumma
     let successes = runs.iter().filter(|s| s.success).count();
     let mut ends = BTreeMap::new();
     for s in &runs {
-        *ends.entry(snake_case(&s.end)).or_insert(0) += 1;
+        *ends.entry(variant_name(&s.end)).or_insert(0) += 1;
     }
     let iterations = |only_successes: bool| -> Vec<f64> {
         runs.iter()

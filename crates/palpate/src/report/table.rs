@@ -4,9 +4,9 @@
 
 use std::fmt::Write;
 
-use super::TrialsReport;
 use super::record::{Setup, StrategyRecord, TrialRecord};
 use super::summary::Summary;
+use super::{TrialsReport, variant_name};
 
 /// The name in the paper's Table I of a strategy's report name.
 fn label(name: &str) -> &str {
@@ -35,10 +35,7 @@ fn row(out: &mut String, t: &TrialRecord, strategies: &[String]) {
                 "  {:>10.6} {:>10.6}  setup failed ({}): {}",
                 t.injected_error.linear_m,
                 t.injected_error.angular,
-                serde_json::to_value(f.step)
-                    .ok()
-                    .and_then(|v| v.as_str().map(str::to_owned))
-                    .unwrap_or_default(),
+                variant_name(&f.step),
                 f.detail
             );
         }
