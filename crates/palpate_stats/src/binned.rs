@@ -4,8 +4,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::interval::Interval;
-use crate::proportion::wilson_interval;
-use crate::quantile::check_confidence;
+use crate::proportion::wilson_with_z;
+use crate::quantile::{check_confidence, normal_critical};
 
 /// One bin of [`binned_rate`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -37,6 +37,8 @@ pub fn binned_rate(points: &[(f64, bool)], edges: &[f64], confidence: f64) -> Ve
         edges.windows(2).all(|w| w[0] < w[1]),
         "bin edges must be strictly increasing: {edges:?}"
     );
+    // One critical value for every bin.
+    let z = normal_critical(confidence);
     let bins = edges.len().saturating_sub(1);
     let mut counts = vec![(0_u64, 0_u64); bins];
     for &(x, success) in points {
@@ -53,7 +55,7 @@ pub fn binned_rate(points: &[(f64, bool)], edges: &[f64], confidence: f64) -> Ve
             hi: w[1],
             successes,
             trials,
-            interval: wilson_interval(successes, trials, confidence),
+            interval: wilson_with_z(successes, trials, z),
         })
         .collect()
 }

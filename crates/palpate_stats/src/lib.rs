@@ -11,8 +11,8 @@
 //!   [`paired::PairedComparison`], which composes them for two strategies.
 //!
 //! All result types serialise with serde for JSON reports. Pure functions,
-//! no I/O; the special functions (normal and t quantiles, erfc) come from
-//! statrs, the binomial and signed-rank distributions are computed here.
+//! no I/O; the normal and t quantiles come from statrs, erfc from libm
+//! (statrs' is off by about 5e-11), the binomial and signed-rank distributions are computed here.
 //!
 //! # Checked against scipy
 //! `tests/reference/make_reference.py` computes reference values with

@@ -16,11 +16,16 @@ use crate::quantile::normal_critical;
 /// # Panics
 /// If `successes > trials` or `confidence` is not in (0, 1).
 pub fn wilson_interval(successes: u64, trials: u64, confidence: f64) -> Interval {
+    wilson_with_z(successes, trials, normal_critical(confidence))
+}
+
+/// [`wilson_interval`] with the two-sided normal critical value `z` already
+/// computed, for callers that need many intervals at one confidence.
+pub(crate) fn wilson_with_z(successes: u64, trials: u64, z: f64) -> Interval {
     assert!(
         successes <= trials,
         "{successes} successes out of {trials} trials"
     );
-    let z = normal_critical(confidence);
     if trials == 0 {
         return Interval { lo: 0.0, hi: 1.0 };
     }

@@ -60,8 +60,11 @@ proptest! {
     }
 
     #[test]
-    fn mcnemar_is_symmetric(b in 0u64..2000, c in 0u64..2000) {
-        prop_assert_eq!(mcnemar_exact(b, c), mcnemar_exact(c, b));
+    fn mcnemar_falls_as_the_discordance_grows(b in 0u64..1000, extra in 0u64..1000) {
+        // With b fixed and c >= b, one more discordant pair on c's side is
+        // more evidence of a difference: the p-value cannot rise.
+        let c = b + extra;
+        prop_assert!(mcnemar_exact(b, c + 1) <= mcnemar_exact(b, c));
     }
 
     #[test]

@@ -58,6 +58,8 @@ def mcnemar_case(b, c):
 def sign_case(differences):
     d = np.asarray(differences, dtype=float)
     pos, neg = int(np.sum(d > 0)), int(np.sum(d < 0))
+    # scipy's binomtest refuses n = 0; p = 1 for no non-zero difference is
+    # palpate_stats' convention (docs/statistics.md), not a scipy value.
     p = 1.0 if pos + neg == 0 else float(stats.binomtest(pos, pos + neg, 0.5).pvalue)
     return {
         "differences": [float(x) for x in differences],
