@@ -243,8 +243,9 @@ pub struct Scenario {
     /// A grasp succeeds when it is force closure with a Ferrari-Canny
     /// epsilon of at least this value.
     pub min_grasp_quality: Real,
-    /// Where the robot withdraws to before re-planning. Missing: `start`,
-    /// the paper's (Table I).
+    /// How the robot withdraws before re-planning. Missing: `teleport`, set
+    /// back onto the start as every committed study was run (`start` is
+    /// the paper's withdrawal, executed).
     #[serde(default)]
     pub withdraw: WithdrawPolicy,
     /// The robot.
@@ -350,7 +351,8 @@ impl Scenario {
         scenario.robot.urdf = urdf.join(&scenario.robot.urdf);
         scenario.object.mesh = mesh.join(&scenario.object.mesh);
         if let Some(study) = &scenario.study {
-            // Checked before generating: the draws assume ordered bounds.
+            // Checked before generating: `count` is capped before the trials
+            // are allocated, and an error names the study's fields.
             scenario.validate_study().map_err(|e| layers.blame(e))?;
             scenario.trials.extend(study.trials());
         }

@@ -57,7 +57,8 @@ pub fn path_back(
     assert!(!traversed.is_empty(), "an execution records its start");
     let t_stop = traversed.last().map_or(0.0, |(t, _)| *t);
     let (kept, target): (Vec<Vec<Real>>, Vec<Real>) = match policy {
-        // Teleport moves nothing; its target is the start, as for `start`.
+        // `teleport` never asks for a path (the trial sets the robot on the
+        // start); were it asked, the path would be `start`'s.
         WithdrawPolicy::Teleport | WithdrawPolicy::Start => (
             traversed.iter().map(|(_, q)| q.clone()).collect(),
             start.to_vec(),

@@ -359,10 +359,9 @@ mod tests {
         assert_eq!(result.path_to(1), Some(vec![0, 1]));
     }
 
-    #[test]
-    fn iteration_cap_stops() {
-        let n = 50;
-        let edges = (0..n)
+    /// A chain `0 -> 1 -> ... -> n - 1` of unit edges.
+    fn chain(n: usize) -> Vec<Vec<(usize, f64)>> {
+        (0..n)
             .map(|i| {
                 if i + 1 < n {
                     vec![(i + 1, 1.0)]
@@ -370,7 +369,13 @@ mod tests {
                     vec![]
                 }
             })
-            .collect();
+            .collect()
+    }
+
+    #[test]
+    fn iteration_cap_stops() {
+        let n = 50;
+        let edges = chain(n);
         let mut graph = Explicit {
             edges,
             h: vec![0.0; n],
@@ -392,15 +397,7 @@ mod tests {
     #[test]
     fn motion_check_cap_stops() {
         let n = 50;
-        let edges = (0..n)
-            .map(|i| {
-                if i + 1 < n {
-                    vec![(i + 1, 1.0)]
-                } else {
-                    vec![]
-                }
-            })
-            .collect();
+        let edges = chain(n);
         let mut graph = Blocked {
             inner: Explicit {
                 edges,
