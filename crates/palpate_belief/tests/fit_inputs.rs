@@ -95,7 +95,7 @@ fn fits_that_explain_nothing_are_reported() {
         matches!(
             err,
             FitError::TooFewFits {
-                accepted: 0,
+                explained: 0,
                 tried: 5,
                 ..
             }

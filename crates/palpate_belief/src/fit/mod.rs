@@ -119,12 +119,13 @@ pub enum FitError {
     /// Too many fits failed on their own (too few points on the surface,
     /// points hidden, or no vote).
     #[error(
-        "only {accepted} of {tried} fits explained the cloud (at least {required_fraction} of them needed)"
+        "only {explained} of {tried} fits explained the cloud (at least {required_fraction} of them needed)"
     )]
     TooFewFits {
         /// Fits that passed the absolute acceptance test (inliers, hidden
-        /// points, covered context), before the margin to the best fit.
-        accepted: usize,
+        /// points, covered context), before the margin to the best fit
+        /// (`FitOutcome::fits_explained`, not `fits_accepted`).
+        explained: usize,
         /// Fits tried.
         tried: usize,
         /// [`FitParams::min_success_fraction`].
@@ -265,7 +266,7 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
     let explained = fits.iter().flatten().count();
     if (explained as Real) < params.min_success_fraction * full_fits as Real || explained == 0 {
         return Err(FitError::TooFewFits {
-            accepted: explained,
+            explained,
             tried: full_fits,
             required_fraction: params.min_success_fraction,
         });
