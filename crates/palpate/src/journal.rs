@@ -31,6 +31,20 @@ pub struct JournalHeader {
     pub shard: Option<Shard>,
 }
 
+impl JournalHeader {
+    /// The header of the run `header` describes, in this writer's schema.
+    #[must_use]
+    pub fn of(header: &crate::trials::ReportHeader) -> Self {
+        Self {
+            schema_version: crate::report::SCHEMA_VERSION,
+            scenario_fingerprint: header.scenario_fingerprint.clone(),
+            seed: header.seed,
+            selection: header.selection.clone(),
+            shard: header.shard,
+        }
+    }
+}
+
 /// Why a journal could not be opened or written.
 #[derive(Debug, thiserror::Error)]
 pub enum JournalError {

@@ -31,7 +31,7 @@ use super::progress::Progress;
 use super::{CliError, Outcome};
 use crate::fingerprint::scenario_fingerprint;
 use crate::journal::{Journal, JournalHeader};
-use crate::report::{SCHEMA_VERSION, Shard, TrialRecord, TrialsReport};
+use crate::report::{Shard, TrialRecord, TrialsReport};
 use crate::scenario::{Scenario, ScenarioOverride};
 use crate::trials::{ReportHeader, RunHooks, nominal_quality, run_trials};
 use crate::world::World;
@@ -288,13 +288,7 @@ pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliErr
     } = prepared;
     let started = Instant::now();
     let world = World::from_scenario(scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
-    let journal_header = JournalHeader {
-        schema_version: SCHEMA_VERSION,
-        scenario_fingerprint: header.scenario_fingerprint.clone(),
-        seed: header.seed,
-        selection: header.selection.clone(),
-        shard: header.shard,
-    };
+    let journal_header = JournalHeader::of(&header);
     let (journal, done) = match &out {
         None => (None, Vec::new()),
         Some(files) if resume => {
