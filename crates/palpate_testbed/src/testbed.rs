@@ -328,6 +328,19 @@ impl Testbed {
         Ok(())
     }
 
+    /// `q` with every limited joint clamped into its position limits.
+    fn clamped_to_limits(&self, q: &[Real]) -> Vec<Real> {
+        self.robot
+            .actuated
+            .iter()
+            .zip(q)
+            .map(|(a, &v)| match self.robot.spec.joints[a.joint].limits {
+                Some((lo, hi)) => v.clamp(lo, hi),
+                None => v,
+            })
+            .collect()
+    }
+
     fn check_configuration(&self, field: &str, q: &[Real]) -> Result<(), TestbedError> {
         if q.len() != self.dof() {
             return Err(TestbedError::invalid(
@@ -455,7 +468,17 @@ impl Testbed {
             .validate(dof)
             .map_err(|e| TestbedError::invalid("trajectory", e.to_string()))?;
         let q_now = self.configuration();
-        for (i, (a, b)) in trajectory.configurations[0].iter().zip(&q_now).enumerate() {
+        // Compared with the robot clamped into its joint limits: a finger
+        // that closed on the object is pressed past its soft limit (by up to
+        // 0.08 rad was seen), and the limit, not the trajectory, is what
+        // pushes it back. A waypoint must lie within the limits, so without
+        // the clamp no trajectory could start from such a hand.
+        let within_limits = self.clamped_to_limits(&q_now);
+        for (i, (a, b)) in trajectory.configurations[0]
+            .iter()
+            .zip(&within_limits)
+            .enumerate()
+        {
             if (a - b).abs() > START_TOLERANCE {
                 let name = &self.robot.spec.joints[self.robot.actuated[i].joint].name;
                 return Err(TestbedError::invalid(
@@ -592,4 +615,66 @@ pub(crate) fn centroid_and_radius(mesh: &TriangleMesh) -> (Point3<Real>, Real) {
         .map(|p| (p - centroid).norm())
         .fold(0.0, Real::max);
     (centroid, radius)
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use palpate_geometry::math::pose_from_xyz_rpy;
+
+    use super::*;
+
+    fn justin_far_from_a_cube() -> (Testbed, Arc<Model>) {
+        let urdf = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/robots/justin.urdf");
+        let model = Arc::new(Model::from_urdf_path(&urdf).expect("the scenario URDF loads"));
+        let testbed = Testbed::new(TestbedSetup {
+            model: model.clone(),
+            urdf_path: urdf,
+            world_from_base: Pose::identity(),
+            object_mesh: palpate_geometry::object_model::primitives::cuboid([0.02; 3]),
+            world_from_object_true: pose_from_xyz_rpy([2.0, 2.0, 0.0], [0.0; 3]),
+            table: TableBox {
+                world_from_table: pose_from_xyz_rpy([0.0, 0.0, -10.0], [0.0; 3]),
+                half_extents: Vector3::new(1.0, 1.0, 0.1),
+            },
+            params: TestbedParams::default(),
+        })
+        .expect("the fixture testbed builds");
+        (testbed, model)
+    }
+
+    /// A joint pressed past its limit by more than the start tolerance (as a
+    /// finger closed on the object is) can still be driven away: the
+    /// trajectory starts at the limit, which is where the clamp puts it.
+    #[test]
+    fn a_trajectory_starts_at_the_limit_of_a_joint_pressed_past_it() {
+        let (mut testbed, model) = justin_far_from_a_cube();
+        let upper = model.upper_limits();
+        let lower = model.lower_limits();
+        let finger = (0..testbed.dof())
+            .rev()
+            .find(|&i| upper[i] - lower[i] > 0.5)
+            .expect("a joint with a range");
+        let mut at_limit: Vec<Real> = (0..testbed.dof())
+            .map(|i| 0.5 * (lower[i] + upper[i]))
+            .collect();
+        at_limit[finger] = upper[finger];
+        let mut pressed = at_limit.clone();
+        pressed[finger] += 2.0 * START_TOLERANCE;
+        testbed.robot.teleport(&mut testbed.world, &pressed);
+        let mut away = at_limit.clone();
+        away[finger] -= 0.1;
+        let trajectory = JointTrajectory {
+            times_secs: vec![0.0, 0.5],
+            configurations: vec![at_limit, away],
+        };
+        testbed
+            .execute_unguarded(&trajectory)
+            .expect("starts within the tolerance of the clamped robot");
+        // Farther than the tolerance from the clamped robot is still refused.
+        let mut elsewhere = trajectory.clone();
+        elsewhere.configurations[0][finger] -= 6.0 * START_TOLERANCE;
+        assert!(testbed.execute(&elsewhere).is_err());
+    }
 }
