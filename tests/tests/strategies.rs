@@ -1,4 +1,5 @@
-//! One end-to-end trial of each strategy (single, ReGrasp, ReGrasp+IG) on
+//! One end-to-end trial of each strategy (single, ReGrasp, ReGrasp+IG and
+//! the two beyond the paper) on
 //! the reduced setup (`palpate_tests::reduced_table`): the typed records are
 //! internally consistent and the same seed gives the same record twice
 //! (everything but the plan times, which are wall-clock measurements).
@@ -116,13 +117,19 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     check_run(record.strategy("regrasp").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-ig").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-es").expect("ran"), MAX_ITERATIONS);
-    // Only regrasp-es weighs candidates, and only once the belief has been
-    // updated by a touch; then it weighs every goal it planned to and
-    // executes the one of highest expected success.
+    check_run(record.strategy("regrasp-esc").expect("ran"), MAX_ITERATIONS);
+    // Only regrasp-es and regrasp-esc weigh candidates, and only once the
+    // belief has been updated by a touch; then they weigh every goal they
+    // planned to (at most CAPTURE_PLANS for regrasp-esc) and execute the one
+    // of highest expected success.
     for s in &record.strategies {
         let mut touched = false;
         for it in &s.iterations {
-            let weighs = s.strategy == "regrasp-es" && touched;
+            let weighs = ["regrasp-es", "regrasp-esc"].contains(&s.strategy.as_str()) && touched;
+            assert_eq!(it.scoring.candidate_errors.len(), it.candidates.len());
+            if s.strategy == "regrasp-esc" {
+                assert!(it.candidates.len() <= palpate::trial::CAPTURE_PLANS);
+            }
             touched |= it.update.is_some();
             if !weighs {
                 assert!(it.candidates.is_empty(), "{}", s.strategy);
@@ -157,7 +164,26 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     );
 
     let again = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(again.without_timings(), record.without_timings());
+    assert_eq!(again.without_timings(), record.clone().without_timings());
+
+    // A scenario naming one strategy runs that one alone, and its record is
+    // the one it has among all: every strategy starts from the same belief
+    // and random stream.
+    let mut scenario = world.scenario().clone();
+    scenario.strategies = vec![Strategy::ReGraspExpected];
+    let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
+    let alone = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = alone
+        .strategies
+        .iter()
+        .map(|s| s.strategy.as_str())
+        .collect();
+    assert_eq!(names, ["regrasp-es"]);
+    let among_all = record.without_timings();
+    assert_eq!(
+        alone.without_timings().strategies[0],
+        *among_all.strategy("regrasp-es").expect("ran")
+    );
 }
 
 /// An iteration with its plan time zeroed.

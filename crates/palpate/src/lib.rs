@@ -4,6 +4,7 @@
 
 pub mod calibration;
 pub mod cli;
+pub mod expected_success;
 pub mod fingerprint;
 pub mod journal;
 pub mod report;

@@ -38,6 +38,13 @@ pub use study::{ErrorDistribution, StudySpec};
 
 use compose::Layers;
 
+use crate::trial::Strategy;
+
+/// Every strategy, the default of [`Scenario::strategies`].
+fn all_strategies() -> Vec<Strategy> {
+    Strategy::ALL.to_vec()
+}
+
 /// The fields holding paths, which resolve against the directory of the
 /// file (or, for a `--set`, the scenario file) that wrote them.
 const PATH_FIELDS: [&str; 2] = ["robot.urdf", "object.mesh"];
@@ -248,6 +255,13 @@ pub struct Scenario {
     /// the paper's withdrawal, executed).
     #[serde(default)]
     pub withdraw: WithdrawPolicy,
+    /// The strategies every trial runs, by name (`single`, `regrasp`,
+    /// `regrasp-ig`, `regrasp-es`, `regrasp-esc`), in the report's order;
+    /// each once, at least one. Missing: all of them. Every strategy runs
+    /// from the same belief and random stream, so leaving one out changes
+    /// no other's result.
+    #[serde(default = "all_strategies")]
+    pub strategies: Vec<Strategy>,
     /// The robot.
     pub robot: RobotSpec,
     /// The object.
@@ -382,6 +396,14 @@ impl Scenario {
     pub fn validate(&self) -> Result<(), ScenarioError> {
         let path = self.source.as_path();
         let invalid = |field: &str, reason: &str| Err(ScenarioError::invalid(path, field, reason));
+        if self.strategies.is_empty() {
+            return invalid("strategies", "names no strategy");
+        }
+        for (i, s) in self.strategies.iter().enumerate() {
+            if self.strategies[..i].contains(s) {
+                return invalid("strategies", &format!("names `{}` twice", s.name()));
+            }
+        }
         if let Err(reason) = self.calibration.validate() {
             return Err(ScenarioError::invalid(path, "calibration", reason));
         }

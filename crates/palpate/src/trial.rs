@@ -31,12 +31,13 @@ use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
 use palpate_planner::Budget;
 use palpate_planner::reach::{
-    HandGoal, InformationGain, ReachOutcome, ReachPlanner, ReachQuery, time_parameterise,
+    HandGoal, InformationGain, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery, time_parameterise,
 };
 use palpate_testbed::{ExecutionReport, Testbed};
 use rand::RngExt;
 
 use crate::calibration;
+use crate::expected_success::{SuccessModel, draw_particles};
 use crate::report::{
     ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal, IterationOutcome,
     IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup, StrategyEnd,
@@ -46,15 +47,19 @@ use crate::scenario::WithdrawPolicy;
 use crate::scoring::{belief_spread, pose_error};
 use crate::world::World;
 
-/// A way of reaching for the object.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// A way of reaching for the object. In a scenario's `strategies` by its
+/// [`Strategy::name`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Strategy {
     /// One open-loop attempt at the most likely pose; no re-planning.
+    #[serde(rename = "single")]
     Single,
     /// Re-plan towards the updated most likely pose with the plain cost
     /// (eq. 5).
+    #[serde(rename = "regrasp")]
     ReGrasp,
     /// Re-plan with the information-gain cost (eqs. 6-7).
+    #[serde(rename = "regrasp-ig")]
     ReGraspIg,
     /// Beyond the paper: ReGrasp's cost, but once the belief holds a
     /// tactile observation every hypothesis is planned to and the plan with
@@ -62,16 +67,27 @@ pub enum Strategy {
     /// approach touches nothing and every fingertip closes on the object;
     /// docs/information.md). Before the first observation it plans to `p1`
     /// as ReGrasp does.
+    #[serde(rename = "regrasp-es")]
     ReGraspExpected,
+    /// Beyond the paper, as [`Strategy::ReGraspExpected`] but with its
+    /// candidates chosen by the grasp they would give: once the belief holds
+    /// a tactile observation, the plan to `p1` is made, the grasp of
+    /// [`CAPTURE_POOL`] goals (the hypotheses and draws from the belief) is
+    /// valued from its closed hand without planning, the
+    /// [`CAPTURE_PLANS`]` - 1` best are planned to as well, and the plan of
+    /// highest expected success is executed (docs/information.md).
+    #[serde(rename = "regrasp-esc")]
+    ReGraspCapture,
 }
 
 impl Strategy {
     /// Every strategy, in the order of the report and the table.
-    pub const ALL: [Self; 4] = [
+    pub const ALL: [Self; 5] = [
         Self::Single,
         Self::ReGrasp,
         Self::ReGraspIg,
         Self::ReGraspExpected,
+        Self::ReGraspCapture,
     ];
 
     /// The name used on the command line and in reports.
@@ -82,6 +98,25 @@ impl Strategy {
             Self::ReGrasp => "regrasp",
             Self::ReGraspIg => "regrasp-ig",
             Self::ReGraspExpected => "regrasp-es",
+            Self::ReGraspCapture => "regrasp-esc",
+        }
+    }
+
+    /// The strategy of a [`Strategy::name`].
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    /// Its column heading in the per-trial table (at most 7 characters).
+    #[must_use]
+    pub fn short_label(self) -> &'static str {
+        match self {
+            Self::Single => "single",
+            Self::ReGrasp => "ReGrasp",
+            Self::ReGraspIg => "ReG+IG",
+            Self::ReGraspExpected => "ReG+ES",
+            Self::ReGraspCapture => "ReG+ESC",
         }
     }
 
@@ -93,6 +128,7 @@ impl Strategy {
             Self::ReGrasp => "ReGrasp",
             Self::ReGraspIg => "ReGrasp+IG",
             Self::ReGraspExpected => "ReGrasp+ES",
+            Self::ReGraspCapture => "ReGrasp+ESC",
         }
     }
 }
@@ -169,7 +205,8 @@ pub fn initial_belief(
     Ok((belief, cloud_world.len()))
 }
 
-/// Runs trial `index` (0-based) of the world's scenario with every strategy.
+/// Runs trial `index` (0-based) of the world's scenario with each of its
+/// `strategies`.
 ///
 /// # Errors
 /// [`TrialError::NoSuchTrial`]; anything failing inside the trial is in the
@@ -209,7 +246,7 @@ pub fn run_trial_with_progress(
     let (mut record, belief, truth) = match setup {
         Ok((setup, belief, truth)) => (record(setup), belief, truth),
         Err(f) => {
-            for strategy in Strategy::ALL {
+            for &strategy in &scenario.strategies {
                 on_strategy_done(strategy);
             }
             return Ok(record(Setup::Failed(f)));
@@ -220,7 +257,7 @@ pub fn run_trial_with_progress(
     // so the single attempt is exactly ReGrasp's first iteration and the
     // re-planning strategies differ only by how they plan.
     let strategy_seed = derive_seed(trial_seed, 1);
-    for strategy in Strategy::ALL {
+    for &strategy in &scenario.strategies {
         let run = catch_unwind(AssertUnwindSafe(|| {
             run_strategy(world, belief.clone(), strategy, strategy_seed, &truth)
         }))
@@ -273,6 +310,7 @@ fn failed_iteration(failure: Failure) -> IterationRecord {
         withdrawal: None,
         scoring: IterationScoring {
             goal_error: None,
+            candidate_errors: Vec::new(),
             belief_after: None,
         },
     }
@@ -374,67 +412,22 @@ pub fn run_strategy(
     record
 }
 
-impl StrategyRun<'_> {
+impl<'a> StrategyRun<'a> {
     /// One iteration: plan, execute, grasp or update, withdraw. Fills
     /// `rec` as it goes, so that a failure keeps what was done.
     fn iterate(&mut self, rec: &mut IterationRecord) -> Result<Next, Failure> {
         let world = self.world;
         let scenario = world.scenario();
-        let centroid = world.object().centroid();
         let hypotheses =
             self.belief
                 .hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut self.rng);
-        let covariance = self.belief.covariance_diagonal();
         let started = Instant::now();
-        // The goal is the grasp at p1. When it cannot be reached (the
-        // pre-grasp at p1 collides with the table, say), the next hypotheses
-        // are tried in turn as the goal, each moved to the front so that J
-        // compares against it: the robot still learns by moving.
-        let mut plan = None;
-        let mut planned = Vec::new();
-        for goal in 0..hypotheses.len() {
-            let mut ordered = hypotheses.clone();
-            ordered.swap(0, goal);
-            let p1 = ordered[0];
-            let query = ReachQuery {
-                start: self.next_start.clone(),
-                world_from_palm_goal: p1 * scenario.grasp.object_from_palm.pose(),
-                pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
-                covariance_diagonal: covariance,
-                hypotheses: ordered,
-                information_gain: (self.strategy == Strategy::ReGraspIg).then(|| InformationGain {
-                    contact_model: world.contact_model().clone(),
-                    sensors: world.sensors().clone(),
-                }),
-            };
-            rec.scoring.goal_error = Some(pose_error(&centroid, &p1, &self.truth));
-            let outcome = self
-                .planner
-                .plan(&query, &world.environment(p1), &mut self.rng)
-                .map_err(|e| failure(TrialStep::Plan)(e.to_string()));
-            rec.plan_secs = started.elapsed().as_secs_f64();
-            match outcome? {
-                ReachOutcome::Planned(found) if self.weighs_candidates() => {
-                    planned.push((goal, p1, found));
-                }
-                ReachOutcome::Planned(found) => {
-                    rec.goal_hypothesis = Some(goal + 1);
-                    plan = Some(found);
-                    break;
-                }
-                other => rec.refusals.push(GoalRefusal {
-                    hypothesis: goal + 1,
-                    reason: refusal(other),
-                }),
+        let plan = match self.strategy {
+            Strategy::ReGraspCapture if self.touched => {
+                self.plan_by_capture(rec, &hypotheses, started)?
             }
-        }
-        if !planned.is_empty() {
-            let (goal, p1, found) = self.most_likely_to_succeed(rec, planned)?;
-            rec.goal_hypothesis = Some(goal + 1);
-            rec.scoring.goal_error = Some(pose_error(&centroid, &p1, &self.truth));
-            rec.plan_secs = started.elapsed().as_secs_f64();
-            plan = Some(found);
-        }
+            _ => self.plan_by_hypotheses(rec, &hypotheses, started)?,
+        };
         let Some(plan) = plan else {
             // Nothing was executed, so nothing was observed: the belief is
             // unchanged and re-planning would fail the same way.
@@ -524,6 +517,146 @@ impl StrategyRun<'_> {
         Ok(Next::Replan)
     }
 
+    /// Plans to `goal`, the others of `hypotheses` after it (J compares
+    /// against them), and records the goal's error and, when it is refused,
+    /// why under 1-based `number`.
+    fn plan_to(
+        &mut self,
+        rec: &mut IterationRecord,
+        goal: Pose,
+        number: usize,
+        others: impl Iterator<Item = Pose>,
+    ) -> Result<Option<Box<ReachPlan>>, Failure> {
+        let world = self.world;
+        let scenario = world.scenario();
+        let mut ordered = vec![goal];
+        ordered.extend(others);
+        let query = ReachQuery {
+            start: self.next_start.clone(),
+            world_from_palm_goal: goal * scenario.grasp.object_from_palm.pose(),
+            pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
+            covariance_diagonal: self.belief.covariance_diagonal(),
+            hypotheses: ordered,
+            information_gain: (self.strategy == Strategy::ReGraspIg).then(|| InformationGain {
+                contact_model: world.contact_model().clone(),
+                sensors: world.sensors().clone(),
+            }),
+        };
+        rec.scoring.goal_error = Some(pose_error(&world.object().centroid(), &goal, &self.truth));
+        let outcome = self
+            .planner
+            .plan(&query, &world.environment(goal), &mut self.rng)
+            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))?;
+        Ok(match outcome {
+            ReachOutcome::Planned(found) => Some(found),
+            other => {
+                rec.refusals.push(GoalRefusal {
+                    hypothesis: number,
+                    reason: refusal(other),
+                });
+                None
+            }
+        })
+    }
+
+    /// The goal is the grasp at `p1`. When it cannot be reached (the
+    /// pre-grasp at `p1` collides with the table, say), the next hypotheses
+    /// are tried in turn as the goal, each moved to the front so that J
+    /// compares against it: the robot still learns by moving. When this
+    /// iteration weighs candidates, every hypothesis is planned to and the
+    /// plan most likely to succeed is kept.
+    fn plan_by_hypotheses(
+        &mut self,
+        rec: &mut IterationRecord,
+        hypotheses: &[Pose],
+        started: Instant,
+    ) -> Result<Option<Box<ReachPlan>>, Failure> {
+        let mut planned = Vec::new();
+        for goal in 0..hypotheses.len() {
+            let mut ordered = hypotheses.to_vec();
+            ordered.swap(0, goal);
+            let found = self.plan_to(rec, ordered[0], goal + 1, ordered.into_iter().skip(1))?;
+            rec.plan_secs = started.elapsed().as_secs_f64();
+            match found {
+                Some(found) if self.weighs_candidates() => {
+                    planned.push((goal + 1, hypotheses[goal], found));
+                }
+                Some(found) => {
+                    rec.goal_hypothesis = Some(goal + 1);
+                    return Ok(Some(found));
+                }
+                None => {}
+            }
+        }
+        if planned.is_empty() {
+            return Ok(None);
+        }
+        let model = self.success_model()?;
+        let chosen = self.most_likely_to_succeed(rec, &model, planned)?;
+        rec.plan_secs = started.elapsed().as_secs_f64();
+        Ok(Some(chosen))
+    }
+
+    /// [`Strategy::ReGraspCapture`] after a touch: plans to `p1` (or the
+    /// first hypothesis that can be planned to), values the grasp of every
+    /// goal of the pool (the hypotheses, then draws from the belief) from
+    /// that plan's closed hand, plans to the best others until
+    /// [`CAPTURE_PLANS`] plans are made, and keeps the plan most likely to
+    /// succeed. A pool goal is numbered after the hypotheses.
+    fn plan_by_capture(
+        &mut self,
+        rec: &mut IterationRecord,
+        hypotheses: &[Pose],
+        started: Instant,
+    ) -> Result<Option<Box<ReachPlan>>, Failure> {
+        let mut planned = Vec::new();
+        for (goal, &pose) in hypotheses.iter().enumerate() {
+            let others = hypotheses.iter().enumerate().filter(|&(i, _)| i != goal);
+            if let Some(found) = self.plan_to(rec, pose, goal + 1, others.map(|(_, p)| *p))? {
+                planned.push((goal + 1, pose, found));
+                break;
+            }
+        }
+        rec.plan_secs = started.elapsed().as_secs_f64();
+        let Some((reference_number, reference, reference_plan)) = planned.first() else {
+            return Ok(None);
+        };
+        let (reference_number, reference) = (*reference_number, *reference);
+        let closed_at = reference_plan.goal_configuration.clone();
+        let model = self.success_model()?;
+        let extra = CAPTURE_POOL.saturating_sub(hypotheses.len()).max(1);
+        let draws = draw_particles(&self.belief, extra, &mut self.rng)
+            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))?;
+        let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
+        let values = model
+            .grasp_values(&reference, &closed_at, &pool)
+            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))?;
+        let mut order: Vec<usize> = (0..pool.len()).collect();
+        // Stable: equal values keep pool order.
+        order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
+        for i in order {
+            if planned.len() >= CAPTURE_PLANS {
+                break;
+            }
+            // The reference's number was planned; hypotheses before it were
+            // refused.
+            if i < reference_number {
+                continue;
+            }
+            if let Some(found) = self.plan_to(rec, pool[i], i + 1, hypotheses.iter().copied())? {
+                planned.push((i + 1, pool[i], found));
+            }
+        }
+        let chosen = self.most_likely_to_succeed(rec, &model, planned)?;
+        rec.plan_secs = started.elapsed().as_secs_f64();
+        Ok(Some(chosen))
+    }
+
+    fn success_model(&mut self) -> Result<SuccessModel<'a>, Failure> {
+        SuccessModel::new(self.world, &self.belief, &mut self.rng)
+            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
+    }
+
     /// True when this iteration chooses among the plans to every hypothesis
     /// ([`Strategy::ReGraspExpected`] once the belief holds a tactile
     /// observation). Before the first, the belief is the fit spread by the
@@ -534,76 +667,42 @@ impl StrategyRun<'_> {
         self.strategy == Strategy::ReGraspExpected && self.touched
     }
 
-    /// Of the plans to the hypotheses, the one whose execution is most
-    /// likely to succeed under the belief (ties: the earlier hypothesis):
-    /// `sum_b w_b p(no touch on the approach | b) p(every sensor touches at
-    /// the grasp | b)`, both factors the update's own likelihoods
-    /// ([`palpate_belief::score_particles`]) of the evidence the plan would
-    /// give if it went as hoped, over [`EXPECTED_SUCCESS_PARTICLES`]
-    /// particles drawn by weight. Records each candidate's value.
+    /// Of the planned candidates `(number, goal, plan)`, the one whose
+    /// execution is most likely to succeed under the belief (ties: the
+    /// earlier), by [`SuccessModel::plan_value`]. Records each candidate's
+    /// value and, for scoring, its goal's error; sets the goal's number and
+    /// error.
     fn most_likely_to_succeed(
         &mut self,
         rec: &mut IterationRecord,
-        planned: Vec<(usize, Pose, Box<palpate_planner::reach::ReachPlan>)>,
-    ) -> Result<(usize, Pose, Box<palpate_planner::reach::ReachPlan>), Failure> {
-        let world = self.world;
-        let scenario = world.scenario();
-        let sample = draw_particles(&self.belief, EXPECTED_SUCCESS_PARTICLES, &mut self.rng)?;
-        let sensed: Vec<String> = {
-            let mut chains: Vec<String> = world
-                .observed_robot()
-                .sensors()
-                .iter()
-                .map(|s| s.chain.clone())
-                .collect();
-            chains.sort();
-            chains.dedup();
-            chains
-        };
-        let score = |evidence: &Evidence| {
-            palpate_belief::score_particles(
-                &sample,
-                evidence,
-                world.observed_robot(),
-                world.contact_model(),
-                &scenario.belief,
-            )
-            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
-        };
+        model: &SuccessModel<'_>,
+        planned: Vec<(usize, Pose, Box<ReachPlan>)>,
+    ) -> Result<Box<ReachPlan>, Failure> {
+        let centroid = self.world.object().centroid();
         let mut best: Option<(f64, usize)> = None;
-        for (k, (goal, _, plan)) in planned.iter().enumerate() {
-            let approach = Evidence {
-                traversed: sample_trajectory(&plan.trajectory, EXPECTED_SUCCESS_CONFIGURATIONS),
-                contacts: Vec::new(),
-            };
-            let mut closed = plan.goal_configuration.clone();
-            for &(i, v) in world.grasp() {
-                closed[i] = v;
-            }
-            let grasp = Evidence {
-                traversed: vec![closed],
-                contacts: sensed.clone(),
-            };
-            let (a, g) = (score(&approach)?, score(&grasp)?);
-            let value = a
-                .iter()
-                .zip(&g)
-                .map(|(a, g)| (a.log_likelihood + g.log_likelihood).exp())
-                .sum::<f64>()
-                / a.len().max(1) as f64;
+        for (k, (number, goal, plan)) in planned.iter().enumerate() {
+            let value = model
+                .plan_value(plan)
+                .map_err(|e| failure(TrialStep::Plan)(e.to_string()))?;
             rec.candidates.push(GoalCandidate {
-                hypothesis: goal + 1,
+                hypothesis: *number,
                 expected_success: value,
             });
+            rec.scoring
+                .candidate_errors
+                .push(pose_error(&centroid, goal, &self.truth));
             if best.is_none_or(|(v, _)| value > v) {
                 best = Some((value, k));
             }
         }
         let k = best.map_or(0, |(_, k)| k);
-        Ok(planned
+        let (number, goal, plan) = planned
             .into_iter()
             .nth(k)
-            .unwrap_or_else(|| unreachable!("a candidate was planned")))
+            .unwrap_or_else(|| unreachable!("a candidate was planned"));
+        rec.goal_hypothesis = Some(number);
+        rec.scoring.goal_error = Some(pose_error(&centroid, &goal, &self.truth));
+        Ok(plan)
     }
 
     fn update(
@@ -732,43 +831,13 @@ impl StrategyRun<'_> {
     }
 }
 
-/// Particles the expected success of a plan is computed over.
-pub const EXPECTED_SUCCESS_PARTICLES: usize = 1_000;
-/// Configurations of a planned trajectory the expected success reads.
-pub const EXPECTED_SUCCESS_CONFIGURATIONS: usize = 40;
-
-/// `n` particles drawn from `belief` by weight (systematic: one uniform
-/// offset, `n` evenly spaced points on the cumulative weights), equally
-/// weighted: the belief's distribution with fewer particles.
-fn draw_particles(belief: &Belief, n: usize, rng: &mut SeededRng) -> Result<Belief, Failure> {
-    let weights = belief.normalized_weights();
-    let offset: Real = rng.random::<Real>() / n as Real;
-    let mut poses = Vec::with_capacity(n);
-    let (mut cumulative, mut i) = (0.0, 0);
-    for k in 0..n {
-        let target = offset + k as Real / n as Real;
-        while i + 1 < weights.len() && cumulative + weights[i] < target {
-            cumulative += weights[i];
-            i += 1;
-        }
-        poses.push(belief.poses()[i]);
-    }
-    Belief::from_particles(poses).map_err(|e| failure(TrialStep::Plan)(e.to_string()))
-}
-
-/// `n` configurations evenly spaced in time along `trajectory`, its last
-/// waypoint included.
-fn sample_trajectory(trajectory: &palpate_kinematics::JointTrajectory, n: usize) -> Vec<Vec<Real>> {
-    let duration = trajectory.duration_secs();
-    let dof = trajectory.configurations.first().map_or(0, Vec::len);
-    (1..=n)
-        .map(|i| {
-            let mut q = vec![0.0; dof];
-            trajectory.sample(duration * i as Real / n as Real, &mut q);
-            q
-        })
-        .collect()
-}
+/// Goals whose grasp [`Strategy::ReGraspCapture`] values after a touch: the
+/// hypotheses, then draws from the belief.
+pub const CAPTURE_POOL: usize = 32;
+/// Plans [`Strategy::ReGraspCapture`] makes after a touch (the reference and
+/// the best others by their grasp), of which it executes the most likely to
+/// succeed.
+pub const CAPTURE_PLANS: usize = 3;
 
 fn chains_with_object<'a>(contacts: impl Iterator<Item = (&'a str, bool)>) -> Vec<String> {
     let mut chains: Vec<String> = contacts

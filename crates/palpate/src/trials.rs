@@ -136,10 +136,10 @@ pub fn run_trials(
     Ok(records)
 }
 
-/// The names of the strategies every report holds, in order.
+/// The names of `strategies`, in order: what a report's `strategies` holds.
 #[must_use]
-pub fn strategy_names() -> Vec<String> {
-    Strategy::ALL.iter().map(|s| s.name().to_owned()).collect()
+pub fn strategy_names(strategies: &[Strategy]) -> Vec<String> {
+    strategies.iter().map(|s| s.name().to_owned()).collect()
 }
 
 /// What a report is about, besides its trials.
@@ -155,6 +155,8 @@ pub struct ReportHeader {
     pub selection: Vec<usize>,
     /// The shard, if any.
     pub shard: Option<Shard>,
+    /// Names of the strategies each trial ran, in order.
+    pub strategies: Vec<String>,
 }
 
 impl ReportHeader {
@@ -177,7 +179,7 @@ impl ReportHeader {
         wall_secs: f64,
     ) -> TrialsReport {
         trials.sort_by_key(|t| t.index);
-        let strategies = strategy_names();
+        let strategies = self.strategies.clone();
         let covered = self.covered();
         let complete = covered.len() == trials.len()
             && covered.iter().zip(&trials).all(|(&n, t)| n == t.index);

@@ -94,6 +94,7 @@ pub fn merge(paths: &[PathBuf]) -> Result<TrialsReport, CliError> {
         seed: first.seed,
         selection: first.selection.clone(),
         shard: None,
+        strategies: first.strategies.clone(),
     };
     let nominal = first.summary.nominal_quality.clone();
     let wall = reports.iter().map(|(_, r)| r.timing.wall_secs).sum();

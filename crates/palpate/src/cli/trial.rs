@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use super::progress::Progress;
 use super::trials::{DEFAULT_SCENARIO, load_scenario, parse_trial_list};
 use super::{CliError, Outcome};
-use crate::trial::{Strategy, run_trial_with_progress};
+use crate::trial::run_trial_with_progress;
 use crate::world::World;
 
 /// The command's arguments.
@@ -52,7 +52,10 @@ pub fn run(args: &TrialArgs) -> Result<(String, Outcome), CliError> {
     };
     let seed = args.seed.unwrap_or(scenario.seed);
     let world = World::from_scenario(scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
-    let progress = Progress::new(Strategy::ALL.len() as u64, &format!("trial {}", index + 1));
+    let progress = Progress::new(
+        world.scenario().strategies.len() as u64,
+        &format!("trial {}", index + 1),
+    );
     let record = run_trial_with_progress(&world, index, seed, &|_| progress.inc())
         .map_err(|e| CliError::BadInput(e.to_string()))?;
     progress.finish();

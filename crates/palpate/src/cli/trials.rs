@@ -252,6 +252,7 @@ pub fn prepare(args: &TrialsArgs) -> Result<Prepared, CliError> {
         seed: args.seed.unwrap_or(scenario.seed),
         selection: selection.iter().map(|i| i + 1).collect(),
         shard,
+        strategies: crate::trials::strategy_names(&scenario.strategies),
     };
     let indices = header.covered().into_iter().map(|n| n - 1).collect();
     Ok(Prepared {
@@ -310,7 +311,7 @@ pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliErr
         .collect();
     let nominal = nominal_quality(&world);
     let progress = Progress::new(
-        (remaining.len() * crate::trial::Strategy::ALL.len()) as u64,
+        (remaining.len() * world.scenario().strategies.len()) as u64,
         "trials",
     );
     let journal_error = Mutex::new(None::<String>);

@@ -230,6 +230,12 @@ pub struct IterationScoring {
     /// none could be); `None` when the iteration failed before any goal was
     /// tried.
     pub goal_error: Option<PoseError>,
+    /// Error of each goal candidate `regrasp-es` weighed, in the order of
+    /// the iteration's `candidates` (empty for the other strategies): to
+    /// tell a choice that missed a better candidate from candidates that
+    /// were all far.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub candidate_errors: Vec<PoseError>,
     /// The belief after this iteration's update (none when no update ran).
     pub belief_after: Option<BeliefSpread>,
 }
@@ -456,6 +462,7 @@ mod tests {
                 withdrawal: None,
                 scoring: IterationScoring {
                     goal_error: None,
+                    candidate_errors: Vec::new(),
                     belief_after: None,
                 },
             }],

@@ -7,15 +7,12 @@ use std::fmt::Write;
 use super::record::{Setup, StrategyRecord, TrialRecord};
 use super::summary::Summary;
 use super::{TrialsReport, variant_name};
+use crate::trial::Strategy;
 
-/// The name in the paper's Table I of a strategy's report name.
+/// The name in the paper's Table I of a strategy's report name (the name
+/// itself for one this build does not know, as in a merged report).
 fn label(name: &str) -> &str {
-    match name {
-        "regrasp" => "ReGrasp",
-        "regrasp-ig" => "ReGrasp+IG",
-        "regrasp-es" => "ReGrasp+ES",
-        other => other,
-    }
+    Strategy::from_name(name).map_or(name, |s| s.label())
 }
 
 fn iterations_cell(s: &StrategyRecord) -> String {
@@ -71,13 +68,9 @@ fn header(out: &mut String, strategies: &[String]) {
     let _ = writeln!(out);
 }
 
+/// The column heading of a strategy in the per-trial table.
 fn short(name: &str) -> &str {
-    match name {
-        "regrasp" => "ReGrasp",
-        "regrasp-ig" => "ReG+IG",
-        "regrasp-es" => "ReG+ES",
-        other => other,
-    }
+    Strategy::from_name(name).map_or(name, |s| s.short_label())
 }
 
 fn percent(x: f64) -> String {
