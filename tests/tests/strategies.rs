@@ -118,14 +118,14 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     check_run(record.strategy("regrasp-ig").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-es").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-esc").expect("ran"), MAX_ITERATIONS);
-    // Only regrasp-es and regrasp-esc weigh candidates, and only once the
-    // belief has been updated by a touch; then they weigh every goal they
-    // planned to (at most CAPTURE_PLANS for regrasp-esc) and execute the one
-    // of highest expected success.
+    // Only regrasp-es (once the belief has been updated by a touch) and
+    // regrasp-esc (on every iteration) weigh candidates; then they weigh
+    // every goal they planned to (at most CAPTURE_PLANS for regrasp-esc) and
+    // execute the one of highest expected success.
     for s in &record.strategies {
         let mut touched = false;
         for it in &s.iterations {
-            let weighs = ["regrasp-es", "regrasp-esc"].contains(&s.strategy.as_str()) && touched;
+            let weighs = (s.strategy == "regrasp-es" && touched) || s.strategy == "regrasp-esc";
             assert_eq!(it.scoring.candidate_errors.len(), it.candidates.len());
             if s.strategy == "regrasp-esc" {
                 assert!(it.candidates.len() <= palpate::trial::CAPTURE_PLANS);

@@ -10,15 +10,15 @@
 //! expected success is their product averaged over a sample of the
 //! particles drawn by weight.
 //!
-//! [`SuccessModel::grasp_values`] estimates the second factor for goals
-//! that were not planned to, without inverse kinematics: the hand is rigid
-//! about its palm, so the closed hand of a goal `g` sees the object at `b`
-//! as the closed hand of a planned goal `r` sees it at `r g^-1 b`. Scoring
-//! the sample moved so against the planned closed hand ranks many goals for
-//! the price of one scoring each.
+//! [`SuccessModel::capture_value`] is the other model of the grasp, for
+//! `regrasp-esc`: the probability that a grasp planned at goal `g` holds
+//! when the object is at `b`, as a logistic function of the goal's error
+//! against `b` ([`CAPTURE_MODEL`], fitted to the grasps of a development
+//! study). It needs no plan, so it can rank many goals.
 
 use palpate_belief::{Belief, BeliefError, Evidence, ParticleScore};
-use palpate_geometry::math::{Pose, Real};
+use palpate_geometry::math::{Point3, Pose, Real};
+use palpate_geometry::metrics::quaternion_distance;
 use palpate_geometry::rng::SeededRng;
 use palpate_kinematics::JointTrajectory;
 use palpate_planner::reach::ReachPlan;
@@ -30,12 +30,47 @@ use crate::world::World;
 pub const EXPECTED_SUCCESS_PARTICLES: usize = 1_000;
 /// Configurations of a planned trajectory the expected success reads.
 pub const EXPECTED_SUCCESS_CONFIGURATIONS: usize = 40;
-/// Every this many of the sample's particles value a goal that was not
-/// planned to ([`SuccessModel::grasp_values`]): the sample is in particle
-/// order, so a stride keeps it the belief's distribution. Ranking goals
-/// needs less precision than choosing the plan, and the pool is 10 times
-/// the plans.
-pub const GRASP_VALUE_STRIDE: usize = 4;
+/// The probability that a grasp planned at a goal holds, against the
+/// goal's error to the object's pose: `1 / (1 + exp(-(intercept + per_metre
+/// * e_lin + per_angular * e_ang)))`, with `e_lin` the distance between the
+/// object's centroid at the goal and at the pose (m) and `e_ang` their
+/// quaternion distance `1 - |q1 . q2|` (the report's pose error).
+///
+/// Fitted by maximum likelihood to the 250 grasps (hand closed at the
+/// pre-grasp) of the first 50 trials of the development study seed 3
+/// (`regrasp`, `regrasp-es` and the first `regrasp-esc`; 59.6% held) with
+/// `tools/fit_capture.py`: at zero error 0.96, at 1 cm 0.91, at 3 cm 0.66,
+/// at 5 cm 0.27; an angular error of 0.1 (about 50 degrees) at 1 cm gives
+/// 0.68 (docs/information.md).
+pub const CAPTURE_MODEL: CaptureModel = CaptureModel {
+    intercept: 3.215,
+    per_metre: -84.40,
+    per_angular: -16.03,
+};
+
+/// A logistic model of a grasp's success against its goal's error
+/// ([`CAPTURE_MODEL`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CaptureModel {
+    /// Log-odds at zero error.
+    pub intercept: f64,
+    /// Log-odds per metre of centroid distance.
+    pub per_metre: f64,
+    /// Log-odds per unit of quaternion distance.
+    pub per_angular: f64,
+}
+
+impl CaptureModel {
+    /// The probability that the grasp at `goal` holds the object at `pose`;
+    /// `centroid` in the object frame.
+    #[must_use]
+    pub fn probability(&self, goal: &Pose, pose: &Pose, centroid: &Point3<Real>) -> f64 {
+        let linear = (goal * centroid - pose * centroid).norm();
+        let angular = quaternion_distance(&goal.rotation, &pose.rotation);
+        let z = self.intercept + self.per_metre * linear + self.per_angular * angular;
+        1.0 / (1.0 + (-z).exp())
+    }
+}
 
 /// The belief's sample and the evidence a successful reach would give.
 pub struct SuccessModel<'w> {
@@ -87,11 +122,7 @@ impl<'w> SuccessModel<'w> {
     /// # Errors
     /// As [`palpate_belief::score_particles`].
     pub fn plan_value(&self, plan: &ReachPlan) -> Result<f64, BeliefError> {
-        let approach = Evidence {
-            traversed: sample_trajectory(&plan.trajectory, EXPECTED_SUCCESS_CONFIGURATIONS),
-            contacts: Vec::new(),
-        };
-        let a = self.score(&self.sample, &approach)?;
+        let a = self.score(&self.sample, &self.approach_evidence(plan))?;
         let g = self.score(&self.sample, &self.grasp_evidence(&plan.goal_configuration))?;
         Ok(mean_likelihood(
             a.iter()
@@ -100,36 +131,41 @@ impl<'w> SuccessModel<'w> {
         ))
     }
 
-    /// For each of `goals`, `mean_b p(every sensed fingertip touches at the
-    /// grasp | b)` of a grasp at that goal, over every
-    /// [`GRASP_VALUE_STRIDE`]-th particle of the sample, estimated from the closed hand of
-    /// a plan to `reference` (its `goal_configuration`): the sample moved by
-    /// `reference * goal^-1` is scored against it (module doc).
+    /// `mean_b p(the grasp at goal holds | b)` under [`CAPTURE_MODEL`].
+    #[must_use]
+    pub fn capture_value(&self, goal: &Pose) -> f64 {
+        let centroid = self.world.object().centroid();
+        let n = self.sample.len().max(1) as f64;
+        self.sample
+            .poses()
+            .iter()
+            .map(|b| CAPTURE_MODEL.probability(goal, b, &centroid))
+            .sum::<f64>()
+            / n
+    }
+
+    /// Expected success of executing `plan` to `goal` with the grasp under
+    /// [`CAPTURE_MODEL`]: `mean_b p(no touch on the approach | b) p(the
+    /// grasp at goal holds | b)`.
     ///
     /// # Errors
     /// As [`palpate_belief::score_particles`].
-    pub fn grasp_values(
-        &self,
-        reference: &Pose,
-        goal_configuration: &[Real],
-        goals: &[Pose],
-    ) -> Result<Vec<f64>, BeliefError> {
-        let evidence = self.grasp_evidence(goal_configuration);
-        goals
-            .iter()
-            .map(|goal| {
-                let moved = reference * goal.inverse();
-                let poses = self
-                    .sample
-                    .poses()
-                    .iter()
-                    .step_by(GRASP_VALUE_STRIDE)
-                    .map(|b| moved * b)
-                    .collect();
-                let scores = self.score(&Belief::from_particles(poses)?, &evidence)?;
-                Ok(mean_likelihood(scores.iter().map(|s| s.log_likelihood)))
-            })
-            .collect()
+    pub fn capture_plan_value(&self, plan: &ReachPlan, goal: &Pose) -> Result<f64, BeliefError> {
+        let centroid = self.world.object().centroid();
+        let a = self.score(&self.sample, &self.approach_evidence(plan))?;
+        let n = a.len().max(1) as f64;
+        Ok(a.iter()
+            .zip(self.sample.poses())
+            .map(|(a, b)| a.log_likelihood.exp() * CAPTURE_MODEL.probability(goal, b, &centroid))
+            .sum::<f64>()
+            / n)
+    }
+
+    fn approach_evidence(&self, plan: &ReachPlan) -> Evidence {
+        Evidence {
+            traversed: sample_trajectory(&plan.trajectory, EXPECTED_SUCCESS_CONFIGURATIONS),
+            contacts: Vec::new(),
+        }
     }
 
     fn grasp_evidence(&self, goal_configuration: &[Real]) -> Evidence {
@@ -198,4 +234,49 @@ fn sample_trajectory(trajectory: &JointTrajectory, n: usize) -> Vec<Vec<Real>> {
             q
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use palpate_geometry::math::pose_from_xyz_rpy;
+    use proptest::prelude::*;
+
+    use super::*;
+
+    fn centroid() -> Point3<Real> {
+        Point3::new(0.01, 0.0, 0.05)
+    }
+
+    #[test]
+    fn the_capture_model_at_zero_error_is_its_intercept() {
+        let pose = pose_from_xyz_rpy([0.6, -0.2, 0.75], [0.0, 0.0, 1.0]);
+        let p = CAPTURE_MODEL.probability(&pose, &pose, &centroid());
+        assert!((p - 1.0 / (1.0 + (-CAPTURE_MODEL.intercept).exp())).abs() < 1e-12);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, rng_seed: proptest::test_runner::RngSeed::Fixed(7), ..ProptestConfig::default() })]
+
+        /// A probability, and it falls as the goal moves away from the pose
+        /// or turns from it.
+        #[test]
+        fn the_capture_model_falls_with_the_error(
+            x in -0.1f64..0.1,
+            more in 0.001f64..0.05,
+            yaw in 0.0f64..1.0,
+            turn in 0.01f64..1.0,
+        ) {
+            let pose = Pose::identity();
+            let c = centroid();
+            let at = |dx: f64, dyaw: f64| {
+                CAPTURE_MODEL.probability(&pose_from_xyz_rpy([dx, 0.0, 0.0], [0.0, 0.0, dyaw]), &pose, &c)
+            };
+            let p = at(x, yaw);
+            prop_assert!(p > 0.0 && p < 1.0);
+            let away = if x >= 0.0 { x + more } else { x - more };
+            let farther = at(away, yaw);
+            prop_assert!(farther <= p + 1e-15, "{farther} > {p}");
+            prop_assert!(at(x, yaw + turn) <= p + 1e-15);
+        }
+    }
 }

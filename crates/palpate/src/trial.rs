@@ -69,13 +69,13 @@ pub enum Strategy {
     /// as ReGrasp does.
     #[serde(rename = "regrasp-es")]
     ReGraspExpected,
-    /// Beyond the paper, as [`Strategy::ReGraspExpected`] but with its
-    /// candidates chosen by the grasp they would give: once the belief holds
-    /// a tactile observation, the plan to `p1` is made, the grasp of
-    /// [`CAPTURE_POOL`] goals (the hypotheses and draws from the belief) is
-    /// valued from its closed hand without planning, the
-    /// [`CAPTURE_PLANS`]` - 1` best are planned to as well, and the plan of
-    /// highest expected success is executed (docs/information.md).
+    /// Beyond the paper: on every iteration, the goals of a pool (the
+    /// hypotheses and draws from the belief) are ranked by the probability
+    /// that a grasp there holds under the belief, with a model of the
+    /// grasp's success against its goal's error fitted on a development
+    /// study; the best [`CAPTURE_PLANS`] that can be planned to are, and the
+    /// plan of highest expected success (no touch on the approach, and the
+    /// grasp holds) is executed (docs/information.md).
     #[serde(rename = "regrasp-esc")]
     ReGraspCapture,
 }
@@ -423,9 +423,7 @@ impl<'a> StrategyRun<'a> {
                 .hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut self.rng);
         let started = Instant::now();
         let plan = match self.strategy {
-            Strategy::ReGraspCapture if self.touched => {
-                self.plan_by_capture(rec, &hypotheses, started)?
-            }
+            Strategy::ReGraspCapture => self.plan_by_capture(rec, &hypotheses, started)?,
             _ => self.plan_by_hypotheses(rec, &hypotheses, started)?,
         };
         let Some(plan) = plan else {
@@ -592,62 +590,49 @@ impl<'a> StrategyRun<'a> {
             return Ok(None);
         }
         let model = self.success_model()?;
-        let chosen = self.most_likely_to_succeed(rec, &model, planned)?;
+        let chosen = self.most_likely_to_succeed(rec, planned, |plan, _| model.plan_value(plan))?;
         rec.plan_secs = started.elapsed().as_secs_f64();
         Ok(Some(chosen))
     }
 
-    /// [`Strategy::ReGraspCapture`] after a touch: plans to `p1` (or the
-    /// first hypothesis that can be planned to), values the grasp of every
-    /// goal of the pool (the hypotheses, then draws from the belief) from
-    /// that plan's closed hand, plans to the best others until
-    /// [`CAPTURE_PLANS`] plans are made, and keeps the plan most likely to
-    /// succeed. A pool goal is numbered after the hypotheses.
+    /// [`Strategy::ReGraspCapture`]: ranks the goals of the pool (the
+    /// hypotheses, then draws from the belief; a draw is numbered after the
+    /// hypotheses) by the probability that a grasp there holds under the
+    /// belief ([`SuccessModel::capture_value`]), plans to them in that order
+    /// until [`CAPTURE_PLANS`] plans are made, and keeps the plan of highest
+    /// expected success with that grasp model
+    /// ([`SuccessModel::capture_plan_value`]).
     fn plan_by_capture(
         &mut self,
         rec: &mut IterationRecord,
         hypotheses: &[Pose],
         started: Instant,
     ) -> Result<Option<Box<ReachPlan>>, Failure> {
-        let mut planned = Vec::new();
-        for (goal, &pose) in hypotheses.iter().enumerate() {
-            let others = hypotheses.iter().enumerate().filter(|&(i, _)| i != goal);
-            if let Some(found) = self.plan_to(rec, pose, goal + 1, others.map(|(_, p)| *p))? {
-                planned.push((goal + 1, pose, found));
-                break;
-            }
-        }
-        rec.plan_secs = started.elapsed().as_secs_f64();
-        let Some((reference_number, reference, reference_plan)) = planned.first() else {
-            return Ok(None);
-        };
-        let (reference_number, reference) = (*reference_number, *reference);
-        let closed_at = reference_plan.goal_configuration.clone();
         let model = self.success_model()?;
         let extra = CAPTURE_POOL.saturating_sub(hypotheses.len()).max(1);
         let draws = draw_particles(&self.belief, extra, &mut self.rng)
             .map_err(|e| failure(TrialStep::Plan)(e.to_string()))?;
         let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
-        let values = model
-            .grasp_values(&reference, &closed_at, &pool)
-            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))?;
+        let values: Vec<f64> = pool.iter().map(|g| model.capture_value(g)).collect();
         let mut order: Vec<usize> = (0..pool.len()).collect();
         // Stable: equal values keep pool order.
         order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
+        let mut planned = Vec::new();
         for i in order {
             if planned.len() >= CAPTURE_PLANS {
                 break;
-            }
-            // The reference's number was planned; hypotheses before it were
-            // refused.
-            if i < reference_number {
-                continue;
             }
             if let Some(found) = self.plan_to(rec, pool[i], i + 1, hypotheses.iter().copied())? {
                 planned.push((i + 1, pool[i], found));
             }
         }
-        let chosen = self.most_likely_to_succeed(rec, &model, planned)?;
+        rec.plan_secs = started.elapsed().as_secs_f64();
+        if planned.is_empty() {
+            return Ok(None);
+        }
+        let chosen = self.most_likely_to_succeed(rec, planned, |plan, goal| {
+            model.capture_plan_value(plan, goal)
+        })?;
         rec.plan_secs = started.elapsed().as_secs_f64();
         Ok(Some(chosen))
     }
@@ -667,23 +652,20 @@ impl<'a> StrategyRun<'a> {
         self.strategy == Strategy::ReGraspExpected && self.touched
     }
 
-    /// Of the planned candidates `(number, goal, plan)`, the one whose
-    /// execution is most likely to succeed under the belief (ties: the
-    /// earlier), by [`SuccessModel::plan_value`]. Records each candidate's
-    /// value and, for scoring, its goal's error; sets the goal's number and
-    /// error.
+    /// Of the planned candidates `(number, goal, plan)`, the one of highest
+    /// `value` (ties: the earlier): the expected success of its execution
+    /// under the belief. Records each candidate's value and, for scoring,
+    /// its goal's error; sets the goal's number and error.
     fn most_likely_to_succeed(
         &mut self,
         rec: &mut IterationRecord,
-        model: &SuccessModel<'_>,
         planned: Vec<(usize, Pose, Box<ReachPlan>)>,
+        value: impl Fn(&ReachPlan, &Pose) -> Result<f64, palpate_belief::BeliefError>,
     ) -> Result<Box<ReachPlan>, Failure> {
         let centroid = self.world.object().centroid();
         let mut best: Option<(f64, usize)> = None;
         for (k, (number, goal, plan)) in planned.iter().enumerate() {
-            let value = model
-                .plan_value(plan)
-                .map_err(|e| failure(TrialStep::Plan)(e.to_string()))?;
+            let value = value(plan, goal).map_err(|e| failure(TrialStep::Plan)(e.to_string()))?;
             rec.candidates.push(GoalCandidate {
                 hypothesis: *number,
                 expected_success: value,
@@ -695,10 +677,9 @@ impl<'a> StrategyRun<'a> {
                 best = Some((value, k));
             }
         }
-        let k = best.map_or(0, |(_, k)| k);
         let (number, goal, plan) = planned
             .into_iter()
-            .nth(k)
+            .nth(best.map_or(0, |(_, k)| k))
             .unwrap_or_else(|| unreachable!("a candidate was planned"));
         rec.goal_hypothesis = Some(number);
         rec.scoring.goal_error = Some(pose_error(&centroid, &goal, &self.truth));
@@ -831,12 +812,12 @@ impl<'a> StrategyRun<'a> {
     }
 }
 
-/// Goals whose grasp [`Strategy::ReGraspCapture`] values after a touch: the
+/// Goals [`Strategy::ReGraspCapture`] ranks by their grasp: the
 /// hypotheses, then draws from the belief.
 pub const CAPTURE_POOL: usize = 32;
-/// Plans [`Strategy::ReGraspCapture`] makes after a touch (the reference and
-/// the best others by their grasp), of which it executes the most likely to
-/// succeed.
+/// Plans [`Strategy::ReGraspCapture`] makes per iteration (to the best goals
+/// by their grasp that can be planned to), of which it executes the most
+/// likely to succeed.
 pub const CAPTURE_PLANS: usize = 3;
 
 fn chains_with_object<'a>(contacts: impl Iterator<Item = (&'a str, bool)>) -> Vec<String> {

@@ -1,0 +1,118 @@
+//! What choosing a goal costs per iteration, from the belief of Table I's
+//! trial 1 on the shipped scenario, each from a fresh planner:
+//! - `plain`: one plan to `p1` (ReGrasp's iteration);
+//! - `expected_success`: a plan to each of the `k` hypotheses and the
+//!   expected success of each (`regrasp-es` after a touch);
+//! - `capture`: the capture value of the `palpate::trial::CAPTURE_POOL`
+//!   goals, plans to the best up to `palpate::trial::CAPTURE_PLANS` and the
+//!   expected success of each (`regrasp-esc`'s iteration).
+//!
+//! The steps are those of `palpate::trial` composed from the same public
+//! parts; the belief is the fitted one (before any touch), whose plans and
+//! scorings cost what they cost after one.
+//!
+//! `cargo bench -p palpate --bench goal_choice`
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use palpate::expected_success::{SuccessModel, draw_particles};
+use palpate::scenario::Scenario;
+use palpate::trial::{CAPTURE_PLANS, CAPTURE_POOL, initial_belief};
+use palpate::world::World;
+use palpate_belief::Belief;
+use palpate_geometry::math::Pose;
+use palpate_geometry::rng::seeded_rng;
+use palpate_planner::reach::{HandGoal, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery};
+
+fn plan(
+    world: &World,
+    belief: &Belief,
+    goal: Pose,
+    others: &[Pose],
+    seed: u64,
+) -> Option<Box<ReachPlan>> {
+    let scenario = world.scenario();
+    let mut hypotheses = vec![goal];
+    hypotheses.extend_from_slice(others);
+    let query = ReachQuery {
+        start: world.start().to_vec(),
+        world_from_palm_goal: goal * scenario.grasp.object_from_palm.pose(),
+        pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
+        covariance_diagonal: belief.covariance_diagonal(),
+        hypotheses,
+        information_gain: None,
+    };
+    let mut planner = ReachPlanner::new(world.model().clone(), scenario.planner.clone()).ok()?;
+    match planner.plan(&query, &world.environment(goal), &mut seeded_rng(seed)) {
+        Ok(ReachOutcome::Planned(found)) => Some(found),
+        _ => None,
+    }
+}
+
+fn goal_choice(c: &mut Criterion) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/justin_mug.toml");
+    let scenario = Scenario::load(&path).expect("the shipped scenario loads");
+    let world = World::from_scenario(scenario).expect("its world builds");
+    let testbed = world.new_testbed().expect("its testbed builds");
+    let (belief, _) =
+        initial_belief(&world, &testbed, 0, &mut seeded_rng(1)).expect("trial 1 fits");
+    let params = &world.scenario().belief;
+    let hypotheses = belief.hypotheses(params.hypotheses, params, &mut seeded_rng(2));
+    let mut group = c.benchmark_group("goal_choice");
+    group.sample_size(10);
+    let mut seed = 0;
+    group.bench_function("plain", |b| {
+        b.iter(|| {
+            seed += 1;
+            black_box(plan(&world, &belief, hypotheses[0], &hypotheses[1..], seed))
+        });
+    });
+    group.bench_function("expected_success", |b| {
+        b.iter(|| {
+            seed += 1;
+            let plans: Vec<_> = (0..hypotheses.len())
+                .filter_map(|i| plan(&world, &belief, hypotheses[i], &hypotheses, seed + i as u64))
+                .collect();
+            let model =
+                SuccessModel::new(&world, &belief, &mut seeded_rng(seed)).expect("a sample");
+            let values: Vec<f64> = plans
+                .iter()
+                .map(|p| model.plan_value(p).expect("scores"))
+                .collect();
+            black_box(values)
+        });
+    });
+    group.bench_function("capture", |b| {
+        b.iter(|| {
+            seed += 1;
+            let mut rng = seeded_rng(seed);
+            let model = SuccessModel::new(&world, &belief, &mut rng).expect("a sample");
+            let draws =
+                draw_particles(&belief, CAPTURE_POOL - hypotheses.len(), &mut rng).expect("draws");
+            let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
+            let values: Vec<f64> = pool.iter().map(|g| model.capture_value(g)).collect();
+            let mut order: Vec<usize> = (0..pool.len()).collect();
+            order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
+            let mut plans = Vec::new();
+            for &i in &order {
+                if plans.len() >= CAPTURE_PLANS {
+                    break;
+                }
+                if let Some(p) = plan(&world, &belief, pool[i], &hypotheses, seed + i as u64) {
+                    plans.push((p, pool[i]));
+                }
+            }
+            let values: Vec<f64> = plans
+                .iter()
+                .map(|(p, g)| model.capture_plan_value(p, g).expect("scores"))
+                .collect();
+            black_box(values)
+        });
+    });
+    group.finish();
+}
+
+criterion_group!(benches, goal_choice);
+criterion_main!(benches);
