@@ -1,14 +1,16 @@
 //! The palpate orchestrator: scenarios, the re-planning loop, the
 //! strategies, studies of many trials (typed records, statistics, journal,
-//! shards), and the palpate binary.
+//! shards), traces of trials and their figures, and the palpate binary.
 
 pub mod calibration;
 pub mod cli;
 pub mod fingerprint;
 pub mod journal;
+pub mod plot;
 pub mod report;
 pub mod scenario;
 pub mod scoring;
+pub mod trace;
 pub mod trial;
 pub mod trials;
 pub mod withdraw;

@@ -1,5 +1,5 @@
 //! The `palpate` command line: `fk`, `check`, `quality`, `trial`, `trials`,
-//! `merge` (see [`palpate::cli`]). Exit codes: 0 all well, 1 problems found,
+//! `merge`, `plot` (see [`palpate::cli`]). Exit codes: 0 all well, 1 problems found,
 //! 2 unusable input (the message on stderr), 3 an output could not be
 //! written, 130 interrupted.
 //!
@@ -53,6 +53,8 @@ enum Command {
     Trials(cli::trials::TrialsArgs),
     /// Merge the reports of the shards of a study into one.
     Merge(cli::merge::MergeArgs),
+    /// Draw a trial's trace or a study's report as SVG.
+    Plot(cli::plot::PlotArgs),
 }
 
 /// First signal: stop starting trials. Second: exit now.
@@ -80,6 +82,7 @@ fn main() -> ExitCode {
         Command::Trial(args) => cli::trial::run(&args),
         Command::Trials(args) => cli::trials::run(&args, &cli::STOP),
         Command::Merge(args) => cli::merge::run(&args),
+        Command::Plot(args) => cli::plot::run(&args),
     };
     match result {
         Ok((output, outcome)) => {

@@ -28,6 +28,7 @@ use std::time::Instant;
 
 use palpate_belief::{Belief, Evidence, fit::fit_particles};
 use palpate_geometry::math::{Point3, Pose, Real};
+use palpate_geometry::point_cloud::PointCloud;
 use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
 use palpate_planner::Budget;
 use palpate_planner::reach::{
@@ -44,6 +45,7 @@ use crate::report::{
 };
 use crate::scenario::WithdrawPolicy;
 use crate::scoring::{belief_spread, pose_error};
+use crate::trace::{StrategyTrace, StrategyTracer, TracePose, TraceScoring, TrialTrace};
 use crate::world::World;
 
 /// A way of reaching for the object.
@@ -140,6 +142,17 @@ pub fn initial_belief(
     index: usize,
     rng: &mut SeededRng,
 ) -> Result<(Belief, usize), Failure> {
+    fitted_belief(world, testbed, index, rng).map(|(belief, cloud)| (belief, cloud.len()))
+}
+
+/// [`initial_belief`], returning the cloud (world frame, as believed)
+/// rather than its size.
+fn fitted_belief(
+    world: &World,
+    testbed: &Testbed,
+    index: usize,
+    rng: &mut SeededRng,
+) -> Result<(Belief, PointCloud), Failure> {
     let scenario = world.scenario();
     let spec = &scenario.trials[index];
     let centre = scenario.world_from_object() * world.object().centroid();
@@ -166,7 +179,7 @@ pub fn initial_belief(
         .spread(&fit.particles, &world.object().centroid(), rng);
     let belief =
         Belief::from_particles(particles).map_err(|e| failure(TrialStep::Fit)(e.to_string()))?;
-    Ok((belief, cloud_world.len()))
+    Ok((belief, cloud_world))
 }
 
 /// Runs trial `index` (0-based) of the world's scenario with every strategy.
@@ -188,6 +201,21 @@ pub fn run_trial_with_progress(
     seed: u64,
     on_strategy_done: &(dyn Fn(Strategy) + Sync),
 ) -> Result<TrialRecord, TrialError> {
+    run_trial_traced(world, index, seed, on_strategy_done, false).map(|(record, _)| record)
+}
+
+/// [`run_trial_with_progress`], with the trial's trace when `traced`
+/// (`crate::trace`; the record is the same either way).
+///
+/// # Errors
+/// [`TrialError::NoSuchTrial`].
+pub fn run_trial_traced(
+    world: &World,
+    index: usize,
+    seed: u64,
+    on_strategy_done: &(dyn Fn(Strategy) + Sync),
+    traced: bool,
+) -> Result<(TrialRecord, Option<TrialTrace>), TrialError> {
     let scenario = world.scenario();
     let spec = *scenario.trials.get(index).ok_or(TrialError::NoSuchTrial {
         index,
@@ -206,13 +234,22 @@ pub fn run_trial_with_progress(
     let trial_seed = derive_seed(seed, spec.seed);
     let setup = catch_unwind(AssertUnwindSafe(|| setup(world, index, trial_seed)))
         .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))));
+    let mut trace = traced.then(|| TrialTrace::new(world, index + 1, seed));
     let (mut record, belief, truth) = match setup {
-        Ok((setup, belief, truth)) => (record(setup), belief, truth),
+        Ok((setup, belief, truth, cloud)) => {
+            if let Some(trace) = &mut trace {
+                trace.cloud = cloud.points.iter().map(|p| p.coords.into()).collect();
+                trace.scoring = Some(TraceScoring {
+                    true_pose: TracePose::of(&truth),
+                });
+            }
+            (record(setup), belief, truth)
+        }
         Err(f) => {
             for strategy in Strategy::ALL {
                 on_strategy_done(strategy);
             }
-            return Ok(record(Setup::Failed(f)));
+            return Ok((record(Setup::Failed(f)), trace));
         }
     };
 
@@ -221,34 +258,60 @@ pub fn run_trial_with_progress(
     // re-planning strategies differ only by how they plan.
     let strategy_seed = derive_seed(trial_seed, 1);
     for strategy in Strategy::ALL {
-        let run = catch_unwind(AssertUnwindSafe(|| {
-            run_strategy(world, belief.clone(), strategy, strategy_seed, &truth)
+        let tracer = trace
+            .is_some()
+            .then(|| StrategyTracer::new(world, strategy.name()));
+        let (run, strategy_trace) = catch_unwind(AssertUnwindSafe(|| {
+            run_strategy_traced(
+                world,
+                belief.clone(),
+                strategy,
+                strategy_seed,
+                &truth,
+                tracer,
+            )
         }))
-        .unwrap_or_else(|p| StrategyRecord {
-            strategy: strategy.name().into(),
-            end: StrategyEnd::Failed,
-            success: false,
-            quality: 0.0,
-            simulated_secs: 0.0,
-            iterations: vec![failed_iteration(failure(TrialStep::Internal)(
-                panic_detail(p.as_ref()),
-            ))],
+        .unwrap_or_else(|p| {
+            let record = StrategyRecord {
+                strategy: strategy.name().into(),
+                end: StrategyEnd::Failed,
+                success: false,
+                quality: 0.0,
+                simulated_secs: 0.0,
+                iterations: vec![failed_iteration(failure(TrialStep::Internal)(
+                    panic_detail(p.as_ref()),
+                ))],
+            };
+            (record, None)
         });
+        if let Some(trace) = &mut trace {
+            trace
+                .strategies
+                .push(strategy_trace.unwrap_or_else(|| StrategyTrace {
+                    strategy: strategy.name().into(),
+                    iterations: Vec::new(),
+                }));
+        }
         record.strategies.push(run);
         on_strategy_done(strategy);
     }
-    Ok(record)
+    Ok((record, trace))
 }
 
 /// The capture and fit every strategy shares; returns the setup record, the
-/// belief and the true pose (for scoring).
-fn setup(world: &World, index: usize, trial_seed: u64) -> Result<(Setup, Belief, Pose), Failure> {
+/// belief, the true pose (for scoring) and the cloud (for the trace).
+fn setup(
+    world: &World,
+    index: usize,
+    trial_seed: u64,
+) -> Result<(Setup, Belief, Pose, PointCloud), Failure> {
     let scenario = world.scenario();
     let mut rng = seeded_rng(derive_seed(trial_seed, 0));
     let testbed = world
         .new_testbed()
         .map_err(|e| failure(TrialStep::Testbed)(e.to_string()))?;
-    let (belief, cloud_points) = initial_belief(world, &testbed, index, &mut rng)?;
+    let (belief, cloud) = fitted_belief(world, &testbed, index, &mut rng)?;
+    let cloud_points = cloud.len();
     let truth = testbed.true_object_pose();
     let centroid = world.object().centroid();
     let p1 = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng)[0];
@@ -257,7 +320,7 @@ fn setup(world: &World, index: usize, trial_seed: u64) -> Result<(Setup, Belief,
         initial_error: pose_error(&centroid, &p1, &truth),
         belief: belief_spread(&belief, &centroid, &truth),
     };
-    Ok((setup, belief, truth))
+    Ok((setup, belief, truth, cloud))
 }
 
 fn failed_iteration(failure: Failure) -> IterationRecord {
@@ -301,6 +364,8 @@ struct StrategyRun<'a> {
     /// Where the next reach starts: the start configuration, or where a
     /// `retreat` withdrawal left the robot.
     next_start: Vec<Real>,
+    /// Records the run when the trial is traced (observes only).
+    tracer: Option<StrategyTracer>,
 }
 
 /// Runs one strategy from `belief` on a fresh testbed; every failure is in
@@ -313,6 +378,18 @@ pub fn run_strategy(
     seed: u64,
     truth: &Pose,
 ) -> StrategyRecord {
+    run_strategy_traced(world, belief, strategy, seed, truth, None).0
+}
+
+/// [`run_strategy`], recording the run with `tracer` when given.
+fn run_strategy_traced(
+    world: &World,
+    belief: Belief,
+    strategy: Strategy,
+    seed: u64,
+    truth: &Pose,
+    tracer: Option<StrategyTracer>,
+) -> (StrategyRecord, Option<StrategyTrace>) {
     let mut record = StrategyRecord {
         strategy: strategy.name().into(),
         end: StrategyEnd::OutOfIterations,
@@ -335,7 +412,7 @@ pub fn run_strategy(
         Err(f) => {
             record.end = StrategyEnd::Failed;
             record.iterations.push(failed_iteration(f));
-            return record;
+            return (record, tracer.map(StrategyTracer::finish));
         }
     };
     let clock_started = testbed.time_secs();
@@ -350,6 +427,7 @@ pub fn run_strategy(
         quality: 0.0,
         touched: false,
         next_start: world.start().to_vec(),
+        tracer,
     };
     let max_iterations = match strategy {
         Strategy::Single => 1,
@@ -362,6 +440,9 @@ pub fn run_strategy(
             iteration.outcome = IterationOutcome::Failed(f);
             Next::End(StrategyEnd::Failed)
         });
+        if let Some(tracer) = &mut run.tracer {
+            tracer.end(&run.belief, &iteration);
+        }
         record.iterations.push(iteration);
         if let Next::End(end) = next {
             record.end = end;
@@ -371,7 +452,7 @@ pub fn run_strategy(
     record.success = record.end == StrategyEnd::Grasped;
     record.quality = run.quality;
     record.simulated_secs = run.testbed.time_secs() - clock_started;
-    record
+    (record, run.tracer.map(StrategyTracer::finish))
 }
 
 impl StrategyRun<'_> {
@@ -384,6 +465,9 @@ impl StrategyRun<'_> {
         let hypotheses =
             self.belief
                 .hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut self.rng);
+        if let Some(tracer) = &mut self.tracer {
+            tracer.begin(&self.belief, &hypotheses);
+        }
         let covariance = self.belief.covariance_diagonal();
         let started = Instant::now();
         // The goal is the grasp at p1. When it cannot be reached (the
@@ -446,6 +530,9 @@ impl StrategyRun<'_> {
             .testbed
             .execute(&plan.trajectory)
             .map_err(|e| failure(TrialStep::Execute)(e.to_string()))?;
+        if let Some(tracer) = &mut self.tracer {
+            tracer.executed(world, &plan.trajectory, &report.traversed);
+        }
         rec.plan = Some(PlanRecord {
             path_length_rad: path_length(&plan.path),
             duration_secs,

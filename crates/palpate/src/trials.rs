@@ -16,7 +16,8 @@ use rayon::prelude::*;
 use crate::report::{
     NominalQuality, SCHEMA_VERSION, Shard, Summary, Timing, TrialRecord, TrialsReport,
 };
-use crate::trial::{Strategy, TrialError, run_trial_with_progress};
+use crate::trace::TrialTrace;
+use crate::trial::{Strategy, TrialError, run_trial_traced};
 use crate::world::World;
 
 /// Planner seeds the nominal quality is averaged over.
@@ -102,6 +103,9 @@ pub struct RunHooks<'a> {
     pub on_trial_done: &'a (dyn Fn(&TrialRecord) + Sync),
     /// Checked before each trial starts: once set, no new trial starts.
     pub stop: &'a AtomicBool,
+    /// When given, trials are traced (`crate::trace`) and each trace is
+    /// handed here as its trial finishes, before `on_trial_done`.
+    pub on_trace: Option<&'a (dyn Fn(&TrialTrace) + Sync)>,
 }
 
 /// Runs the trials `indices` (0-based) in parallel; returns the records of
@@ -127,7 +131,12 @@ pub fn run_trials(
                 return None;
             }
             let on_strategy = |strategy| (hooks.on_strategy_done)(index + 1, strategy);
-            let record = run_trial_with_progress(world, index, seed, &on_strategy).ok()?;
+            let (record, trace) =
+                run_trial_traced(world, index, seed, &on_strategy, hooks.on_trace.is_some())
+                    .ok()?;
+            if let (Some(on_trace), Some(trace)) = (hooks.on_trace, &trace) {
+                on_trace(trace);
+            }
             (hooks.on_trial_done)(&record);
             Some(record)
         })

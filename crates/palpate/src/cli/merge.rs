@@ -25,7 +25,11 @@ pub struct MergeArgs {
     pub shards: Vec<PathBuf>,
 }
 
-fn load(path: &Path) -> Result<TrialsReport, CliError> {
+/// Reads a report, checking its schema version.
+///
+/// # Errors
+/// [`CliError`] naming the file and what is wrong.
+pub fn load(path: &Path) -> Result<TrialsReport, CliError> {
     let text = read_input(path)?;
     let value: serde_json::Value = serde_json::from_str(&text)
         .map_err(|e| CliError::BadInput(format!("{}: not JSON: {e}", path.display())))?;

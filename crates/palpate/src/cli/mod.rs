@@ -12,6 +12,7 @@ pub mod check;
 pub mod fk;
 pub mod merge;
 pub mod output;
+pub mod plot;
 pub mod progress;
 pub mod quality;
 pub mod trial;

@@ -1,15 +1,16 @@
-//! `palpate trial [--scenario FILE] [--set KEY=VALUE]... [--seed S] N`: runs
-//! trial `N` (1-based, as in Table I) with every strategy and prints its
-//! typed record as JSON (`docs/records.md`): every iteration's outcome,
-//! contacts, plan and scoring. The command to look into one row of the
-//! table.
+//! `palpate trial [--scenario FILE] [--set KEY=VALUE]... [--seed S]
+//! [--trace FILE] N`: runs trial `N` (1-based, as in Table I) with every
+//! strategy and prints its typed record as JSON (`docs/records.md`): every
+//! iteration's outcome, contacts, plan and scoring. The command to look
+//! into one row of the table; `--trace` also writes what happened in
+//! detail (`docs/trace.md`), for `palpate plot`.
 
 use std::path::PathBuf;
 
 use super::progress::Progress;
 use super::trials::{DEFAULT_SCENARIO, load_scenario, parse_trial_list};
 use super::{CliError, Outcome};
-use crate::trial::{Strategy, run_trial_with_progress};
+use crate::trial::{Strategy, run_trial_traced};
 use crate::world::World;
 
 /// The command's arguments.
@@ -24,6 +25,9 @@ pub struct TrialArgs {
     /// Master seed (default: the scenario's `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Write the trial's trace (docs/trace.md) to this file.
+    #[arg(long, value_name = "FILE")]
+    pub trace: Option<PathBuf>,
     /// The trial, 1-based as in Table I.
     pub trial: String,
 }
@@ -53,10 +57,23 @@ pub fn run(args: &TrialArgs) -> Result<(String, Outcome), CliError> {
     let seed = args.seed.unwrap_or(scenario.seed);
     let world = World::from_scenario(scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
     let progress = Progress::new(Strategy::ALL.len() as u64, &format!("trial {}", index + 1));
-    let record = run_trial_with_progress(&world, index, seed, &|_| progress.inc())
-        .map_err(|e| CliError::BadInput(e.to_string()))?;
+    let (record, trace) = run_trial_traced(
+        &world,
+        index,
+        seed,
+        &|_| progress.inc(),
+        args.trace.is_some(),
+    )
+    .map_err(|e| CliError::BadInput(e.to_string()))?;
     progress.finish();
     let json = serde_json::to_string_pretty(&record)
         .map_err(|e| CliError::BadInput(format!("cannot serialise the record: {e}")))?;
-    Ok((json, Outcome::Ok))
+    let mut outcome = Outcome::Ok;
+    if let (Some(path), Some(trace)) = (&args.trace, &trace)
+        && let Err(e) = trace.write(path)
+    {
+        eprintln!("palpate: {e}");
+        outcome = Outcome::OutputFailed;
+    }
+    Ok((json, outcome))
 }

@@ -1,5 +1,5 @@
 //! `palpate trials [--scenario FILE] [--set KEY=VALUE]... [--trials LIST]
-//! [--seed S] [--shard I/N] [--out FILE [--resume]]`: runs the scenario's
+//! [--seed S] [--shard I/N] [--out FILE [--resume]] [--trace DIR]`: runs the scenario's
 //! trials (all, or the 1-based `LIST` such as `1,3,5-8`; with `--shard`, a
 //! deterministic share of them) with every strategy, prints the table in the
 //! layout of the paper's Table I with the summary's statistics and, with
@@ -33,6 +33,7 @@ use crate::fingerprint::scenario_fingerprint;
 use crate::journal::{Journal, JournalHeader};
 use crate::report::{Shard, TrialRecord, TrialsReport};
 use crate::scenario::{Scenario, ScenarioOverride};
+use crate::trace::TrialTrace;
 use crate::trials::{ReportHeader, RunHooks, nominal_quality, run_trials};
 use crate::world::World;
 
@@ -68,6 +69,10 @@ pub struct TrialsArgs {
     /// Finish the interrupted run whose journal is beside `--out`.
     #[arg(long, requires = "out")]
     pub resume: bool,
+    /// Write each trial's trace (docs/trace.md) to `DIR/trial-N.trace.json`
+    /// (the directory is created if missing).
+    #[arg(long, value_name = "DIR")]
+    pub trace: Option<PathBuf>,
 }
 
 impl TrialsArgs {
@@ -83,6 +88,7 @@ impl TrialsArgs {
             shard: None,
             out: None,
             resume: false,
+            trace: None,
         }
     }
 }
@@ -209,6 +215,8 @@ pub struct Prepared {
     pub out: Option<OutputFiles>,
     /// Continue the journal rather than start a new one.
     pub resume: bool,
+    /// Where each trial's trace goes, if anywhere (an existing directory).
+    pub trace_dir: Option<PathBuf>,
 }
 
 /// Checks the arguments and loads the scenario, without running anything.
@@ -254,13 +262,29 @@ pub fn prepare(args: &TrialsArgs) -> Result<Prepared, CliError> {
         shard,
     };
     let indices = header.covered().into_iter().map(|n| n - 1).collect();
+    let trace_dir = args.trace.as_deref().map(trace_directory).transpose()?;
     Ok(Prepared {
         scenario,
         indices,
         header,
         out,
         resume: args.resume,
+        trace_dir,
     })
+}
+
+/// `--trace DIR`, created if missing: it must be (or become) a directory.
+fn trace_directory(dir: &Path) -> Result<PathBuf, CliError> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        CliError::BadInput(format!("--trace {}: not a directory: {e}", dir.display()))
+    })?;
+    Ok(dir.to_path_buf())
+}
+
+/// The file of trial `trial`'s (1-based) trace in `dir`.
+#[must_use]
+pub fn trace_file(dir: &Path, trial: usize) -> PathBuf {
+    dir.join(format!("trial-{trial}.trace.json"))
 }
 
 /// How a run ended.
@@ -285,6 +309,7 @@ pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliErr
         header,
         out,
         resume,
+        trace_dir,
     } = prepared;
     let started = Instant::now();
     let world = World::from_scenario(scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
@@ -313,6 +338,7 @@ pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliErr
         (remaining.len() * crate::trial::Strategy::ALL.len()) as u64,
         "trials",
     );
+    // The first journal or trace write that failed.
     let journal_error = Mutex::new(None::<String>);
     let on_trial_done = |record: &TrialRecord| {
         if let Some(journal) = &journal
@@ -324,10 +350,23 @@ pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliErr
             slot.get_or_insert(e.to_string());
         }
     };
+    let on_trace = |trace: &TrialTrace| {
+        if let Some(dir) = &trace_dir
+            && let Err(e) = trace.write(&trace_file(dir, trace.trial))
+        {
+            let mut slot = journal_error
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            slot.get_or_insert(e);
+        }
+    };
     let hooks = RunHooks {
         on_strategy_done: &|_, _| progress.inc(),
         on_trial_done: &on_trial_done,
         stop,
+        on_trace: trace_dir
+            .is_some()
+            .then_some(&on_trace as &(dyn Fn(&TrialTrace) + Sync)),
     };
     let fresh = run_trials(&world, &remaining, header.seed, &hooks)
         .map_err(|e| CliError::BadInput(e.to_string()))?;

@@ -1,0 +1,396 @@
+//! The trace of one trial: what happened, iteration by iteration, in enough
+//! detail to draw it (`palpate plot`) or replay it: the hypotheses, a
+//! fixed-size subsample of the particles before and after each update, the
+//! planned and the executed trajectories with the palm and fingertip world
+//! positions, the contacts, and once per trial the camera's cloud and,
+//! marked as scoring only, the true pose. The format is versioned
+//! ([`TRACE_FORMAT_VERSION`]) and described in `docs/trace.md`.
+//!
+//! Tracing only observes: it draws no random number, changes no belief and
+//! no record, so a traced trial's record is the untraced one's, bit for bit.
+
+use std::path::Path;
+
+use palpate_belief::Belief;
+use palpate_geometry::math::{Pose, Real};
+use palpate_kinematics::{JointTrajectory, LinkId};
+use serde::{Deserialize, Serialize};
+
+use crate::report::{ContactRecord, IterationRecord};
+use crate::world::World;
+
+/// The value of [`TrialTrace::format`].
+pub const TRACE_FORMAT: &str = "palpate-trace";
+/// The version of the trace format, raised whenever a field changes meaning
+/// or disappears.
+pub const TRACE_FORMAT_VERSION: u32 = 1;
+/// Particles in each subsample of the belief (all of them when the belief
+/// has fewer).
+pub const TRACE_PARTICLES: usize = 200;
+
+/// A pose as a translation and a unit quaternion.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TracePose {
+    /// Translation (m).
+    pub t: [Real; 3],
+    /// Rotation as a unit quaternion `[x, y, z, w]`.
+    pub q: [Real; 4],
+}
+
+impl TracePose {
+    /// The pose's record.
+    #[must_use]
+    pub fn of(pose: &Pose) -> Self {
+        let q = pose.rotation.quaternion().coords;
+        Self {
+            t: pose.translation.vector.into(),
+            q: [q.x, q.y, q.z, q.w],
+        }
+    }
+
+    /// The pose it records.
+    #[must_use]
+    pub fn pose(&self) -> Pose {
+        let [x, y, z, w] = self.q;
+        Pose::from_parts(
+            nalgebra::Translation3::new(self.t[0], self.t[1], self.t[2]),
+            nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(w, x, y, z)),
+        )
+    }
+
+    /// Heading of the pose's x axis in the world's horizontal plane (rad).
+    #[must_use]
+    pub fn yaw(&self) -> Real {
+        let x = self.pose().rotation * nalgebra::Vector3::x();
+        x.y.atan2(x.x)
+    }
+}
+
+/// A link of the hand whose world position the trace follows.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TracedLink {
+    /// The chain (`palm`, `thumb`, `index`, ...).
+    pub chain: String,
+    /// The link's name in the URDF.
+    pub link: String,
+}
+
+/// What only the truth can tell; never seen by the robot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TraceScoring {
+    /// The object's true pose, `world_from_object`.
+    pub true_pose: TracePose,
+}
+
+/// The trace of one trial.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrialTrace {
+    /// Always [`TRACE_FORMAT`].
+    pub format: String,
+    /// [`TRACE_FORMAT_VERSION`].
+    pub format_version: u32,
+    /// The scenario file.
+    pub scenario: String,
+    /// The trial, 1-based.
+    pub trial: usize,
+    /// The run's master seed.
+    pub seed: u64,
+    /// The robot's URDF, as the scenario resolved it (for a replay).
+    pub robot_urdf: String,
+    /// The object's mesh, as the scenario resolved it (for a replay).
+    pub object_mesh: String,
+    /// The actuated joints, in the order of every configuration.
+    pub joint_names: Vec<String>,
+    /// The links whose positions each path holds: the palm, then each
+    /// tactile sensor's link.
+    pub links: Vec<TracedLink>,
+    /// The object's volume centroid in its own frame (m): a particle's
+    /// position on the plots is its pose applied to it.
+    pub object_centroid: [Real; 3],
+    /// The table box: centre and half extents (m, world frame).
+    pub table_centre: [Real; 3],
+    /// Half extents of the table box (m).
+    pub table_half_extents: [Real; 3],
+    /// The camera's cloud in the world frame as the robot believes it (the
+    /// miscalibrated camera pose); empty when the capture failed.
+    pub cloud: Vec<[Real; 3]>,
+    /// Scoring only: `None` when the setup failed before the truth was read.
+    pub scoring: Option<TraceScoring>,
+    /// One per strategy run, in the report's order; empty when the setup
+    /// failed.
+    pub strategies: Vec<StrategyTrace>,
+}
+
+/// The trace of one strategy's run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StrategyTrace {
+    /// The strategy's name (`single`, `regrasp`, ...).
+    pub strategy: String,
+    /// One per iteration, as in the record.
+    pub iterations: Vec<IterationTrace>,
+}
+
+/// The trace of one iteration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IterationTrace {
+    /// The hypotheses `p1..pk` drawn at the iteration's start.
+    pub hypotheses: Vec<TracePose>,
+    /// The hypothesis (1-based) the executed plan went to; `None` when
+    /// nothing was planned.
+    pub goal_hypothesis: Option<usize>,
+    /// The belief at the iteration's start.
+    pub particles_before: ParticleSample,
+    /// The trajectory executed (as planned); `None` when nothing was planned.
+    pub planned: Option<PathTrace>,
+    /// What the robot traversed up to the guard (or to the end).
+    pub executed: Option<PathTrace>,
+    /// The contacts of the iteration, as in the record.
+    pub contacts: Vec<ContactRecord>,
+    /// The belief after the update; `None` when there was none.
+    pub particles_after: Option<ParticleSample>,
+}
+
+/// A fixed-size subsample of a belief: the particles at evenly spaced
+/// indices (no random draw), each with its weight in the whole belief.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParticleSample {
+    /// Particles in the whole belief.
+    pub count: usize,
+    /// The whole belief's effective sample size.
+    pub ess: Real,
+    /// Index in the belief of each particle kept.
+    pub indices: Vec<usize>,
+    /// Their poses, `world_from_object`.
+    pub poses: Vec<TracePose>,
+    /// Their normalised weights in the whole belief (summing to 1 over all
+    /// `count` particles, not over the subsample).
+    pub weights: Vec<Real>,
+}
+
+impl ParticleSample {
+    /// [`TRACE_PARTICLES`] particles of `belief` at evenly spaced indices.
+    #[must_use]
+    pub fn of(belief: &Belief) -> Self {
+        let count = belief.len();
+        let kept = count.min(TRACE_PARTICLES);
+        let indices: Vec<usize> = (0..kept).map(|k| k * count / kept.max(1)).collect();
+        let weights = belief.normalized_weights();
+        Self {
+            count,
+            ess: belief.effective_sample_size(),
+            poses: indices
+                .iter()
+                .map(|&i| TracePose::of(&belief.poses()[i]))
+                .collect(),
+            weights: indices.iter().map(|&i| weights[i]).collect(),
+            indices,
+        }
+    }
+}
+
+/// A timed path in joint space with the world positions of the traced links.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathTrace {
+    /// Time of each configuration (s, trajectory time).
+    pub times_secs: Vec<Real>,
+    /// The configurations (rad, the order of `joint_names`).
+    pub configurations: Vec<Vec<Real>>,
+    /// For each traced link (the order of `links`), its world position at
+    /// each configuration (m).
+    pub link_positions: Vec<Vec<[Real; 3]>>,
+}
+
+impl PathTrace {
+    fn new(
+        world: &World,
+        links: &[LinkId],
+        times: Vec<Real>,
+        configurations: Vec<Vec<Real>>,
+    ) -> Self {
+        let model = world.model();
+        let mut scratch = model.new_scratch();
+        let mut link_positions = vec![Vec::with_capacity(configurations.len()); links.len()];
+        for q in &configurations {
+            // The configurations are the planner's or the testbed's, finite
+            // and of the model's size; a failure leaves a gap, never a panic.
+            if model.forward_kinematics(q, &mut scratch).is_err() {
+                continue;
+            }
+            for (positions, &link) in link_positions.iter_mut().zip(links) {
+                positions.push(scratch.world_from_link(link).translation.vector.into());
+            }
+        }
+        Self {
+            times_secs: times,
+            configurations,
+            link_positions,
+        }
+    }
+}
+
+/// The links a trace follows: the planner's palm link, then each sensor's.
+fn traced_links(world: &World) -> Vec<TracedLink> {
+    let scenario = world.scenario();
+    std::iter::once(TracedLink {
+        chain: "palm".into(),
+        link: scenario.planner.palm_link.clone(),
+    })
+    .chain(scenario.observation.sensors.iter().map(|s| TracedLink {
+        chain: s.chain.clone(),
+        link: s.link.clone(),
+    }))
+    .collect()
+}
+
+impl TrialTrace {
+    /// The trace of trial `trial` (1-based) before anything ran: the
+    /// header, no cloud, no truth, no strategy.
+    #[must_use]
+    pub fn new(world: &World, trial: usize, seed: u64) -> Self {
+        let scenario = world.scenario();
+        Self {
+            format: TRACE_FORMAT.into(),
+            format_version: TRACE_FORMAT_VERSION,
+            scenario: scenario.source.display().to_string(),
+            trial,
+            seed,
+            robot_urdf: scenario.robot.urdf.display().to_string(),
+            object_mesh: scenario.object.mesh.display().to_string(),
+            joint_names: world.model().joint_names().to_vec(),
+            links: traced_links(world),
+            object_centroid: world.object().centroid().coords.into(),
+            table_centre: scenario.table.centre,
+            table_half_extents: scenario.table.half_extents,
+            cloud: Vec::new(),
+            scoring: None,
+            strategies: Vec::new(),
+        }
+    }
+
+    /// Writes the trace as compact JSON.
+    ///
+    /// # Errors
+    /// The file's name and what the system said.
+    pub fn write(&self, path: &Path) -> Result<(), String> {
+        let json = serde_json::to_string(self)
+            .map_err(|e| format!("{}: cannot serialise the trace: {e}", path.display()))?;
+        std::fs::write(path, json).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+    }
+
+    /// Reads a trace, checking its format and version.
+    ///
+    /// # Errors
+    /// The file's name and what is wrong (serde names the field and the
+    /// line).
+    pub fn read(path: &Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    /// Parses a trace from JSON text, checking its format and version.
+    ///
+    /// # Errors
+    /// What is wrong (the field and the line, or the format).
+    pub fn parse(text: &str) -> Result<Self, String> {
+        #[derive(Deserialize)]
+        struct Header {
+            format: Option<String>,
+            format_version: Option<u32>,
+        }
+        let header: Header = serde_json::from_str(text).map_err(|e| format!("not a trace: {e}"))?;
+        if header.format.as_deref() != Some(TRACE_FORMAT) {
+            return Err(format!("not a trace: `format` is not \"{TRACE_FORMAT}\""));
+        }
+        if header.format_version != Some(TRACE_FORMAT_VERSION) {
+            return Err(format!(
+                "`format_version` is {:?}; this palpate reads version {TRACE_FORMAT_VERSION}",
+                header.format_version
+            ));
+        }
+        let mut deserializer = serde_json::Deserializer::from_str(text);
+        serde_path_to_error::deserialize(&mut deserializer)
+            .map_err(|e| format!("malformed trace: field `{}`: {}", e.path(), e.inner()))
+    }
+}
+
+/// Records one strategy's run as it goes; [`crate::trial`] calls it at a
+/// few points of the loop.
+pub(crate) struct StrategyTracer {
+    links: Vec<LinkId>,
+    trace: StrategyTrace,
+}
+
+impl StrategyTracer {
+    pub(crate) fn new(world: &World, strategy: &str) -> Self {
+        let model = world.model();
+        Self {
+            links: traced_links(world)
+                .iter()
+                .filter_map(|l| model.link_index(&l.link))
+                .collect(),
+            trace: StrategyTrace {
+                strategy: strategy.into(),
+                iterations: Vec::new(),
+            },
+        }
+    }
+
+    /// An iteration starts from `belief` with these hypotheses.
+    pub(crate) fn begin(&mut self, belief: &Belief, hypotheses: &[Pose]) {
+        self.trace.iterations.push(IterationTrace {
+            hypotheses: hypotheses.iter().map(TracePose::of).collect(),
+            goal_hypothesis: None,
+            particles_before: ParticleSample::of(belief),
+            planned: None,
+            executed: None,
+            contacts: Vec::new(),
+            particles_after: None,
+        });
+    }
+
+    /// The trajectory about to be executed and what was traversed of it.
+    pub(crate) fn executed(
+        &mut self,
+        world: &World,
+        planned: &JointTrajectory,
+        traversed: &[(Real, Vec<Real>)],
+    ) {
+        let links = &self.links;
+        if let Some(it) = self.trace.iterations.last_mut() {
+            it.planned = Some(PathTrace::new(
+                world,
+                links,
+                planned.times_secs.clone(),
+                planned.configurations.clone(),
+            ));
+            it.executed = Some(PathTrace::new(
+                world,
+                links,
+                traversed.iter().map(|(t, _)| *t).collect(),
+                traversed.iter().map(|(_, q)| q.clone()).collect(),
+            ));
+        }
+    }
+
+    /// The iteration ended with this record and this belief.
+    pub(crate) fn end(&mut self, belief: &Belief, rec: &IterationRecord) {
+        if let Some(it) = self.trace.iterations.last_mut() {
+            it.goal_hypothesis = rec.goal_hypothesis;
+            it.contacts.clone_from(&rec.contacts);
+            it.particles_after = rec.update.map(|_| ParticleSample::of(belief));
+        }
+    }
+
+    pub(crate) fn finish(self) -> StrategyTrace {
+        self.trace
+    }
+}
