@@ -14,7 +14,7 @@ use std::sync::atomic::AtomicBool;
 use palpate::cli::Outcome;
 use palpate::cli::plot::{PlotArgs, run as plot};
 use palpate::cli::trials::{TrialsArgs, run, trace_file};
-use palpate::plot::{REPORT_PANELS, iteration_title};
+use palpate::plot::{CLOUD_POINTS, REPORT_PANELS, iteration_title};
 use palpate::report::{Setup, TrialsReport};
 use palpate::trace::{TRACE_FORMAT_VERSION, TRACE_PARTICLES, TrialTrace};
 use palpate::trial::run_trial;
@@ -177,7 +177,11 @@ fn traces_read_back_change_nothing_and_plot() {
             );
         }
         let first = &drawn[0].1;
-        assert_eq!(count(first, "camera cloud"), Some(cloud_points));
+        let stride = cloud_points.div_ceil(CLOUD_POINTS);
+        assert_eq!(
+            count(first, "camera cloud"),
+            Some(cloud_points.div_ceil(stride))
+        );
     }
 
     let svg = plot_to(&dir.join("report.json"), dir.join("report.svg"));

@@ -6,9 +6,11 @@
 //!   yaw (before the update, and after it when there was one), the
 //!   hypotheses with the goal, the true pose (scoring only), the palm and
 //!   fingertip paths (planned, dashed; executed, solid), the contacts with
-//!   their normals, and in each run's first panel the camera's cloud.
+//!   their normals, and in each run's first panel the camera's cloud (at
+//!   most [`CLOUD_POINTS`] of it).
 //! - [`report_figure`]: success against the initial error per strategy with
-//!   95% Wilson bands, the histograms of iterations per strategy, and the
+//!   95% Wilson bands (equal bins between the smallest and the largest
+//!   error), the histograms of iterations per strategy, and the
 //!   goal error against the number of tactile updates before the iteration.
 
 use palpate_plot::{Bar, Figure, Layer, Mark, Panel, Range, Shape};
@@ -26,6 +28,8 @@ const YAW_TICK_M: f64 = 0.012;
 const NORMAL_ARROW_M: f64 = 0.025;
 /// Margin around the belief and the truth on a map (m).
 const MAP_MARGIN_M: f64 = 0.05;
+/// Most cloud points drawn on a map (every n-th point of the cloud).
+pub const CLOUD_POINTS: usize = 2_000;
 
 fn strategy_colour(k: usize) -> &'static str {
     STRATEGY_COLOURS[k % STRATEGY_COLOURS.len()]
@@ -48,6 +52,7 @@ pub fn trace_figure(trace: &TrialTrace, strategies: &[String]) -> Figure {
         ),
         3,
     );
+    figure.shared_legend = true;
     for run in &trace.strategies {
         if !strategies.is_empty() && !strategies.contains(&run.strategy) {
             continue;
@@ -160,11 +165,17 @@ fn iteration_panel(trace: &TrialTrace, strategy: &str, k: usize, it: &IterationT
     let (x_range, y_range) = map_ranges(trace, it);
     let mut layers = Vec::new();
     if k == 0 && !trace.cloud.is_empty() {
+        let stride = trace.cloud.len().div_ceil(CLOUD_POINTS);
         layers.push(Layer::new(
             "camera cloud",
             "#c7c7c7",
             Mark::Points {
-                points: trace.cloud.iter().map(|p| [p[0], p[1]]).collect(),
+                points: trace
+                    .cloud
+                    .iter()
+                    .step_by(stride)
+                    .map(|p| [p[0], p[1]])
+                    .collect(),
                 radius: 0.8,
                 shape: Shape::Circle,
                 opacity: Vec::new(),
@@ -336,10 +347,17 @@ fn success_panel(report: &TrialsReport) -> Panel {
         .iter()
         .filter_map(|t| t.initial_error().map(|e| 100.0 * e.linear_m))
         .collect();
-    let hi = errors.iter().copied().fold(0.0, f64::max);
-    let hi = if hi > 0.0 { hi * (1.0 + 1e-9) } else { 1.0 };
+    let lo = errors.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = errors.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let (lo, hi) = if lo < hi {
+        (lo, hi)
+    } else if lo.is_finite() {
+        (lo - 0.5, lo + 0.5)
+    } else {
+        (0.0, 1.0)
+    };
     let edges: Vec<f64> = (0..=ERROR_BINS)
-        .map(|k| hi * k as f64 / ERROR_BINS as f64)
+        .map(|k| lo + (hi - lo) * k as f64 / ERROR_BINS as f64)
         .collect();
     let mut layers = Vec::new();
     for (s, name) in report.strategies.iter().enumerate() {
@@ -394,8 +412,14 @@ fn success_panel(report: &TrialsReport) -> Panel {
         title: REPORT_PANELS[0].into(),
         x_label: format!("initial error of p1 at the centroid (cm, {ERROR_BINS} bins)"),
         y_label: "success rate".into(),
-        x_range: Some(Range { lo: 0.0, hi }),
-        y_range: Some(Range { lo: 0.0, hi: 1.05 }),
+        x_range: Some(Range {
+            lo: lo - 0.02 * (hi - lo),
+            hi: hi + 0.02 * (hi - lo),
+        }),
+        y_range: Some(Range {
+            lo: -0.02,
+            hi: 1.05,
+        }),
         equal_aspect: false,
         layers,
     }

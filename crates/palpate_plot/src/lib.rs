@@ -200,6 +200,9 @@ pub struct Figure {
     pub panel_width: f64,
     /// Height of one panel (px).
     pub panel_height: f64,
+    /// One legend for the whole figure, in a row under its title (every
+    /// distinct label and colour of its panels), instead of one per panel.
+    pub shared_legend: bool,
     /// The panels.
     pub panels: Vec<Panel>,
 }
@@ -213,8 +216,22 @@ impl Figure {
             columns: columns.max(1),
             panel_width: 420.0,
             panel_height: 360.0,
+            shared_legend: false,
             panels: Vec::new(),
         }
+    }
+
+    /// Every distinct (label, colour) of the panels' layers, in order of
+    /// appearance, empty labels left out.
+    fn legend_entries(&self) -> Vec<(&str, &str)> {
+        let mut entries: Vec<(&str, &str)> = Vec::new();
+        for layer in self.panels.iter().flat_map(|p| &p.layers) {
+            let entry = (layer.label.as_str(), layer.colour.as_str());
+            if !entry.0.is_empty() && !entries.contains(&entry) {
+                entries.push(entry);
+            }
+        }
+        entries
     }
 
     /// The figure as an SVG document.
@@ -222,8 +239,26 @@ impl Figure {
     pub fn to_svg(&self) -> String {
         let columns = self.columns.max(1);
         let rows = self.panels.len().div_ceil(columns).max(1);
-        let header = if self.title.is_empty() { 0.0 } else { 30.0 };
         let width = self.panel_width * columns as f64;
+        let entries = if self.shared_legend {
+            self.legend_entries()
+        } else {
+            Vec::new()
+        };
+        // Legend entries laid out left to right, wrapping at the width.
+        let mut placed = Vec::with_capacity(entries.len());
+        let (mut x, mut row) = (10.0, 0.0_f64);
+        for (label, colour) in &entries {
+            let w = 26.0 + 6.2 * label.chars().count() as f64;
+            if x + w > width && x > 10.0 {
+                (x, row) = (10.0, row + 1.0);
+            }
+            placed.push((x, row, *label, *colour));
+            x += w;
+        }
+        let title_height = if self.title.is_empty() { 0.0 } else { 30.0 };
+        let legend_rows = placed.last().map_or(0.0, |p| p.1 + 1.0);
+        let header = title_height + 16.0 * legend_rows;
         let height = header + self.panel_height * rows as f64;
         let mut svg = String::new();
         let _ = writeln!(
@@ -242,10 +277,34 @@ impl Figure {
                 escape(&self.title)
             );
         }
+        if !placed.is_empty() {
+            svg.push_str("<g class=\"legend\">\n");
+            for (x, row, label, colour) in placed {
+                let y = title_height + 12.0 + 16.0 * row;
+                let _ = writeln!(
+                    svg,
+                    r#"<rect x="{x:.1}" y="{:.1}" width="12" height="8" fill="{}"/><text x="{:.1}" y="{y:.1}">{}</text>"#,
+                    y - 8.0,
+                    escape(colour),
+                    x + 16.0,
+                    escape(label)
+                );
+            }
+            svg.push_str("</g>\n");
+        }
         for (i, panel) in self.panels.iter().enumerate() {
             let x0 = self.panel_width * (i % columns) as f64;
             let y0 = header + self.panel_height * (i / columns) as f64;
-            panel.render(&mut svg, i, x0, y0, self.panel_width, self.panel_height);
+            let legend = !self.shared_legend;
+            panel.render(
+                &mut svg,
+                i,
+                x0,
+                y0,
+                self.panel_width,
+                self.panel_height,
+                legend,
+            );
         }
         svg.push_str("</svg>\n");
         svg
@@ -304,7 +363,17 @@ impl Panel {
         (x, y)
     }
 
-    fn render(&self, svg: &mut String, index: usize, x0: f64, y0: f64, w: f64, h: f64) {
+    #[allow(clippy::too_many_arguments)]
+    fn render(
+        &self,
+        svg: &mut String,
+        index: usize,
+        x0: f64,
+        y0: f64,
+        w: f64,
+        h: f64,
+        legend: bool,
+    ) {
         let [ml, mr, mt, mb] = MARGIN;
         let (width, height) = (w - ml - mr, h - mt - mb);
         let (x, y) = self.ranges(width, height);
@@ -339,7 +408,9 @@ impl Panel {
             draw_layer(svg, layer, &frame);
         }
         svg.push_str("</g>\n");
-        self.legend(svg, &frame);
+        if legend {
+            self.legend(svg, &frame);
+        }
         let _ = writeln!(
             svg,
             r#"<rect x="{:.1}" y="{:.1}" width="{width:.1}" height="{height:.1}" fill="none" stroke="black"/>"#,
@@ -752,6 +823,33 @@ mod tests {
             ]
         );
         assert_eq!(svg.matches("<circle").count(), 2);
+    }
+
+    #[test]
+    fn a_shared_legend_lists_each_entry_once() {
+        let layer = |label: &str| {
+            Layer::new(
+                label,
+                "red",
+                Mark::Points {
+                    points: vec![[0.0, 0.0]],
+                    radius: 1.0,
+                    shape: Shape::Circle,
+                    opacity: Vec::new(),
+                },
+            )
+        };
+        let mut figure = Figure::new("shared", 2);
+        figure.shared_legend = true;
+        for _ in 0..2 {
+            figure.panels.push(Panel {
+                layers: vec![layer("dots"), layer("")],
+                ..Panel::default()
+            });
+        }
+        let svg = figure.to_svg();
+        assert_eq!(svg.matches(">dots</text>").count(), 1, "{svg}");
+        assert_eq!(svg.matches("class=\"legend\"").count(), 1);
     }
 
     #[test]
