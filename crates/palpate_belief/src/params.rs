@@ -2,6 +2,18 @@
 
 use crate::error::BeliefError;
 
+/// Largest accepted [`BeliefParams::particles`]: 100 times the authors'
+/// 10,000. A trial's memory and time grow linearly in N (particles, their
+/// weights and the per-particle likelihoods of an update), so a bound keeps
+/// a mistyped count an error instead of an allocation failure that aborts
+/// the process; larger sets buy nothing here (docs/scenarios.md).
+pub const MAX_PARTICLES: usize = 1_000_000;
+
+/// Largest accepted [`BeliefParams::update_max_configurations`] and
+/// [`BeliefParams::mode_starts`]: both multiply the cost of an update by
+/// their value.
+pub const MAX_PER_UPDATE: usize = 10_000;
+
 /// Parameters of the particle belief, its update, resampling and hypotheses.
 ///
 /// Unknown fields are an error; missing fields take the defaults stated on
@@ -11,10 +23,12 @@ use crate::error::BeliefError;
 pub struct BeliefParams {
     /// Number of particles N. Default 10000, the authors' default (docs/authors.md).
     /// A scenario may use fewer (e.g. 2000-5000) to keep a trial's update and
-    /// fit short; the update is linear in N.
+    /// fit short; the update is linear in N. At least 1, at most
+    /// [`MAX_PARTICLES`] (1,000,000).
     pub particles: usize,
     /// Number of planning hypotheses k (p1 = density maximum, p2..k drawn by
-    /// weight). Default 5, the authors' value.
+    /// weight). Default 5, the authors' value. At least 1, at most
+    /// `particles` (they are drawn from the particles).
     pub hypotheses: usize,
     /// Roughening: after a resampling, every particle is perturbed by a
     /// zero-mean Gaussian whose standard deviation per tangent component is
@@ -44,7 +58,7 @@ pub struct BeliefParams {
     pub update_spacing_m: f64,
     /// At most this many traversed configurations contribute readings
     /// (evenly thinned after the spacing rule; the stop is always kept).
-    /// Default 100.
+    /// Default 100. At least 1, at most [`MAX_PER_UPDATE`] (10,000).
     pub update_max_configurations: usize,
     /// The penetration test sweeps the robot through the traversed
     /// configurations at this spacing (m, same rule as `update_spacing_m`;
@@ -155,8 +169,22 @@ impl BeliefParams {
         if self.particles == 0 {
             return bad("particles", 0.0, "must be at least 1");
         }
+        if self.particles > MAX_PARTICLES {
+            return bad(
+                "particles",
+                self.particles as f64,
+                "must be at most 1000000 (MAX_PARTICLES: memory and time grow linearly in N)",
+            );
+        }
         if self.hypotheses == 0 {
             return bad("hypotheses", 0.0, "must be at least 1");
+        }
+        if self.hypotheses > self.particles {
+            return bad(
+                "hypotheses",
+                self.hypotheses as f64,
+                "must be at most `particles` (the hypotheses are drawn from the particles)",
+            );
         }
         if !finite_nonneg(self.jitter_scale) {
             return bad("jitter_scale", self.jitter_scale, "must be finite and >= 0");
@@ -198,6 +226,13 @@ impl BeliefParams {
         }
         if self.update_max_configurations == 0 {
             return bad("update_max_configurations", 0.0, "must be at least 1");
+        }
+        if self.update_max_configurations > MAX_PER_UPDATE {
+            return bad(
+                "update_max_configurations",
+                self.update_max_configurations as f64,
+                "must be at most 10000 (MAX_PER_UPDATE)",
+            );
         }
         if !finite_nonneg(self.sweep_spacing_m) {
             return bad(
@@ -274,6 +309,13 @@ impl BeliefParams {
         if self.mode_starts == 0 {
             return bad("mode_starts", 0.0, "must be at least 1");
         }
+        if self.mode_starts > MAX_PER_UPDATE {
+            return bad(
+                "mode_starts",
+                self.mode_starts as f64,
+                "must be at most 10000 (MAX_PER_UPDATE)",
+            );
+        }
         Ok(())
     }
 }
@@ -294,6 +336,28 @@ mod tests {
         assert_eq!(params.jitter_scale, BeliefParams::default().jitter_scale);
         let err = toml::from_str::<BeliefParams>("particels = 2000").unwrap_err();
         assert!(err.to_string().contains("particels"), "{err}");
+    }
+
+    #[test]
+    fn particle_count_is_bounded_and_hypotheses_fit_in_it() {
+        let with = |particles, hypotheses| {
+            BeliefParams {
+                particles,
+                hypotheses,
+                ..BeliefParams::default()
+            }
+            .validate()
+            .map_err(|e| e.to_string())
+        };
+        assert!(with(MAX_PARTICLES, 5).is_ok());
+        let huge = with(200_000_000, 5).unwrap_err();
+        assert!(
+            huge.contains("particles") && huge.contains("at most"),
+            "{huge}"
+        );
+        let too_many = with(10, 11).unwrap_err();
+        assert!(too_many.contains("hypotheses"), "{too_many}");
+        assert!(with(10, 10).is_ok());
     }
 
     #[test]

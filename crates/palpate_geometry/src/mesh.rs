@@ -34,6 +34,15 @@ pub enum MeshError {
     },
 }
 
+/// The mesh file formats palpate reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MeshFormat {
+    /// Wavefront OBJ (text).
+    Obj,
+    /// STL, ASCII or binary.
+    Stl,
+}
+
 /// An indexed triangle mesh, counter-clockwise faces seen from outside.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TriangleMesh {
@@ -80,27 +89,46 @@ impl TriangleMesh {
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
-        let mesh = match ext.as_deref() {
-            Some("obj") => Self::load_obj(path)?,
-            Some("stl") => Self::load_stl(path)?,
+        let format = match ext.as_deref() {
+            Some("obj") => MeshFormat::Obj,
+            Some("stl") => MeshFormat::Stl,
             _ => {
                 return Err(MeshError::UnsupportedFormat {
                     path: path.to_path_buf(),
                 });
             }
         };
-        mesh.validate(path)?;
+        let bytes = std::fs::read(path).map_err(|e| MeshError::Read {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        Self::from_bytes(&bytes, format, path)
+    }
+
+    /// Parses and checks a mesh held in memory (what [`Self::load`] does
+    /// after reading the file; the fuzz targets call it directly). `origin`
+    /// names the file in errors; an OBJ's material libraries are not read.
+    pub fn from_bytes(bytes: &[u8], format: MeshFormat, origin: &Path) -> Result<Self, MeshError> {
+        let mesh = match format {
+            MeshFormat::Obj => Self::parse_obj(bytes, origin)?,
+            MeshFormat::Stl => Self::parse_stl(bytes, origin)?,
+        };
+        mesh.validate(origin)?;
         Ok(mesh)
     }
 
-    fn load_obj(path: &Path) -> Result<Self, MeshError> {
+    fn parse_obj(bytes: &[u8], origin: &Path) -> Result<Self, MeshError> {
         let options = tobj::LoadOptions {
             triangulate: true,
             single_index: true,
             ..Default::default()
         };
-        let (models, _) = tobj::load_obj(path, &options).map_err(|e| MeshError::Read {
-            path: path.to_path_buf(),
+        // Materials are never used: a missing library is no error.
+        let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(bytes), &options, |_| {
+            Err(tobj::LoadError::OpenFileFailed)
+        })
+        .map_err(|e| MeshError::Read {
+            path: origin.to_path_buf(),
             reason: e.to_string(),
         })?;
         let mut mesh = Self {
@@ -127,13 +155,12 @@ impl TriangleMesh {
         Ok(mesh)
     }
 
-    fn load_stl(path: &Path) -> Result<Self, MeshError> {
-        let read_err = |reason: String| MeshError::Read {
-            path: path.to_path_buf(),
-            reason,
-        };
-        let mut file = std::fs::File::open(path).map_err(|e| read_err(e.to_string()))?;
-        let stl = stl_io::read_stl(&mut file).map_err(|e| read_err(e.to_string()))?;
+    fn parse_stl(bytes: &[u8], origin: &Path) -> Result<Self, MeshError> {
+        let stl =
+            stl_io::read_stl(&mut std::io::Cursor::new(bytes)).map_err(|e| MeshError::Read {
+                path: origin.to_path_buf(),
+                reason: e.to_string(),
+            })?;
         Ok(Self {
             vertices: stl
                 .vertices

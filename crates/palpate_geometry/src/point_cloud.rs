@@ -115,13 +115,18 @@ impl PointCloud {
     /// Reads the `vertex` element's x, y, z (float or double) of a PLY file,
     /// ASCII or binary. Other elements and properties are ignored.
     pub fn read_ply(path: &Path) -> Result<Self, PointCloudError> {
-        let io = |e: std::io::Error| PointCloudError::Io {
+        let bytes = std::fs::read(path).map_err(|e| PointCloudError::Io {
             path: path.to_path_buf(),
             reason: e.to_string(),
-        };
-        let mut file = std::io::BufReader::new(std::fs::File::open(path).map_err(io)?);
+        })?;
+        Self::from_ply_bytes(&bytes, path)
+    }
+
+    /// [`Self::read_ply`] of a file held in memory; `path` names it in
+    /// errors (the fuzz targets call it directly).
+    pub fn from_ply_bytes(bytes: &[u8], path: &Path) -> Result<Self, PointCloudError> {
         let ply = ply_rs_bw::parser::Parser::<DefaultElement>::new()
-            .read_ply(&mut file)
+            .read_ply(&mut std::io::Cursor::new(bytes))
             .map_err(|e| PointCloudError::Io {
                 path: path.to_path_buf(),
                 reason: e.to_string(),

@@ -144,22 +144,8 @@ pub fn affine_rank<const D: usize>(points: &[[f64; D]]) -> usize {
 /// [`HullError::LowerDimensional`] when the affine rank is below `D`,
 /// [`HullError::Numerical`] if rounding breaks the construction.
 pub fn convex_hull<const D: usize>(points: &[[f64; D]]) -> Result<Hull<D>, HullError> {
-    if let Some(index) = points.iter().position(|p| p.iter().any(|x| !x.is_finite())) {
-        return Err(HullError::NonFinite { index });
-    }
-    let affine_rank = affine_rank(points);
-    if affine_rank < D {
-        return Err(HullError::LowerDimensional {
-            affine_rank,
-            dim: D,
-        });
-    }
-    let scale = points
-        .iter()
-        .flat_map(|p| p.iter())
-        .fold(0.0_f64, |m, x| m.max(x.abs()));
-    let tolerance = REL_TOLERANCE * scale.max(f64::MIN_POSITIVE);
-    let mut builder = Builder::new(points, tolerance)?;
+    let tolerance = checked_tolerance(points)?;
+    let mut builder = Builder::new(points, tolerance, None)?;
     builder.run()?;
     Ok(Hull {
         facets: builder
@@ -174,6 +160,123 @@ pub fn convex_hull<const D: usize>(points: &[[f64; D]]) -> Result<Hull<D>, HullE
             .collect(),
         tolerance,
     })
+}
+
+/// Checks that `points` are finite and span `D` dimensions; returns the
+/// tolerance of the "above a facet" test.
+fn checked_tolerance<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullError> {
+    if let Some(index) = points.iter().position(|p| p.iter().any(|x| !x.is_finite())) {
+        return Err(HullError::NonFinite { index });
+    }
+    let affine_rank = affine_rank(points);
+    if affine_rank < D {
+        return Err(HullError::LowerDimensional {
+            affine_rank,
+            dim: D,
+        });
+    }
+    let scale = points
+        .iter()
+        .flat_map(|p| p.iter())
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
+    Ok(REL_TOLERANCE * scale.max(f64::MIN_POSITIVE))
+}
+
+/// Facets whose supporting value is checked per round of
+/// [`min_facet_support`] before the points they miss are added: more
+/// rounds are cheaper than more points.
+const SUPPORT_BATCH: usize = 8;
+
+/// `min_u max_i <p_i, u>` over the outward unit normals `u` of the facets of
+/// the hull of `points`: for an origin inside the hull, the radius of the
+/// largest ball about the origin inside it (the Ferrari-Canny epsilon of
+/// wrenches); negative or about 0 when the origin is outside or on it.
+///
+/// The hull of every point is never built. The value is the minimum over
+/// the facets near the origin only, so the hull of a subset `S` is grown
+/// lazily (Quickhull, one point at a time): start from the initial simplex
+/// and the extreme points along each axis; take the facets of the hull of
+/// `S` nearest the origin, and for each the largest projection of ANY point
+/// on its normal (its support value); a facet some point lies beyond (by
+/// more than [`Hull::tolerance`]) gets that point added to `S`. When the
+/// nearest facets all support every point, the smallest support value is
+/// the answer: the hull of `S` lies inside the full hull, so the full
+/// hull's minimum is no less than the nearest facet's offset, and that
+/// facet supports the full hull, so its minimum is no more. The cost is
+/// that of the hull of the few points near the minimum, plus one pass over
+/// all points per facet checked: near-linear in the number of points where
+/// [`convex_hull`] of thousands of 6-D points is out of reach.
+///
+/// # Errors
+/// As [`convex_hull`].
+pub fn min_facet_support<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullError> {
+    let tolerance = checked_tolerance(points)?;
+    let mut seeds: Vec<usize> = (0..D)
+        .flat_map(|k| {
+            let extreme = |sign: f64| {
+                (0..points.len())
+                    .max_by(|&a, &b| (sign * points[a][k]).total_cmp(&(sign * points[b][k])))
+                    .unwrap_or(0)
+            };
+            [extreme(1.0), extreme(-1.0)]
+        })
+        .collect();
+    seeds.sort_unstable();
+    seeds.dedup();
+    let mut builder = Builder::new(points, tolerance, Some(&seeds))?;
+    builder.run()?;
+    let mut added = vec![false; points.len()];
+    for &p in seeds.iter().chain(&builder.simplex) {
+        added[p] = true;
+    }
+    // Each facet's support value, computed once: alive facets never change.
+    let mut support: Vec<Option<(usize, f64)>> = Vec::new();
+    loop {
+        let mut order: Vec<usize> = (0..builder.facets.len())
+            .filter(|&f| builder.facets[f].alive)
+            .collect();
+        order.sort_unstable_by(|&a, &b| {
+            builder.facets[a]
+                .offset
+                .total_cmp(&builder.facets[b].offset)
+        });
+        support.resize(builder.facets.len(), None);
+        let mut best = f64::INFINITY;
+        let mut missed = 0;
+        for f in order {
+            let facet = &builder.facets[f];
+            if facet.offset >= best || missed == SUPPORT_BATCH {
+                break;
+            }
+            let (farthest, value) =
+                *support[f].get_or_insert_with(|| farthest_along(points, &facet.normal));
+            best = best.min(value);
+            // A point already added cannot be beyond a facet of a hull that
+            // holds it, except by rounding: it is not added twice.
+            if value - facet.offset > tolerance && !added[farthest] {
+                added[farthest] = true;
+                builder.facets[f].outside.push(farthest);
+                missed += 1;
+            }
+        }
+        if missed == 0 {
+            return Ok(best);
+        }
+        builder.run()?;
+    }
+}
+
+/// The index of the point with the largest projection on `direction`, and
+/// that projection.
+fn farthest_along<const D: usize>(points: &[[f64; D]], direction: &[f64; D]) -> (usize, f64) {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (i, dot(p, direction)))
+        .fold(
+            (0, f64::NEG_INFINITY),
+            |best, x| if x.1 > best.1 { x } else { best },
+        )
 }
 
 /// A facet under construction, with its adjacency and outside set.
@@ -228,6 +331,8 @@ impl Hasher for RidgeHasher {
 
 struct Builder<'a, const D: usize> {
     points: &'a [[f64; D]],
+    /// The vertices of the initial simplex.
+    simplex: Vec<usize>,
     facets: Vec<WorkFacet<D>>,
     interior: [f64; D],
     tolerance: f64,
@@ -241,8 +346,14 @@ struct Builder<'a, const D: usize> {
 }
 
 impl<'a, const D: usize> Builder<'a, D> {
-    /// The initial simplex and the first outside sets.
-    fn new(points: &'a [[f64; D]], tolerance: f64) -> Result<Self, HullError> {
+    /// The initial simplex and the first outside sets: of every point, or
+    /// of `candidates` only (the others are not part of the hull until they
+    /// are given to a facet's outside set).
+    fn new(
+        points: &'a [[f64; D]],
+        tolerance: f64,
+        candidates: Option<&[usize]>,
+    ) -> Result<Self, HullError> {
         let simplex = initial_simplex(points, tolerance)?;
         let mut interior = [0.0; D];
         for &v in &simplex {
@@ -252,6 +363,7 @@ impl<'a, const D: usize> Builder<'a, D> {
         }
         let mut builder = Builder {
             points,
+            simplex: Vec::new(),
             facets: Vec::new(),
             interior,
             tolerance,
@@ -277,8 +389,16 @@ impl<'a, const D: usize> Builder<'a, D> {
             builder.push_facet(vertices, neighbours, None)?;
         }
         let all_facets: Vec<usize> = (0..builder.facets.len()).collect();
-        let candidates: Vec<usize> = (0..points.len()).filter(|i| !simplex.contains(i)).collect();
+        let candidates: Vec<usize> = match candidates {
+            Some(chosen) => chosen
+                .iter()
+                .copied()
+                .filter(|i| !simplex.contains(i))
+                .collect(),
+            None => (0..points.len()).filter(|i| !simplex.contains(i)).collect(),
+        };
         builder.assign(&candidates, &all_facets);
+        builder.simplex = simplex;
         Ok(builder)
     }
 

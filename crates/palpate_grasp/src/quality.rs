@@ -2,7 +2,7 @@
 
 use crate::contact::{Contact, QualityParams};
 use crate::error::GraspError;
-use crate::hull::{HullError, convex_hull};
+use crate::hull::{HullError, min_facet_support};
 use crate::wrench::{Wrench, primitive_wrenches};
 
 /// Relative tolerance of the force-closure test: the origin counts as
@@ -52,27 +52,19 @@ pub fn evaluate(contacts: &[Contact], params: &QualityParams) -> Result<GraspQua
 /// by more than the tolerance. Each facet's offset is re-measured as the
 /// largest projection of any wrench on its normal, so a rounding error in the
 /// hull can only enlarge the offset to a true supporting value: the result is
-/// `min_u max_i <w_i, u>` over the facet normals `u`.
+/// `min_u max_i <w_i, u>` over the facet normals `u`
+/// ([`crate::hull::min_facet_support`], which finds it without the hull of
+/// every wrench: near-linear in the number of contacts).
 ///
 /// # Errors
 /// [`GraspError::Hull`] if the hull construction fails numerically or a
 /// wrench is not finite.
 pub fn quality_of_wrenches(wrenches: &[Wrench]) -> Result<GraspQuality, GraspError> {
-    let hull = match convex_hull(wrenches) {
-        Ok(hull) => hull,
+    let epsilon = match min_facet_support(wrenches) {
+        Ok(epsilon) => epsilon,
         Err(HullError::LowerDimensional { .. }) => return Ok(GraspQuality::NONE),
         Err(e) => return Err(GraspError::Hull(e)),
     };
-    let epsilon = hull
-        .facets()
-        .iter()
-        .map(|facet| {
-            wrenches
-                .iter()
-                .map(|w| dot6(&facet.normal, w))
-                .fold(f64::NEG_INFINITY, f64::max)
-        })
-        .fold(f64::INFINITY, f64::min);
     let largest = wrenches
         .iter()
         .map(|w| dot6(w, w).sqrt())

@@ -16,6 +16,13 @@ use palpate_geometry::math::Vector3;
 /// already within 0.1% of the circular one.
 pub const MAX_EDGES: usize = 64;
 
+/// Farthest a contact point may lie from [`QualityParams::center`], in
+/// torque scales. The torque scale is the object's radius (palpate's and
+/// GraspIt!'s convention), so every contact on the object is within 1; a
+/// point a thousand radii away is not a contact on the object, and its
+/// torques would swamp (or, near `1e300`, overflow) the forces.
+pub const MAX_LEVER_TORQUE_SCALES: f64 = 1e3;
+
 /// A 6-D wrench `[fx, fy, fz, tx, ty, tz]` with the torque divided by the
 /// torque scale.
 pub type Wrench = [f64; 6];
@@ -108,7 +115,8 @@ pub fn unit_normal(contact: &Contact, index: usize) -> Result<Vector3<f64>, Gras
 }
 
 /// All primitive wrenches of the grasp, `params.edges` per contact, in
-/// contact order.
+/// contact order. Every contact point must lie within
+/// [`MAX_LEVER_TORQUE_SCALES`] torque scales of the centre.
 ///
 /// # Errors
 /// [`GraspError::Param`] or [`GraspError::Contact`] for bad input (see
@@ -122,6 +130,14 @@ pub fn primitive_wrenches(
     for (index, contact) in contacts.iter().enumerate() {
         let n = unit_normal(contact, index)?;
         let lever = contact.point - params.center;
+        if lever.norm() > MAX_LEVER_TORQUE_SCALES * params.torque_scale {
+            return Err(GraspError::Contact {
+                index,
+                field: "point",
+                problem: "lies more than 1000 torque scales from center (MAX_LEVER_TORQUE_SCALES): \
+                          not a contact on the object",
+            });
+        }
         for f in friction_cone_edges(&n, params.mu, params.edges) {
             let torque = lever.cross(&f) / params.torque_scale;
             wrenches.push([f.x, f.y, f.z, torque.x, torque.y, torque.z]);
@@ -198,6 +214,12 @@ mod tests {
         assert_eq!(err(&[nan], &p), "contacts[0].point: must be finite");
         let nan_normal = Contact::new(Point3::origin(), Vector3::new(0.0, f64::NAN, 1.0));
         assert_eq!(err(&[nan_normal], &p), "contacts[0].normal: must be finite");
+        let far = Contact::new(Point3::new(1e300, 0.0, 0.0), Vector3::z());
+        assert!(
+            err(&[good, far], &p).starts_with("contacts[1].point: lies more than 1000"),
+            "{}",
+            err(&[good, far], &p)
+        );
         let with = |f: fn(&mut QualityParams)| {
             let mut q = p.clone();
             f(&mut q);

@@ -217,3 +217,71 @@ fn four_contacts_eight_edges_match_the_direction_search() {
         q.epsilon
     );
 }
+
+/// The epsilon as it was computed before `min_facet_support`: the full hull
+/// of every wrench, then the support value of each facet normal (0 when the
+/// hull is flat).
+fn epsilon_by_full_hull(points: &[[f64; 6]]) -> f64 {
+    let hull = match convex_hull(points) {
+        Ok(hull) => hull,
+        Err(HullError::LowerDimensional { .. }) => return 0.0,
+        Err(e) => panic!("hull failed: {e}"),
+    };
+    let support = |u: &[f64; 6]| {
+        points
+            .iter()
+            .map(|p| p.iter().zip(u).map(|(a, b)| a * b).sum::<f64>())
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    hull.facets()
+        .iter()
+        .map(|f| support(&f.normal))
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0)
+}
+
+/// A grasp of 2..=12 contacts spread around a sphere, as `grasp` but with
+/// more contacts, so the lazy hull leaves many wrenches out.
+fn many_contact_grasp() -> impl Strategy<Value = (Vec<Contact>, QualityParams)> {
+    (
+        prop::collection::vec(prop::array::uniform3(-1.0..1.0f64), 2..=12),
+        0.0..1.0f64,
+        3usize..=8,
+    )
+        .prop_map(|(raw, mu, edges)| {
+            let contacts = raw
+                .into_iter()
+                .map(|d| {
+                    let d = (Vector3::from(d) + Vector3::new(1e-3, 0.0, 0.0)).normalize();
+                    Contact::new(Point3::from(d * 0.05), -d)
+                })
+                .collect();
+            let params = QualityParams {
+                mu,
+                edges,
+                center: Point3::origin(),
+                torque_scale: 0.05,
+            };
+            (contacts, params)
+        })
+}
+
+proptest! {
+    #![proptest_config(config(96, 0x6a5b_0004))]
+
+    #[test]
+    fn lazy_epsilon_matches_the_full_hull_on_grasps((contacts, params) in many_contact_grasp()) {
+        let w = primitive_wrenches(&contacts, &params).unwrap();
+        let q = quality_of_wrenches(&w).unwrap();
+        let reference = epsilon_by_full_hull(&w);
+        let scale = w.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+        prop_assert!((q.epsilon - reference).abs() <= 1e-9 * scale, "lazy {} vs full {reference}", q.epsilon);
+    }
+
+    #[test]
+    fn lazy_epsilon_matches_the_full_hull_on_points(points in points6(7..80)) {
+        let q = quality_of_wrenches(&points).unwrap();
+        let reference = epsilon_by_full_hull(&points);
+        prop_assert!((q.epsilon - reference).abs() <= 1e-8, "lazy {} vs full {reference}", q.epsilon);
+    }
+}

@@ -74,7 +74,8 @@ impl Sensor {
 #[derive(Debug, Clone, PartialEq, serde::Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ObservationParams {
-    /// Decay rate of the contact likelihood with distance (1/m), `>= 0`.
+    /// Decay rate of the contact likelihood with distance (1/m), finite and
+    /// `> 0` (0 would make every reading within `d_max_m` certain).
     /// Default 1, the authors' value (docs/authors.md).
     pub lambda: Real,
     /// Range (m) beyond which the contact likelihood is 0, `> 0`. Default
@@ -128,8 +129,9 @@ impl ObservationParams {
         check(
             "lambda",
             self.lambda,
-            self.lambda.is_finite() && self.lambda >= 0.0,
-            "must be finite and >= 0",
+            self.lambda.is_finite() && self.lambda > 0.0,
+            "must be finite and > 0 (at 0 the likelihood is eta at every distance \
+             within d_max_m, so a reading contradicts every particle alike and erases the belief)",
         )?;
         check(
             "d_max_m",
@@ -162,6 +164,16 @@ impl ObservationParams {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn zero_lambda_is_rejected() {
+        let params = ObservationParams {
+            lambda: 0.0,
+            ..ObservationParams::default()
+        };
+        let err = params.validate().unwrap_err().to_string();
+        assert!(err.contains("lambda") && err.contains("> 0"), "{err}");
+    }
 
     #[test]
     fn defaults_are_the_authors_values_and_valid() {
