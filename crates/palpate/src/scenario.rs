@@ -28,7 +28,7 @@ pub mod verify;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use palpate_geometry::math::{Pose, Real, pose_from_xyz_rpy};
+use palpate_geometry::math::{Point3, Pose, Real, pose_from_xyz_rpy};
 use palpate_kinematics::Model;
 use serde::{Deserialize, Serialize};
 
@@ -41,6 +41,20 @@ use compose::Layers;
 /// The fields holding paths, which resolve against the directory of the
 /// file (or, for a `--set`, the scenario file) that wrote them.
 const PATH_FIELDS: [&str; 2] = ["robot.urdf", "object.mesh"];
+
+/// Largest translational error of a trial (m), written or generated: an
+/// initial estimate farther than this from the truth is off the table and
+/// out of the camera's view, not an error of a pose estimate.
+pub const MAX_LINEAR_ERROR_M: Real = 1.0;
+
+/// How far the object's lowest point may lie below the table top (m) at its
+/// nominal pose: contact compliance and mesh rounding, not a pose inside
+/// the table.
+pub const TABLE_CONTACT_TOLERANCE_M: Real = 0.001;
+
+/// Largest image width and height of the camera (pixels): every pixel is a
+/// ray cast each time the camera is read.
+pub const MAX_IMAGE_SIDE: u32 = 16_384;
 
 /// A pose written as a translation (m) and roll-pitch-yaw angles (rad, URDF
 /// convention `R = Rz(yaw) Ry(pitch) Rx(roll)`).
@@ -138,9 +152,9 @@ pub struct CameraSpec {
     pub cx: Real,
     /// Principal point y (pixels).
     pub cy: Real,
-    /// Image width (pixels).
+    /// Image width (pixels), 1 ..= [`MAX_IMAGE_SIDE`].
     pub width: u32,
-    /// Image height (pixels).
+    /// Image height (pixels), 1 ..= [`MAX_IMAGE_SIDE`].
     pub height: u32,
     /// Only every `subsample`-th pixel along each image axis is cast (1:
     /// every pixel).
@@ -189,7 +203,8 @@ pub struct GraspSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrialSpec {
-    /// Translational error of the initial estimate (m).
+    /// Translational error of the initial estimate (m), in `[0,
+    /// MAX_LINEAR_ERROR_M]` ([`MAX_LINEAR_ERROR_M`], 1 m).
     pub linear_m: Real,
     /// Angular error of the initial estimate, `1 - |<q1, q2>|` of unit
     /// quaternions (`palpate_geometry::metrics::quaternion_distance`).
@@ -337,12 +352,26 @@ impl Scenario {
         path: &Path,
         overrides: &[ScenarioOverride],
     ) -> Result<Self, ScenarioError> {
-        let layers = Layers::read(text, path, overrides)?;
+        Self::from_toml_str_all_problems(text, path, overrides)
+            .map_err(|problems| problems.into_iter().next().expect("at least one problem"))
+    }
+
+    /// [`Self::from_toml_str_with_overrides`], but a scenario that parses
+    /// and has values out of their domain gives all of them
+    /// ([`Self::problems`], each blamed on the file or `--set` that wrote
+    /// it), not only the first: what `palpate check` lists. A file that does
+    /// not parse gives its one parse error.
+    pub fn from_toml_str_all_problems(
+        text: &str,
+        path: &Path,
+        overrides: &[ScenarioOverride],
+    ) -> Result<Self, Vec<ScenarioError>> {
+        let layers = Layers::read(text, path, overrides).map_err(|e| vec![e])?;
         let mut scenario: Self = if layers.is_single_file() {
             toml::from_str(text)
-                .map_err(|e| ScenarioError::from_toml(path.to_path_buf(), text, &e))?
+                .map_err(|e| vec![ScenarioError::from_toml(path.to_path_buf(), text, &e)])?
         } else {
-            layers.deserialize()?
+            layers.deserialize().map_err(|e| vec![e])?
         };
         scenario.source = path.to_path_buf();
         scenario.bases = layers.bases();
@@ -350,14 +379,19 @@ impl Scenario {
         let [urdf, mesh] = PATH_FIELDS.map(|field| layers.dir_for(field));
         scenario.robot.urdf = urdf.join(&scenario.robot.urdf);
         scenario.object.mesh = mesh.join(&scenario.object.mesh);
-        if let Some(study) = &scenario.study {
-            // Checked before generating: `count` is capped before the trials
-            // are allocated, and an error names the study's fields.
-            scenario.validate_study().map_err(|e| layers.blame(e))?;
+        // The study is checked before generating: `count` is capped before
+        // the trials are allocated, and an error names the study's fields.
+        if let Some(study) = &scenario.study
+            && scenario.validate_study().is_ok()
+        {
             scenario.trials.extend(study.trials());
         }
-        scenario.validate().map_err(|e| layers.blame(e))?;
-        Ok(scenario)
+        let problems = scenario.problems();
+        if problems.is_empty() {
+            Ok(scenario)
+        } else {
+            Err(problems.into_iter().map(|e| layers.blame(e)).collect())
+        }
     }
 
     /// The indices in [`Self::trials`] of the trials the `[study]`
@@ -378,55 +412,62 @@ impl Scenario {
         }
     }
 
-    /// Checks every value's domain and that referenced files exist.
+    /// Checks every value's domain and that referenced files exist: the
+    /// first of [`Self::problems`].
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        match self.problems().into_iter().next() {
+            Some(problem) => Err(problem),
+            None => Ok(()),
+        }
+    }
+
+    /// Every value out of its domain and every referenced file that is
+    /// missing, in the order of the file's sections (empty when the
+    /// scenario is fine). The sections of the other crates report their
+    /// first bad field each.
+    #[must_use]
+    pub fn problems(&self) -> Vec<ScenarioError> {
         let path = self.source.as_path();
-        let invalid = |field: &str, reason: &str| Err(ScenarioError::invalid(path, field, reason));
+        let mut p = Problems {
+            path,
+            found: Vec::new(),
+        };
         if let Err(reason) = self.calibration.validate() {
-            return Err(ScenarioError::invalid(path, "calibration", reason));
+            p.invalid("calibration", reason.to_string());
         }
-        let positive = |field: &str, v: Real| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                invalid(field, &format!("{v} must be finite and > 0"))
-            }
-        };
-        let non_negative = |field: &str, v: Real| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                invalid(field, &format!("{v} must be finite and >= 0"))
-            }
-        };
+        let positive = |v: Real| v.is_finite() && v > 0.0;
+        let non_negative = |v: Real| v.is_finite() && v >= 0.0;
         if self.max_iterations == 0 {
-            return invalid("max_iterations", "must be at least 1");
+            p.check("max_iterations", 0.0, false, "at least 1");
         }
-        non_negative("min_grasp_quality", self.min_grasp_quality)?;
-        for (field, file) in [
-            ("robot.urdf", &self.robot.urdf),
-            ("object.mesh", &self.object.mesh),
-        ] {
-            if !file.is_file() {
-                return Err(ScenarioError::MissingFile {
-                    path: path.to_path_buf(),
-                    field: field.into(),
-                    file: file.clone(),
-                });
-            }
-        }
+        p.check(
+            "min_grasp_quality",
+            self.min_grasp_quality,
+            non_negative(self.min_grasp_quality),
+            "finite and >= 0",
+        );
         let tables = [
             ("robot.start", &self.robot.start),
             ("grasp.pregrasp", &self.grasp.pregrasp),
             ("grasp.grasp", &self.grasp.grasp),
         ];
         for (table, joints) in tables {
-            if let Some((name, v)) = joints.iter().find(|(_, v)| !v.is_finite()) {
-                return invalid(&format!("{table}.{name}"), &format!("{v} is not finite"));
+            for (name, &v) in joints.iter().filter(|(_, v)| !v.is_finite()) {
+                p.invalid(&format!("{table}.{name}"), format!("{v} is not finite"));
             }
         }
-        positive("object.mass_kg", self.object.mass_kg)?;
-        non_negative("object.friction", self.object.friction)?;
+        p.check(
+            "object.mass_kg",
+            self.object.mass_kg,
+            positive(self.object.mass_kg),
+            "finite and > 0",
+        );
+        p.check(
+            "object.friction",
+            self.object.friction,
+            non_negative(self.object.friction),
+            "finite and >= 0",
+        );
         let poses = [
             ("object.world_from_object", &self.object.world_from_object),
             ("camera.world_from_camera", &self.camera.world_from_camera),
@@ -434,78 +475,123 @@ impl Scenario {
         ];
         for (field, pose) in poses {
             if !pose.is_finite() {
-                return invalid(field, "not finite");
+                p.invalid(field, "not finite".into());
             }
         }
         if self.table.centre.iter().any(|v| !v.is_finite()) {
-            return invalid("table.centre", "not finite");
+            p.invalid("table.centre", "not finite".into());
         }
         for (i, &h) in self.table.half_extents.iter().enumerate() {
-            positive(&format!("table.half_extents[{i}]"), h)?;
+            p.check(
+                &format!("table.half_extents[{i}]"),
+                h,
+                positive(h),
+                "finite and > 0",
+            );
         }
         let c = &self.camera;
         for (field, v) in [("camera.fx", c.fx), ("camera.fy", c.fy)] {
-            positive(field, v)?;
+            p.check(field, v, positive(v), "finite and > 0");
         }
         for (field, v) in [("camera.cx", c.cx), ("camera.cy", c.cy)] {
-            non_negative(field, v)?;
+            p.check(field, v, non_negative(v), "finite and >= 0");
         }
-        for (field, v) in [
-            ("camera.width", c.width),
-            ("camera.height", c.height),
-            ("camera.subsample", c.subsample),
-        ] {
-            if v == 0 {
-                return invalid(field, "must be at least 1");
-            }
+        for (field, v) in [("camera.width", c.width), ("camera.height", c.height)] {
+            p.check(
+                field,
+                f64::from(v),
+                (1..=MAX_IMAGE_SIDE).contains(&v),
+                "in [1, 16384] (MAX_IMAGE_SIDE)",
+            );
         }
+        p.check(
+            "camera.subsample",
+            f64::from(c.subsample),
+            c.subsample >= 1,
+            "at least 1",
+        );
         let n = &c.noise;
-        non_negative("camera.noise.depth_noise_per_m", n.depth_noise_per_m)?;
-        if !(n.max_incidence_rad > 0.0 && n.max_incidence_rad <= std::f64::consts::FRAC_PI_2) {
-            return invalid("camera.noise.max_incidence_rad", "must lie in (0, pi/2]");
-        }
-        non_negative("camera.noise.min_range_m", n.min_range_m)?;
-        if !(n.max_range_m.is_finite() && n.max_range_m > n.min_range_m) {
-            return invalid(
-                "camera.noise.max_range_m",
-                "must be finite and > min_range_m",
+        p.check(
+            "camera.noise.depth_noise_per_m",
+            n.depth_noise_per_m,
+            non_negative(n.depth_noise_per_m),
+            "finite and >= 0",
+        );
+        p.check(
+            "camera.noise.max_incidence_rad",
+            n.max_incidence_rad,
+            n.max_incidence_rad > 0.0 && n.max_incidence_rad <= std::f64::consts::FRAC_PI_2,
+            "in (0, pi/2]",
+        );
+        p.check(
+            "camera.noise.min_range_m",
+            n.min_range_m,
+            non_negative(n.min_range_m),
+            "finite and >= 0",
+        );
+        p.check(
+            "camera.noise.max_range_m",
+            n.max_range_m,
+            n.max_range_m.is_finite() && n.max_range_m > n.min_range_m,
+            "finite and > min_range_m",
+        );
+        for (i, t) in self.trials.iter().enumerate() {
+            p.check(
+                &format!("trials[{i}].linear_m"),
+                t.linear_m,
+                t.linear_m.is_finite() && (0.0..=MAX_LINEAR_ERROR_M).contains(&t.linear_m),
+                "in [0, 1] m (MAX_LINEAR_ERROR_M: farther, the object is off the table)",
+            );
+            p.check(
+                &format!("trials[{i}].angular"),
+                t.angular,
+                t.angular.is_finite() && (0.0..=1.0).contains(&t.angular),
+                "in [0, 1] (1 - |<q1, q2>|)",
             );
         }
         // The sections of the other crates check themselves; their errors
         // name the field inside the section.
-        let section = |name: &str, result: Result<(), String>| {
-            result.map_err(|reason| ScenarioError::invalid(path, name, reason))
-        };
-        section(
-            "observation",
-            self.observation.validate().map_err(|e| e.to_string()),
-        )?;
-        section("belief", self.belief.validate().map_err(|e| e.to_string()))?;
-        section(
-            "planner",
-            self.planner.validate().map_err(|e| e.to_string()),
-        )?;
-        section(
-            "testbed",
-            self.testbed.validate().map_err(|e| e.to_string()),
-        )?;
-        self.validate_study()?;
-        if self.trials.is_empty() {
-            return invalid(
-                "trials",
-                "at least one trial is needed: give [[trials]] rows or a [study]",
-            );
-        }
-        for (i, t) in self.trials.iter().enumerate() {
-            non_negative(&format!("trials[{i}].linear_m"), t.linear_m)?;
-            if !(t.angular.is_finite() && (0.0..=1.0).contains(&t.angular)) {
-                return invalid(
-                    &format!("trials[{i}].angular"),
-                    "must lie in [0, 1] (1 - |<q1, q2>|)",
-                );
+        let sections = [
+            (
+                "observation",
+                self.observation.validate().map_err(|e| e.to_string()),
+            ),
+            ("belief", self.belief.validate().map_err(|e| e.to_string())),
+            (
+                "planner",
+                self.planner.validate().map_err(|e| e.to_string()),
+            ),
+            (
+                "testbed",
+                self.testbed.validate().map_err(|e| e.to_string()),
+            ),
+        ];
+        for (name, result) in sections {
+            if let Err(reason) = result {
+                p.invalid(name, reason);
             }
         }
-        Ok(())
+        if let Err(e) = self.validate_study() {
+            p.found.push(e);
+        } else if self.trials.is_empty() {
+            p.invalid(
+                "trials",
+                "at least one trial is needed: give [[trials]] rows or a [study]".into(),
+            );
+        }
+        for (field, file) in [
+            ("robot.urdf", &self.robot.urdf),
+            ("object.mesh", &self.object.mesh),
+        ] {
+            if !file.is_file() {
+                p.found.push(ScenarioError::MissingFile {
+                    path: path.to_path_buf(),
+                    field: field.into(),
+                    file: file.clone(),
+                });
+            }
+        }
+        p.found
     }
 
     /// Loads the robot's URDF and checks that every joint the scenario
@@ -566,6 +652,63 @@ impl Scenario {
         })
     }
 
+    /// What a trial's setup would find wrong with the object at its nominal
+    /// pose, given its `mesh` (the checks of [`crate::world::World`], which
+    /// `palpate check` runs too): the object sunk into the table (its lowest
+    /// vertex more than [`TABLE_CONTACT_TOLERANCE_M`] below the top), and a
+    /// camera that sees none of it (no vertex in front of it, within its
+    /// range and inside its image). Empty when both are fine.
+    #[must_use]
+    pub fn setup_problems(
+        &self,
+        mesh: &palpate_geometry::mesh::TriangleMesh,
+    ) -> Vec<ScenarioError> {
+        let mut p = Problems {
+            path: &self.source,
+            found: Vec::new(),
+        };
+        let world_from_object = self.world_from_object();
+        let world: Vec<Point3<Real>> = mesh
+            .vertices
+            .iter()
+            .map(|v| world_from_object * v)
+            .collect();
+        let lowest = world.iter().map(|v| v.z).fold(Real::INFINITY, Real::min);
+        let top = self.table.top_z();
+        if lowest < top - TABLE_CONTACT_TOLERANCE_M {
+            p.invalid(
+                "object.world_from_object",
+                format!(
+                    "the object is sunk into the table: its lowest point is at z = {lowest:.4} m, \
+                     {:.4} m below the table top (z = {top:.4} m)",
+                    top - lowest
+                ),
+            );
+        }
+        let c = &self.camera;
+        let camera_from_world = c.world_from_camera.pose().inverse();
+        let (width, height) = (Real::from(c.width), Real::from(c.height));
+        let seen = world.iter().any(|v| {
+            let x = camera_from_world * v;
+            let (u, w) = (c.fx * x.x / x.z + c.cx, c.fy * x.y / x.z + c.cy);
+            (c.noise.min_range_m..=c.noise.max_range_m).contains(&x.z)
+                && (0.0..width).contains(&u)
+                && (0.0..height).contains(&w)
+        });
+        if !seen {
+            p.invalid(
+                "camera.world_from_camera",
+                format!(
+                    "the camera does not see the object: no point of it at its nominal pose \
+                     lies in the image at a depth within [{}, {}] m (camera.noise.min_range_m, \
+                     max_range_m)",
+                    c.noise.min_range_m, c.noise.max_range_m
+                ),
+            );
+        }
+        p.found
+    }
+
     /// The start configuration as a vector `q` of `model` (unnamed joints
     /// 0). Assumes [`Self::robot_model`] checked the names; unknown names
     /// are skipped.
@@ -586,6 +729,26 @@ impl Scenario {
     #[must_use]
     pub fn world_from_grasp_palm(&self) -> Pose {
         self.world_from_object() * self.grasp.object_from_palm.pose()
+    }
+}
+
+/// The problems found by [`Scenario::problems`], each naming the file.
+struct Problems<'a> {
+    path: &'a Path,
+    found: Vec<ScenarioError>,
+}
+
+impl Problems<'_> {
+    fn invalid(&mut self, field: &str, reason: String) {
+        self.found
+            .push(ScenarioError::invalid(self.path, field, reason));
+    }
+
+    /// A problem `{v} must be {domain}` on `field` unless `ok`.
+    fn check(&mut self, field: &str, v: Real, ok: bool, domain: &str) {
+        if !ok {
+            self.invalid(field, format!("{v} must be {domain}"));
+        }
     }
 }
 

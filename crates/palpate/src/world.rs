@@ -73,6 +73,9 @@ impl World {
         };
         let model = Arc::new(scenario.robot_model()?);
         let object_mesh = scenario.object_mesh()?;
+        if let Some(problem) = scenario.setup_problems(&object_mesh).into_iter().next() {
+            return Err(problem.into());
+        }
         let object = Arc::new(
             ObjectModel::from_mesh(
                 object_mesh.clone(),

@@ -112,11 +112,59 @@ fn an_unknown_joint_is_exit_code_2() {
 }
 
 #[test]
-fn a_mimic_joint_cannot_be_set() {
+fn a_mimic_joint_that_disagrees_with_its_leader_is_named() {
     assert_bad_input(
         "mimic",
-        r#"{"joint_names": ["wrist"], "q": [[0]]}"#,
-        "not an actuated joint",
+        r#"{"joint_names": ["elbow", "wrist"], "q": [[0.5, 1.0], [0.5, 0.3]]}"#,
+        "q[1][1]: mimic joint `wrist` = 0.3 disagrees with its leader `elbow` (2 * 0.5 + 0 = 1)",
+    );
+}
+
+#[test]
+fn a_mimic_joint_that_agrees_with_its_leader_is_accepted() {
+    // As a ROS joint state names both joints: the same poses as without it.
+    let with = scratch(
+        "mimic_agrees",
+        &[
+            ("robot.urdf", URDF),
+            (
+                "joints.json",
+                r#"{"joint_names": ["wrist", "elbow"], "q": [[1.0, 0.5]]}"#,
+            ),
+        ],
+    );
+    let without = scratch(
+        "mimic_omitted",
+        &[
+            ("robot.urdf", URDF),
+            ("joints.json", r#"{"joint_names": ["elbow"], "q": [[0.5]]}"#),
+        ],
+    );
+    let (a, b) = (fk(&with), fk(&without));
+    assert_eq!(
+        a.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&a.stderr)
+    );
+    assert_eq!(a.stdout, b.stdout);
+}
+
+#[test]
+fn a_fixed_joint_cannot_be_set() {
+    assert_bad_input(
+        "fixed",
+        r#"{"joint_names": ["tool_joint"], "q": [[0]]}"#,
+        "`tool_joint` is a fixed joint",
+    );
+}
+
+#[test]
+fn a_joint_beyond_its_limits_is_named() {
+    assert_bad_input(
+        "limits",
+        r#"{"joint_names": ["shoulder", "elbow"], "q": [[0, 0], [0, 103]]}"#,
+        "q[1][1]: `elbow` = 103 is outside the joint limits [-3, 3]",
     );
 }
 

@@ -63,3 +63,13 @@ fn bad_input_is_exit_code_2_naming_the_field() {
     let out = quality_stdin("not json");
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn a_contact_point_at_1e300_is_exit_code_2() {
+    let far = REQUEST.replace("[0.05, 0, 0]", "[1e300, 0, 0]");
+    let out = quality_stdin(&far);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("contacts[0].point"), "{stderr}");
+    assert!(out.stdout.is_empty());
+}

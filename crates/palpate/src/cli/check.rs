@@ -3,7 +3,10 @@
 //! does not load, joint names the robot lacks, and whether the grasp is
 //! real ([`crate::scenario::verify`]): fingertips on the surface, pre-grasp
 //! clear of the object, IK reaching the palm pose from the start
-//! configuration, no link in the table at start, pre-grasp or grasp.
+//! configuration, no link in the table at start, pre-grasp or grasp; and
+//! the checks of a trial's setup ([`Scenario::setup_problems`]: the object
+//! stands on the table, the camera sees it). Every value out of its domain
+//! is listed, not only the first.
 //!
 //! A file that cannot be read or is not TOML at all is unusable input
 //! ([`CliError`], exit 2); everything else is reported as a problem
@@ -34,9 +37,16 @@ pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outco
         let _ = writeln!(report, "problem: {what}");
         Ok((std::mem::take(report), Outcome::ProblemsFound))
     };
-    let scenario = match Scenario::from_toml_str_with_overrides(&text, path, overrides) {
+    let scenario = match Scenario::from_toml_str_all_problems(&text, path, overrides) {
         Ok(s) => s,
-        Err(e) => return problem(&mut report, &e),
+        Err(problems) => {
+            // Every value out of its domain, not only the first; the files
+            // are not loaded from a scenario that is not valid.
+            for p in problems {
+                let _ = writeln!(report, "problem: {p}");
+            }
+            return Ok((report, Outcome::ProblemsFound));
+        }
     };
     let _ = writeln!(
         report,
@@ -58,6 +68,8 @@ pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outco
         Ok(m) => m,
         Err(e) => return problem(&mut report, &e),
     };
+    // The checks a trial's setup runs; reported with the grasp's, after it.
+    let setup_problems = scenario.setup_problems(&mesh);
     // The checks use exact mesh distances only: a coarse grid keeps the
     // model cheap to build.
     let sdf = SdfOptions {
@@ -139,7 +151,11 @@ pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outco
             );
         }
     }
-    let problems = check.problems(&options);
+    let problems: Vec<String> = setup_problems
+        .iter()
+        .map(ToString::to_string)
+        .chain(check.problems(&options))
+        .collect();
     if problems.is_empty() {
         let _ = writeln!(report, "ok: the grasp is real and reachable");
         return Ok((report, Outcome::Ok));

@@ -3,7 +3,10 @@
 //!
 //! Input: `{"joint_names": [...], "q": [[...], ...]}`: each row of `q`
 //! gives the named joints' values in that order; actuated joints not named
-//! stay 0 and mimic joints follow their leader. Output:
+//! stay 0 and must lie within their limits, and mimic joints follow their
+//! leader. A mimic joint may be named (ROS joint states name both fingers
+//! of a gripper): its value must then agree with its leader's, to
+//! [`MIMIC_TOLERANCE`]. Output:
 //! `{"samples": [{"links": {"<name>": {"position": [x, y, z],
 //! "quaternion_wxyz": [w, x, y, z]}}}]}` (links sorted by name,
 //! `w >= 0`).
@@ -12,7 +15,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use palpate_geometry::math::quaternion_wxyz;
-use palpate_kinematics::Model;
+use palpate_kinematics::{JointMotion, Model};
 use serde::{Deserialize, Serialize};
 
 use super::{CliError, read_input};
@@ -49,12 +52,32 @@ pub fn run(urdf: &Path, joints: &Path) -> Result<String, CliError> {
         .map_err(|reason| CliError::BadInput(format!("{}: {reason}", joints.display())))
 }
 
+/// Largest disagreement (rad or m) between a mimic joint's named value and
+/// the value its leader gives it: rounding in a joint-state message, not a
+/// different configuration.
+pub const MIMIC_TOLERANCE: f64 = 1e-6;
+
+/// What a column of the joints file sets.
+#[derive(Debug, Clone, Copy)]
+enum Column<'m> {
+    /// An actuated joint: `q[index]`, within the joint's limits.
+    Actuated(usize),
+    /// A mimic joint (as ROS joint states name them): it must agree with
+    /// `multiplier * q[leader] + offset`.
+    Mimic {
+        name: &'m str,
+        leader: usize,
+        multiplier: f64,
+        offset: f64,
+    },
+}
+
 /// The output JSON for the joints-file text `input`; the error says what
 /// is wrong with the input (without the file name).
 pub fn fk_json(model: &Model, input: &str) -> Result<String, String> {
     let input: JointsInput =
         serde_json::from_str(input).map_err(|e| format!("invalid joints JSON: {e}"))?;
-    let indices = input
+    let columns = input
         .joint_names
         .iter()
         .enumerate()
@@ -62,35 +85,80 @@ pub fn fk_json(model: &Model, input: &str) -> Result<String, String> {
             if input.joint_names[..k].contains(name) {
                 return Err(format!("joint_names[{k}]: `{name}` is named twice"));
             }
-            model.joint_index(name).ok_or_else(|| {
-                if model.joint(name).is_some() {
-                    format!("joint_names[{k}]: `{name}` is not an actuated joint (fixed or mimic)")
-                } else {
-                    format!(
-                        "joint_names[{k}]: `{name}` is not a joint of {}",
-                        model.source()
-                    )
-                }
-            })
+            if let Some(i) = model.joint_index(name) {
+                return Ok(Column::Actuated(i));
+            }
+            match model.joint(name) {
+                Some(joint) => match joint.motion {
+                    JointMotion::Mimic {
+                        leader,
+                        multiplier,
+                        offset,
+                    } => Ok(Column::Mimic {
+                        name,
+                        leader,
+                        multiplier,
+                        offset,
+                    }),
+                    _ => Err(format!(
+                        "joint_names[{k}]: `{name}` is a fixed joint (it has no value)"
+                    )),
+                },
+                None => Err(format!(
+                    "joint_names[{k}]: `{name}` is not a joint of {}",
+                    model.source()
+                )),
+            }
         })
-        .collect::<Result<Vec<usize>, String>>()?;
+        .collect::<Result<Vec<Column<'_>>, String>>()?;
     let mut scratch = model.new_scratch();
     let mut q = vec![0.0; model.dof()];
     let mut samples = Vec::with_capacity(input.q.len());
     for (row, values) in input.q.iter().enumerate() {
-        if values.len() != indices.len() {
+        if values.len() != columns.len() {
             return Err(format!(
                 "q[{row}] has {} values but joint_names has {}",
                 values.len(),
-                indices.len()
+                columns.len()
             ));
         }
         q.fill(0.0);
-        for (col, (&i, &v)) in indices.iter().zip(values).enumerate() {
+        for (col, (column, &v)) in columns.iter().zip(values).enumerate() {
             if !v.is_finite() {
                 return Err(format!("q[{row}][{col}] is not finite"));
             }
-            q[i] = v;
+            if let Column::Actuated(i) = *column {
+                let limits = &model.actuated_joint(i).limits;
+                if !(limits.lower..=limits.upper).contains(&v) {
+                    return Err(format!(
+                        "q[{row}][{col}]: `{}` = {v} is outside the joint limits [{}, {}]",
+                        model.joint_names()[i],
+                        limits.lower,
+                        limits.upper
+                    ));
+                }
+                q[i] = v;
+            }
+        }
+        // Mimic joints are compared once every leader of the row is set.
+        for (col, (column, &v)) in columns.iter().zip(values).enumerate() {
+            if let Column::Mimic {
+                name,
+                leader,
+                multiplier,
+                offset,
+            } = *column
+            {
+                let implied = multiplier * q[leader] + offset;
+                if (v - implied).abs() > MIMIC_TOLERANCE * (1.0 + implied.abs()) {
+                    return Err(format!(
+                        "q[{row}][{col}]: mimic joint `{name}` = {v} disagrees with its leader \
+                         `{}` ({multiplier} * {} + {offset} = {implied})",
+                        model.joint_names()[leader],
+                        q[leader]
+                    ));
+                }
+            }
         }
         model
             .forward_kinematics(&q, &mut scratch)

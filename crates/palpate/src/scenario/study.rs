@@ -30,7 +30,8 @@ pub struct StudySpec {
     /// The study's master seed: every generated trial derives from it and
     /// its index.
     pub seed: u64,
-    /// Distribution of the translational error (m).
+    /// Distribution of the translational error (m), within `[0,
+    /// MAX_LINEAR_ERROR_M]` (1 m).
     pub linear_m: ErrorDistribution,
     /// Distribution of the angular error, `1 - |<q1, q2>|` (within [0, 1]).
     pub angular: ErrorDistribution,
@@ -133,9 +134,8 @@ impl StudySpec {
                 format!("{} must be in [1, {MAX_STUDY_TRIALS}]", self.count),
             ));
         }
-        // No upper bound on the translation beyond finiteness.
         let distributions = [
-            ("linear_m", &self.linear_m, Real::MAX),
+            ("linear_m", &self.linear_m, super::MAX_LINEAR_ERROR_M),
             ("angular", &self.angular, 1.0),
         ];
         for (name, d, upper) in distributions {
