@@ -1,0 +1,4 @@
+//! libFuzzer target: `palpate_fuzz::urdf` on arbitrary bytes.
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| palpate_fuzz::urdf(data));
