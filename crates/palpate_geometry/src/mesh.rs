@@ -34,6 +34,31 @@ pub enum MeshError {
     },
 }
 
+/// The OBJ text with only what a [`TriangleMesh`] holds: texture
+/// coordinates and normals (`vt`, `vn` lines and the `/vt/vn` parts of face
+/// corners) are dropped. tobj 4 multiplies a corner's texture or normal
+/// index without overflow checks (a panic with debug assertions, a wrong
+/// index without: fuzz/regressions/obj); positions and faces are unchanged.
+fn positions_and_faces(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("vt" | "vn") => continue,
+            Some("f") => {
+                out.push('f');
+                for corner in words {
+                    out.push(' ');
+                    out.push_str(corner.split('/').next().unwrap_or(corner));
+                }
+            }
+            _ => out.push_str(line),
+        }
+        out.push('\n');
+    }
+    out
+}
+
 /// The mesh file formats palpate reads.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MeshFormat {
@@ -118,13 +143,18 @@ impl TriangleMesh {
     }
 
     fn parse_obj(bytes: &[u8], origin: &Path) -> Result<Self, MeshError> {
+        let text = std::str::from_utf8(bytes).map_err(|e| MeshError::Read {
+            path: origin.to_path_buf(),
+            reason: format!("not UTF-8 text: {e}"),
+        })?;
+        let geometry = positions_and_faces(text);
         let options = tobj::LoadOptions {
             triangulate: true,
             single_index: true,
             ..Default::default()
         };
         // Materials are never used: a missing library is no error.
-        let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(bytes), &options, |_| {
+        let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(geometry), &options, |_| {
             Err(tobj::LoadError::OpenFileFailed)
         })
         .map_err(|e| MeshError::Read {
@@ -248,6 +278,20 @@ impl TriangleMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn obj_with_a_huge_texture_index_is_an_error_not_an_overflow() {
+        // Found by the obj fuzz target (fuzz/regressions/obj): tobj computed
+        // `vt * 2` of this index without overflow checks.
+        let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/9223372036854775807 2/1 3/1\n";
+        let mesh = TriangleMesh::from_bytes(text.as_bytes(), MeshFormat::Obj, Path::new("t.obj"))
+            .expect("the texture coordinates are ignored");
+        assert_eq!(mesh.triangles, vec![[0, 1, 2]]);
+        let regression = include_bytes!(
+            "../../../fuzz/regressions/obj/crash-c2fa7481d6db95311dc824ae21d5f51774bc3d55"
+        );
+        let _ = TriangleMesh::from_bytes(regression, MeshFormat::Obj, Path::new("crash.obj"));
+    }
 
     /// A unit cube, faces outward.
     pub(crate) fn cube() -> TriangleMesh {

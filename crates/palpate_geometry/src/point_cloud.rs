@@ -125,6 +125,10 @@ impl PointCloud {
     /// [`Self::read_ply`] of a file held in memory; `path` names it in
     /// errors (the fuzz targets call it directly).
     pub fn from_ply_bytes(bytes: &[u8], path: &Path) -> Result<Self, PointCloudError> {
+        check_element_counts(bytes).map_err(|reason| PointCloudError::Io {
+            path: path.to_path_buf(),
+            reason,
+        })?;
         let ply = ply_rs_bw::parser::Parser::<DefaultElement>::new()
             .read_ply(&mut std::io::Cursor::new(bytes))
             .map_err(|e| PointCloudError::Io {
@@ -161,9 +165,75 @@ impl PointCloud {
     }
 }
 
+/// Checks the element counts of a PLY header against the data: every
+/// element with a count must have a property, and the counts cannot exceed
+/// the bytes after the header (an element takes at least one, in ASCII and
+/// in binary). ply-rs reads a count of property-less elements without
+/// consuming input, so `element vertex 149616095639580` alone filled memory
+/// (fuzz/regressions/ply). A header it cannot read is left to ply-rs.
+fn check_element_counts(bytes: &[u8]) -> Result<(), String> {
+    let Some(end) = bytes
+        .windows(b"end_header".len())
+        .position(|w| w == b"end_header")
+    else {
+        return Ok(());
+    };
+    let header = String::from_utf8_lossy(&bytes[..end]);
+    let data = (bytes.len() - end) as u128;
+    let mut total: u128 = 0;
+    let mut current: Option<(String, u128, usize)> = None;
+    let finish = |element: Option<(String, u128, usize)>| match element {
+        Some((name, count, 0)) if count > 0 => Err(format!(
+            "element `{name}` declares {count} elements but no property"
+        )),
+        _ => Ok(()),
+    };
+    for line in header.lines() {
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("element") => {
+                finish(current.take())?;
+                let name = words.next().unwrap_or("").to_owned();
+                let Some(count) = words.next().and_then(|c| c.parse::<u128>().ok()) else {
+                    continue;
+                };
+                total += count;
+                if total > data {
+                    return Err(format!(
+                        "element `{name}` declares {count} elements, more than the {data} bytes \
+                         after the header can hold"
+                    ));
+                }
+                current = Some((name, count, 0));
+            }
+            Some("property") => {
+                if let Some((_, _, properties)) = &mut current {
+                    *properties += 1;
+                }
+            }
+            _ => {}
+        }
+    }
+    finish(current)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ply_declaring_more_elements_than_bytes_is_an_error_not_an_allocation() {
+        // Found by the ply fuzz target (fuzz/regressions/ply): a count of
+        // property-less elements that ply-rs read forever.
+        let regression = include_bytes!(
+            "../../../fuzz/regressions/ply/oom-2fe6ae11d88123447dc2bc38bdf5493347801769"
+        );
+        let err = PointCloud::from_ply_bytes(regression, Path::new("oom.ply")).unwrap_err();
+        assert!(err.to_string().contains("149616095639580"), "{err}");
+        let empty = b"ply\nformat ascii 1.0\nelement vertex 5\nend_header\n1\n2\n3\n4\n5\n";
+        let err = PointCloud::from_ply_bytes(empty, Path::new("e.ply")).unwrap_err();
+        assert!(err.to_string().contains("no property"), "{err}");
+    }
 
     #[test]
     fn ply_round_trip_is_exact() {
