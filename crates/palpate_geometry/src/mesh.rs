@@ -34,6 +34,40 @@ pub enum MeshError {
     },
 }
 
+/// The OBJ text with only what a [`TriangleMesh`] holds: texture
+/// coordinates and normals (`vt`, `vn` lines and the `/vt/vn` parts of face
+/// corners) are dropped. tobj 4 multiplies a corner's texture or normal
+/// index without overflow checks (a panic with debug assertions, a wrong
+/// index without: fuzz/regressions/obj); positions and faces are unchanged.
+fn positions_and_faces(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("vt" | "vn") => continue,
+            Some("f") => {
+                out.push('f');
+                for corner in words {
+                    out.push(' ');
+                    out.push_str(corner.split('/').next().unwrap_or(corner));
+                }
+            }
+            _ => out.push_str(line),
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The mesh file formats palpate reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MeshFormat {
+    /// Wavefront OBJ (text).
+    Obj,
+    /// STL, ASCII or binary.
+    Stl,
+}
+
 /// An indexed triangle mesh, counter-clockwise faces seen from outside.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TriangleMesh {
@@ -80,27 +114,51 @@ impl TriangleMesh {
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
-        let mesh = match ext.as_deref() {
-            Some("obj") => Self::load_obj(path)?,
-            Some("stl") => Self::load_stl(path)?,
+        let format = match ext.as_deref() {
+            Some("obj") => MeshFormat::Obj,
+            Some("stl") => MeshFormat::Stl,
             _ => {
                 return Err(MeshError::UnsupportedFormat {
                     path: path.to_path_buf(),
                 });
             }
         };
-        mesh.validate(path)?;
+        let bytes = std::fs::read(path).map_err(|e| MeshError::Read {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        Self::from_bytes(&bytes, format, path)
+    }
+
+    /// Parses and checks a mesh held in memory (what [`Self::load`] does
+    /// after reading the file; the fuzz targets call it directly). `origin`
+    /// names the file in errors; an OBJ's material libraries are not read.
+    pub fn from_bytes(bytes: &[u8], format: MeshFormat, origin: &Path) -> Result<Self, MeshError> {
+        let mesh = match format {
+            MeshFormat::Obj => Self::parse_obj(bytes, origin)?,
+            MeshFormat::Stl => Self::parse_stl(bytes, origin)?,
+        };
+        mesh.validate(origin)?;
         Ok(mesh)
     }
 
-    fn load_obj(path: &Path) -> Result<Self, MeshError> {
+    fn parse_obj(bytes: &[u8], origin: &Path) -> Result<Self, MeshError> {
+        let text = std::str::from_utf8(bytes).map_err(|e| MeshError::Read {
+            path: origin.to_path_buf(),
+            reason: format!("not UTF-8 text: {e}"),
+        })?;
+        let geometry = positions_and_faces(text);
         let options = tobj::LoadOptions {
             triangulate: true,
             single_index: true,
             ..Default::default()
         };
-        let (models, _) = tobj::load_obj(path, &options).map_err(|e| MeshError::Read {
-            path: path.to_path_buf(),
+        // Materials are never used: a missing library is no error.
+        let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(geometry), &options, |_| {
+            Err(tobj::LoadError::OpenFileFailed)
+        })
+        .map_err(|e| MeshError::Read {
+            path: origin.to_path_buf(),
             reason: e.to_string(),
         })?;
         let mut mesh = Self {
@@ -127,13 +185,12 @@ impl TriangleMesh {
         Ok(mesh)
     }
 
-    fn load_stl(path: &Path) -> Result<Self, MeshError> {
-        let read_err = |reason: String| MeshError::Read {
-            path: path.to_path_buf(),
-            reason,
-        };
-        let mut file = std::fs::File::open(path).map_err(|e| read_err(e.to_string()))?;
-        let stl = stl_io::read_stl(&mut file).map_err(|e| read_err(e.to_string()))?;
+    fn parse_stl(bytes: &[u8], origin: &Path) -> Result<Self, MeshError> {
+        let stl =
+            stl_io::read_stl(&mut std::io::Cursor::new(bytes)).map_err(|e| MeshError::Read {
+                path: origin.to_path_buf(),
+                reason: e.to_string(),
+            })?;
         Ok(Self {
             vertices: stl
                 .vertices
@@ -221,6 +278,20 @@ impl TriangleMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn obj_with_a_huge_texture_index_is_an_error_not_an_overflow() {
+        // Found by the obj fuzz target (fuzz/regressions/obj): tobj computed
+        // `vt * 2` of this index without overflow checks.
+        let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/9223372036854775807 2/1 3/1\n";
+        let mesh = TriangleMesh::from_bytes(text.as_bytes(), MeshFormat::Obj, Path::new("t.obj"))
+            .expect("the texture coordinates are ignored");
+        assert_eq!(mesh.triangles, vec![[0, 1, 2]]);
+        let regression = include_bytes!(
+            "../../../fuzz/regressions/obj/crash-c2fa7481d6db95311dc824ae21d5f51774bc3d55"
+        );
+        let _ = TriangleMesh::from_bytes(regression, MeshFormat::Obj, Path::new("crash.obj"));
+    }
 
     /// A unit cube, faces outward.
     pub(crate) fn cube() -> TriangleMesh {
