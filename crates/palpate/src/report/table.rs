@@ -203,10 +203,11 @@ impl TrialsReport {
         summary_lines(&mut out, &self.summary);
         let t = &self.timing;
         let _ = writeln!(out);
+        // The single attempt's one plan is ReGrasp's first.
         let plans: Vec<String> = self
             .strategies
             .iter()
-            .skip(1)
+            .filter(|s| s.as_str() != Strategy::Single.name())
             .filter_map(|s| {
                 t.median_plan_secs
                     .get(s)
