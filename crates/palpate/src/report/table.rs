@@ -42,9 +42,11 @@ fn row(out: &mut String, t: &TrialRecord, strategies: &[String]) {
                 "  {:>10.6} {:>10.6}",
                 initial_error.linear_m, initial_error.angular
             );
-            for (k, name) in strategies.iter().enumerate() {
+            for name in strategies {
                 let Some(s) = t.strategy(name) else { continue };
-                if k == 0 {
+                // The single attempt has one iteration: its column says
+                // how it ended.
+                if name == Strategy::Single.name() {
                     let word = if s.success { "success" } else { "failure" };
                     let _ = write!(out, "  {word:>8}");
                 } else {
@@ -58,8 +60,8 @@ fn row(out: &mut String, t: &TrialRecord, strategies: &[String]) {
 
 fn header(out: &mut String, strategies: &[String]) {
     let _ = write!(out, "{:>4}  {:>10} {:>10}", "#", "linear(m)", "angular");
-    for (k, name) in strategies.iter().enumerate() {
-        if k == 0 {
+    for name in strategies {
+        if name == Strategy::Single.name() {
             let _ = write!(out, "  {:>8}", label(name));
         } else {
             let _ = write!(out, "  {:>10} {:>9}", format!("{} it", short(name)), "FCA");
@@ -231,5 +233,27 @@ impl TrialsReport {
             Some(shard) => crate::trials::shard_of(&self.selection, shard).len(),
             None => self.selection.len(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::header;
+
+    #[test]
+    fn only_the_single_attempt_gets_the_outcome_column() {
+        let names = |v: &[&str]| v.iter().map(|s| (*s).to_owned()).collect::<Vec<_>>();
+        let mut with_single = String::new();
+        header(&mut with_single, &names(&["single", "regrasp"]));
+        assert!(
+            with_single.contains("    single  ReGrasp it       FCA"),
+            "{with_single}"
+        );
+        let mut without = String::new();
+        header(&mut without, &names(&["regrasp", "regrasp-esc"]));
+        assert!(
+            without.contains("  ReGrasp it       FCA  ReG+ESC it       FCA"),
+            "{without}"
+        );
     }
 }
