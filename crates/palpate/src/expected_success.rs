@@ -108,7 +108,7 @@ impl<'w> SuccessModel<'w> {
 
     /// The goal configuration with the fingers at the grasp's closed values.
     #[must_use]
-    pub fn closed_hand(&self, goal_configuration: &[Real]) -> Vec<Real> {
+    fn closed_hand(&self, goal_configuration: &[Real]) -> Vec<Real> {
         let mut closed = goal_configuration.to_vec();
         for &(i, v) in self.world.grasp() {
             closed[i] = v;
