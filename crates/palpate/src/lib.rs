@@ -12,6 +12,7 @@ pub mod report;
 pub mod scenario;
 pub mod scoring;
 pub mod trace;
+pub mod tracking;
 pub mod trial;
 pub mod trials;
 pub mod withdraw;

@@ -55,6 +55,9 @@ enum Command {
     Merge(cli::merge::MergeArgs),
     /// Draw a trial's trace or a study's report as SVG.
     Plot(cli::plot::PlotArgs),
+    /// Compare two reports of the same trials, paired (say without and with
+    /// sensing faults).
+    Compare(cli::compare::CompareArgs),
 }
 
 /// First signal: stop starting trials. Second: exit now.
@@ -83,6 +86,7 @@ fn main() -> ExitCode {
         Command::Trials(args) => cli::trials::run(&args, &cli::STOP),
         Command::Merge(args) => cli::merge::run(&args),
         Command::Plot(args) => cli::plot::run(&args),
+        Command::Compare(args) => cli::compare::run(&args),
     };
     match result {
         Ok((output, outcome)) => {

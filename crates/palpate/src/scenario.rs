@@ -277,6 +277,11 @@ pub struct Scenario {
     /// no other's result.
     #[serde(default = "all_strategies")]
     pub strategies: Vec<Strategy>,
+    /// Re-capture the scene after each withdrawal and move the belief by
+    /// the object's motion the camera sees (docs/faults.md), for an object
+    /// that is not glued. Missing: false, the paper's single capture.
+    #[serde(default)]
+    pub track_object: bool,
     /// The robot.
     pub robot: RobotSpec,
     /// The object.

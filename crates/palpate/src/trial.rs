@@ -47,6 +47,7 @@ use crate::report::{
 use crate::scenario::WithdrawPolicy;
 use crate::scoring::{belief_spread, pose_error};
 use crate::trace::{StrategyTrace, StrategyTracer, TracePose, TraceScoring, TrialTrace};
+use crate::tracking::{ObjectTracker, Tracking};
 use crate::world::World;
 
 /// A way of reaching for the object. In a scenario's `strategies` by its
@@ -178,17 +179,28 @@ pub fn initial_belief(
     index: usize,
     rng: &mut SeededRng,
 ) -> Result<(Belief, usize), Failure> {
-    fitted_belief(world, testbed, index, rng).map(|(belief, cloud)| (belief, cloud.len()))
+    fitted_belief(world, testbed, index, rng).map(|f| (f.belief, f.cloud.len()))
 }
 
-/// [`initial_belief`], returning the cloud (world frame, as believed)
-/// rather than its size.
+/// What the setup's capture and fit give.
+struct Fitted {
+    belief: Belief,
+    /// The cloud, in the world frame as believed.
+    cloud: PointCloud,
+    /// Where the camera is believed to be.
+    viewpoint: Point3<Real>,
+    /// The camera, and its miscalibration, for a re-capture.
+    camera: palpate_testbed::CameraParams,
+    world_from_camera_error: Pose,
+}
+
+/// [`initial_belief`], with the cloud and the camera.
 fn fitted_belief(
     world: &World,
     testbed: &Testbed,
     index: usize,
     rng: &mut SeededRng,
-) -> Result<(Belief, PointCloud), Failure> {
+) -> Result<Fitted, Failure> {
     let scenario = world.scenario();
     let spec = &scenario.trials[index];
     let centre = scenario.world_from_object() * world.object().centroid();
@@ -215,7 +227,13 @@ fn fitted_belief(
         .spread(&fit.particles, &world.object().centroid(), rng);
     let belief =
         Belief::from_particles(particles).map_err(|e| failure(TrialStep::Fit)(e.to_string()))?;
-    Ok((belief, cloud_world))
+    Ok(Fitted {
+        belief,
+        cloud: cloud_world,
+        viewpoint,
+        camera,
+        world_from_camera_error: error,
+    })
 }
 
 /// Runs trial `index` (0-based) of the world's scenario with each of its
@@ -272,15 +290,15 @@ pub fn run_trial_traced(
     let setup = catch_unwind(AssertUnwindSafe(|| setup(world, index, trial_seed)))
         .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))));
     let mut trace = traced.then(|| TrialTrace::new(world, index + 1, seed));
-    let (mut record, belief, truth) = match setup {
-        Ok((setup, belief, truth, cloud)) => {
+    let (mut record, belief, truth, tracker) = match setup {
+        Ok((setup, belief, truth, cloud, tracker)) => {
             if let Some(trace) = &mut trace {
                 trace.cloud = cloud.points.iter().map(|p| p.coords.into()).collect();
                 trace.scoring = Some(TraceScoring {
                     true_pose: TracePose::of(&truth),
                 });
             }
-            (record(setup), belief, truth)
+            (record(setup), belief, truth, tracker)
         }
         Err(f) => {
             for &strategy in &scenario.strategies {
@@ -305,6 +323,7 @@ pub fn run_trial_traced(
                 strategy,
                 strategy_seed,
                 &truth,
+                tracker.clone(),
                 tracer,
             )
         }))
@@ -336,18 +355,20 @@ pub fn run_trial_traced(
 }
 
 /// The capture and fit every strategy shares; returns the setup record, the
-/// belief, the true pose (for scoring) and the cloud (for the trace).
+/// belief, the true pose (for scoring), the cloud (for the trace) and, when
+/// the scenario tracks the object, the tracker every strategy starts from.
 fn setup(
     world: &World,
     index: usize,
     trial_seed: u64,
-) -> Result<(Setup, Belief, Pose, PointCloud), Failure> {
+) -> Result<(Setup, Belief, Pose, PointCloud, Option<ObjectTracker>), Failure> {
     let scenario = world.scenario();
     let mut rng = seeded_rng(derive_seed(trial_seed, 0));
     let testbed = world
         .new_testbed()
         .map_err(|e| failure(TrialStep::Testbed)(e.to_string()))?;
-    let (belief, cloud) = fitted_belief(world, &testbed, index, &mut rng)?;
+    let fitted = fitted_belief(world, &testbed, index, &mut rng)?;
+    let (belief, cloud) = (fitted.belief, fitted.cloud);
     let cloud_points = cloud.len();
     let truth = testbed.true_object_pose();
     let centroid = world.object().centroid();
@@ -357,7 +378,22 @@ fn setup(
         initial_error: pose_error(&centroid, &p1, &truth),
         belief: belief_spread(&belief, &centroid, &truth),
     };
-    Ok((setup, belief, truth, cloud))
+    let tracker = if scenario.track_object {
+        let tracker = ObjectTracker::new(
+            world,
+            &cloud,
+            &fitted.viewpoint,
+            fitted.camera,
+            fitted.world_from_camera_error,
+            &p1,
+            derive_seed(trial_seed, TRACK_STREAM),
+        )
+        .map_err(failure(TrialStep::Fit))?;
+        Some(tracker)
+    } else {
+        None
+    };
+    Ok((setup, belief, truth, cloud, tracker))
 }
 
 fn failed_iteration(failure: Failure) -> IterationRecord {
@@ -371,11 +407,8 @@ fn failed_iteration(failure: Failure) -> IterationRecord {
         contacts: Vec::new(),
         update: None,
         withdrawal: None,
-        scoring: IterationScoring {
-            goal_error: None,
-            candidate_errors: Vec::new(),
-            belief_after: None,
-        },
+        tracking: None,
+        scoring: IterationScoring::default(),
     }
 }
 
@@ -402,6 +435,8 @@ struct StrategyRun<'a> {
     /// Where the next reach starts: the start configuration, or where a
     /// `retreat` withdrawal left the robot.
     next_start: Vec<Real>,
+    /// Follows the object with the camera, when the scenario asks.
+    tracker: Option<ObjectTracker>,
     /// Records the run when the trial is traced (observes only).
     tracer: Option<StrategyTracer>,
 }
@@ -416,7 +451,7 @@ pub fn run_strategy(
     seed: u64,
     truth: &Pose,
 ) -> StrategyRecord {
-    run_strategy_traced(world, belief, strategy, seed, truth, None).0
+    run_strategy_traced(world, belief, strategy, seed, truth, None, None).0
 }
 
 /// [`run_strategy`], recording the run with `tracer` when given.
@@ -426,6 +461,7 @@ fn run_strategy_traced(
     strategy: Strategy,
     seed: u64,
     truth: &Pose,
+    tracker: Option<ObjectTracker>,
     tracer: Option<StrategyTracer>,
 ) -> (StrategyRecord, Option<StrategyTrace>) {
     let mut record = StrategyRecord {
@@ -445,7 +481,7 @@ fn run_strategy_traced(
                 .map(|planner| (testbed, planner))
                 .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
         });
-    let (testbed, planner) = match parts {
+    let (mut testbed, planner) = match parts {
         Ok(parts) => parts,
         Err(f) => {
             record.end = StrategyEnd::Failed;
@@ -453,7 +489,9 @@ fn run_strategy_traced(
             return (record, tracer.map(StrategyTracer::finish));
         }
     };
+    testbed.seed_faults(derive_seed(seed, FAULT_STREAM));
     let clock_started = testbed.time_secs();
+    let object_started = testbed.true_object_pose();
     let mut run = StrategyRun {
         world,
         strategy,
@@ -465,6 +503,7 @@ fn run_strategy_traced(
         quality: 0.0,
         touched: false,
         next_start: world.start().to_vec(),
+        tracker,
         tracer,
     };
     let max_iterations = match strategy {
@@ -478,6 +517,12 @@ fn run_strategy_traced(
             iteration.outcome = IterationOutcome::Failed(f);
             Next::End(StrategyEnd::Failed)
         });
+        let object_now = run.testbed.true_object_pose();
+        if object_now != object_started {
+            let centroid = world.object().centroid();
+            iteration.scoring.object_displacement =
+                Some(pose_error(&centroid, &object_now, &object_started));
+        }
         if let Some(tracer) = &mut run.tracer {
             tracer.end(&run.belief, &iteration);
         }
@@ -530,6 +575,8 @@ impl<'a> StrategyRun<'a> {
             executed_secs: report.stopped_at_secs,
             deadline_fired: plan.stats.deadline_fired,
         });
+        rec.scoring.false_contact = report.false_contact;
+        rec.scoring.missed_chains.clone_from(&report.missed_chains);
         let traversed: Vec<Vec<Real>> = report.traversed.iter().map(|(_, q)| q.clone()).collect();
         if !report.completed {
             rec.contacts = report
@@ -561,6 +608,7 @@ impl<'a> StrategyRun<'a> {
                 self.update(rec, traversed, object_chains)?;
             }
             self.withdraw(rec, &report, false)?;
+            self.track(rec);
             return Ok(Next::Replan);
         }
         let grasp = self
@@ -599,7 +647,22 @@ impl<'a> StrategyRun<'a> {
         traversed.push(grasp.final_configuration.clone());
         self.update(rec, traversed, object_chains)?;
         self.withdraw(rec, &report, true)?;
+        self.track(rec);
         Ok(Next::Replan)
+    }
+
+    /// After a withdrawal: looks at the object again and moves the belief
+    /// with it (docs/faults.md), when the scenario tracks it.
+    fn track(&mut self, rec: &mut IterationRecord) {
+        let Some(tracker) = &mut self.tracker else {
+            return;
+        };
+        rec.tracking = Some(
+            match tracker.observe(self.world, &self.testbed, &mut self.belief) {
+                Ok(motion) => Tracking::Seen(motion),
+                Err(detail) => Tracking::Lost { detail },
+            },
+        );
     }
 
     /// Plans to `goal`, the others of `hypotheses` after it (J compares
@@ -898,6 +961,14 @@ impl<'a> StrategyRun<'a> {
         Ok(())
     }
 }
+
+/// The stream of a trial's seed the object tracker's re-captures are drawn
+/// from.
+const TRACK_STREAM: u64 = 0x7AC4;
+
+/// The stream of a strategy's seed the testbed's sensing faults are drawn
+/// from (docs/faults.md): apart from every draw the strategy makes itself.
+const FAULT_STREAM: u64 = 0xFA17;
 
 /// Goals [`Strategy::ReGraspCapture`] ranks by their grasp: the
 /// hypotheses, then draws from the belief.

@@ -16,6 +16,14 @@ pub struct ParticleScore {
     pub contradictions: u32,
 }
 
+impl ParticleScore {
+    /// Adds `other`'s log-likelihood and contradictions to this one.
+    pub fn add(&mut self, other: ParticleScore) {
+        self.log_likelihood += other.log_likelihood;
+        self.contradictions += other.contradictions;
+    }
+}
+
 /// What an update did, for logs and for the orchestrator's decisions.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UpdateReport {

@@ -20,6 +20,13 @@
 //!   surface sample within `touch_tolerance_m` of the object, else the same
 //!   penalty once (palpate's addition, see `BeliefParams::touch_tolerance_m`).
 //!
+//! Sensing faults (beyond the paper): when the observation model gives a
+//! false- or missed-contact probability, each particle's likelihood is the
+//! mixture of docs/faults.md (a report may be false, a touch may have gone
+//! unreported), so that one wrong reading costs a particle a bounded factor
+//! instead of the floor; at both probabilities 0 the scores are the above,
+//! bit for bit.
+//!
 //! Probabilities are floored at `likelihood_floor` before the logarithm.
 //! Reading configurations: the first, then each one at which some sensor
 //! pad or link centre has moved `update_spacing_m` since the last one used,
@@ -84,6 +91,19 @@ struct Prepared<'a> {
     shared: ParticleScore,
     reading_configurations: usize,
     sweep_configurations: usize,
+    /// What the contact report is, for the fault mixture.
+    report: Report,
+}
+
+/// The contact report of an execution, as the fault mixture weighs it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Report {
+    /// No chain sensed contact.
+    NoContact,
+    /// Chains sensed contact; `false_trip_ln` is the log-probability that
+    /// a false trip would have produced this report at this stop (see
+    /// [`with_faults`]), `-inf` when it cannot (two chains at once).
+    Contact { false_trip_ln: f64 },
 }
 
 /// The update of Section IV-D: scores every particle against `evidence`,
@@ -357,6 +377,17 @@ fn prepare<'a>(
         shared,
         reading_configurations: reading_configs.len(),
         sweep_configurations: sweep_configs.len(),
+        report: match contacted_groups.len() {
+            0 => Report::NoContact,
+            1 => Report::Contact {
+                false_trip_ln: (contact_model.params().false_contact_probability
+                    / (reading_configs.len() * robot.contact_names.len()) as f64)
+                    .ln(),
+            },
+            _ => Report::Contact {
+                false_trip_ln: f64::NEG_INFINITY,
+            },
+        },
     })
 }
 
@@ -366,7 +397,16 @@ fn score(
     contact_model: &ContactModel,
     params: &BeliefParams,
 ) -> ParticleScore {
+    // `out` is the paper's score, summed in the order it always was; the
+    // parts the fault mixture weighs apart are kept beside it: the
+    // no-contact readings, the penetration, the evidence of the touch
+    // (contacted sensors and touch test), and the contacted sensors read as
+    // "no contact".
     let mut out = prepared.shared;
+    let mut free_readings = ParticleScore::default();
+    let mut penetration = ParticleScore::default();
+    let mut touch = prepared.shared;
+    let mut touch_as_free = ParticleScore::default();
     let floor = params.likelihood_floor;
     let centroid = world_from_object * prepared.centroid;
     for reading in &prepared.readings {
@@ -379,19 +419,15 @@ fn score(
         } else {
             contact_model.contact_likelihood(&reading.world_from_pad, world_from_object)
         };
-        let (p, exponent) = if reading.contacted {
-            (h, 1.0)
+        if reading.contacted {
+            let term = reading_term(h, 1.0, floor);
+            out.add(term);
+            touch.add(term);
+            touch_as_free.add(reading_term(1.0 - h, params.no_contact_exponent, floor));
         } else {
-            (1.0 - h, params.no_contact_exponent)
-        };
-        // A NaN from a degenerate query counts as a contradiction too.
-        if p.is_nan() || p < floor {
-            if exponent > 0.0 {
-                out.contradictions += 1;
-            }
-            out.log_likelihood += exponent * floor.ln();
-        } else if p < 1.0 {
-            out.log_likelihood += exponent * p.ln();
+            let term = reading_term(1.0 - h, params.no_contact_exponent, floor);
+            out.add(term);
+            free_readings.add(term);
         }
     }
     if !prepared.occupancy.is_empty() {
@@ -399,8 +435,12 @@ fn score(
             .object
             .max_count(&prepared.occupancy, world_from_object);
         if penetrations > 0 {
-            out.contradictions += u32::from(penetrations);
-            out.log_likelihood += f64::from(penetrations) * params.penetration_log_likelihood;
+            let term = ParticleScore {
+                log_likelihood: f64::from(penetrations) * params.penetration_log_likelihood,
+                contradictions: u32::from(penetrations),
+            };
+            out.add(term);
+            penetration.add(term);
         }
     }
     if !prepared.touch.is_empty() {
@@ -411,12 +451,113 @@ fn score(
                 &object_from_world,
                 params.touch_tolerance_m,
             ) {
-                out.contradictions += 1;
-                out.log_likelihood += params.penetration_log_likelihood;
+                let penalty = ParticleScore {
+                    log_likelihood: params.penetration_log_likelihood,
+                    contradictions: 1,
+                };
+                out.add(penalty);
+                touch.add(penalty);
             }
         }
     }
+    let observation = contact_model.params();
+    if observation.models_faults() {
+        out.log_likelihood = with_faults(
+            &FaultTerms {
+                free_readings: free_readings.log_likelihood,
+                penetration: penetration.log_likelihood,
+                touch: touch.log_likelihood,
+                touch_as_free: touch_as_free.log_likelihood,
+            },
+            prepared.report,
+            observation.false_contact_probability,
+            observation.missed_contact_probability,
+        );
+    }
     out
+}
+
+/// The score of one reading of probability `p` raised to `exponent`: a
+/// probability below the floor (or NaN, from a degenerate query) is floored
+/// and counts as a contradiction.
+fn reading_term(p: f64, exponent: f64, floor: f64) -> ParticleScore {
+    if p.is_nan() || p < floor {
+        ParticleScore {
+            log_likelihood: exponent * floor.ln(),
+            contradictions: u32::from(exponent > 0.0),
+        }
+    } else if p < 1.0 {
+        ParticleScore {
+            log_likelihood: exponent * p.ln(),
+            contradictions: 0,
+        }
+    } else {
+        ParticleScore::default()
+    }
+}
+
+/// One particle's face-value log-likelihood, in the parts the fault
+/// mixture weighs apart.
+struct FaultTerms {
+    /// The sensors that read no contact, at every reading configuration.
+    free_readings: f64,
+    /// The links passing through the object.
+    penetration: f64,
+    /// The contacted sensors and the touch test.
+    touch: f64,
+    /// The contacted sensors read as "no contact".
+    touch_as_free: f64,
+}
+
+/// The log-likelihood of an execution's evidence under sensing faults
+/// (docs/faults.md), from its face-value parts:
+///
+/// - a touch the sensors missed (probability `missed`) voids the no-contact
+///   readings: `M(x) = ln((1 - missed) e^x + missed)`. It does not void the
+///   penetration: the configurations are measured, so the robot never was
+///   inside the real object, whatever its sensors said;
+/// - a contact report is real with probability `1 - false_p`, or a false
+///   trip, whose probability of stopping the robot at this reading and on
+///   this chain is `false_trip_ln` (uniform over the readings and the
+///   chains), after which nothing was touched:
+///   `ln((1 - false_p) e^(M(free) + pen + touch) + e^(false_trip_ln + M(free + touch_as_free) + pen))`.
+///
+/// Without a contact report it is `M(free) + pen`.
+fn with_faults(terms: &FaultTerms, report: Report, false_p: f64, missed: f64) -> f64 {
+    let missed_mix = |x: f64| {
+        if missed > 0.0 {
+            log_add_exp((1.0 - missed).ln() + x, missed.ln())
+        } else {
+            x
+        }
+    };
+    let free = missed_mix(terms.free_readings) + terms.penetration;
+    match report {
+        Report::NoContact => free,
+        Report::Contact { false_trip_ln } => {
+            let real = free + terms.touch;
+            if false_p > 0.0 {
+                log_add_exp(
+                    (1.0 - false_p).ln() + real,
+                    false_trip_ln
+                        + missed_mix(terms.free_readings + terms.touch_as_free)
+                        + terms.penetration,
+                )
+            } else {
+                real
+            }
+        }
+    }
+}
+
+/// `ln(e^a + e^b)`, stable for large magnitudes.
+fn log_add_exp(a: f64, b: f64) -> f64 {
+    let (hi, lo) = if a >= b { (a, b) } else { (b, a) };
+    if hi == f64::NEG_INFINITY {
+        hi
+    } else {
+        hi + (lo - hi).exp().ln_1p()
+    }
 }
 
 #[cfg(test)]
@@ -436,6 +577,60 @@ mod tests {
         assert_eq!(chosen.len(), 11);
         let one = select_configurations(&markers(&[0.0]), 0.01, 100);
         assert_eq!(one, vec![0]);
+    }
+
+    #[test]
+    fn log_add_exp_is_stable_and_exact() {
+        assert!((log_add_exp(0.0, 0.0) - 2f64.ln()).abs() < 1e-15);
+        assert!((log_add_exp(-1000.0, -1000.0) - (-1000.0 + 2f64.ln())).abs() < 1e-12);
+        assert_eq!(log_add_exp(f64::NEG_INFINITY, -3.0), -3.0);
+        assert_eq!(
+            log_add_exp(f64::NEG_INFINITY, f64::NEG_INFINITY),
+            f64::NEG_INFINITY
+        );
+    }
+
+    #[test]
+    fn fault_mixture_is_bounded_below_and_face_value_without_faults() {
+        // A particle contradicting every reading, and one explaining all.
+        let bad = FaultTerms {
+            free_readings: -500.0,
+            penetration: 0.0,
+            touch: -40.0,
+            touch_as_free: -30.0,
+        };
+        let contact = Report::Contact {
+            false_trip_ln: (0.05f64 / 40.0).ln(),
+        };
+        assert_eq!(with_faults(&bad, contact, 0.0, 0.0), -540.0);
+        assert_eq!(with_faults(&bad, Report::NoContact, 0.0, 0.0), -500.0);
+        let (f, m): (f64, f64) = (0.05, 0.05);
+        let contacted = with_faults(&bad, contact, f, m);
+        assert!(contacted >= (f / 40.0).ln() + m.ln() && contacted < 0.0);
+        assert!((with_faults(&bad, Report::NoContact, f, m) - m.ln()).abs() < 1e-12);
+        // The penetration stays at face value: the configurations were
+        // measured, a missed touch cannot explain them.
+        let through = FaultTerms {
+            penetration: -13.8,
+            ..bad
+        };
+        assert!((with_faults(&through, Report::NoContact, f, m) - (m.ln() - 13.8)).abs() < 1e-12);
+        let good = FaultTerms {
+            free_readings: 0.0,
+            penetration: 0.0,
+            touch: 0.0,
+            touch_as_free: -30.0,
+        };
+        let clean = with_faults(&good, contact, f, m);
+        assert!(
+            (clean - (1.0 - f + f / 40.0 * m).ln()).abs() < 1e-6,
+            "{clean}"
+        );
+        // Two chains at once cannot be one false trip.
+        let two = Report::Contact {
+            false_trip_ln: f64::NEG_INFINITY,
+        };
+        assert!((with_faults(&bad, two, f, m) - ((1.0 - f).ln() + m.ln() - 40.0)).abs() < 1e-9);
     }
 
     #[test]

@@ -91,6 +91,17 @@ pub struct ObservationParams {
     /// The observed sensors, in the order of `h`. Default: the four
     /// fingertips (`thumb_tip`, `index_tip`, `middle_tip`, `ring_tip`).
     pub sensors: Vec<Sensor>,
+    /// Probability in `[0, 1)` that a reported contact is false (a guard
+    /// tripping with nothing there), beyond the paper. The belief update
+    /// then weighs a contact report as a mixture of a real touch and a false
+    /// one (docs/faults.md), so one false report cannot wipe out the belief.
+    /// Default 0: the paper's model, every report is a touch.
+    pub false_contact_probability: Real,
+    /// Probability in `[0, 1)` that a touch goes unreported, beyond the
+    /// paper. The update then weighs the no-contact evidence of an execution
+    /// (no sensor read a touch, no link passed through the object) as a
+    /// mixture with "a touch was missed" (docs/faults.md). Default 0.
+    pub missed_contact_probability: Real,
 }
 
 impl Default for ObservationParams {
@@ -101,6 +112,8 @@ impl Default for ObservationParams {
             eta: 1.0,
             j_variant: JVariant::Paper,
             sensors: Sensor::fingertips(),
+            false_contact_probability: 0.0,
+            missed_contact_probability: 0.0,
         }
     }
 }
@@ -111,6 +124,12 @@ impl ObservationParams {
     #[must_use]
     pub fn authors_eta(&self) -> Real {
         1.0 - (-self.lambda * self.d_max_m).exp()
+    }
+
+    /// True when the model allows false or missed contacts.
+    #[must_use]
+    pub fn models_faults(&self) -> bool {
+        self.false_contact_probability > 0.0 || self.missed_contact_probability > 0.0
     }
 
     /// Checks every field's range and that the sensor names are unique.
@@ -145,6 +164,20 @@ impl ObservationParams {
             self.eta > 0.0 && self.eta <= 1.0,
             "must lie in (0, 1]",
         )?;
+        for (field, p) in [
+            ("false_contact_probability", self.false_contact_probability),
+            (
+                "missed_contact_probability",
+                self.missed_contact_probability,
+            ),
+        ] {
+            check(
+                field,
+                p,
+                (0.0..1.0).contains(&p),
+                "must lie in [0, 1) (at 1 every reading would be ignored)",
+            )?;
+        }
         if self.sensors.is_empty() {
             return Err(ObservationError::InvalidSensors {
                 reason: "the list is empty".into(),
@@ -188,7 +221,15 @@ mod tests {
     #[test]
     fn out_of_range_fields_are_named() {
         type Edit = fn(&mut ObservationParams);
-        let cases: [(Edit, &str); 4] = [
+        let cases: [(Edit, &str); 6] = [
+            (
+                |p| p.false_contact_probability = 1.0,
+                "false_contact_probability",
+            ),
+            (
+                |p| p.missed_contact_probability = -0.1,
+                "missed_contact_probability",
+            ),
             (|p| p.eta = 1.5, "eta"),
             (|p| p.eta = Real::NAN, "eta"),
             (|p| p.lambda = -1.0, "lambda"),

@@ -25,6 +25,9 @@
 //! - [`Testbed::capture`] is a depth camera ([`CameraParams`]): parry ray
 //!   casts of the object and table, noise `a z^2`, grazing dropout, and the
 //!   believed camera pose `world_from_camera_error * world_from_camera`.
+//! - [`SensingFaults`] (`faults` in [`TestbedParams`]) injects false and
+//!   missed contacts into guarded executions at seeded probabilities
+//!   ([`Testbed::seed_faults`]), beyond the paper; none by default.
 //! - [`Testbed::set_configuration`] teleports the robot (resets, withdrawal
 //!   to the start).
 //!
@@ -64,6 +67,7 @@
 
 mod camera;
 mod error;
+mod faults;
 mod grasp;
 mod params;
 mod robot;
@@ -73,6 +77,7 @@ mod testbed;
 
 pub use camera::{CameraParams, Capture, DepthNoise};
 pub use error::TestbedError;
+pub use faults::SensingFaults;
 pub use grasp::{GraspContact, GraspOutcome, GraspReport};
 pub use palpate_grasp::GraspQuality;
 pub use params::{ObjectMode, PdGains, RobotGravity, TestbedParams};

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::TestbedError;
+use crate::faults::SensingFaults;
 
 /// Position-control gains of one group of joints (a PD law on the joint
 /// coordinate, solved implicitly by rapier's joint motor).
@@ -114,6 +115,9 @@ pub struct TestbedParams {
     /// Interval between the time-stamped configurations an execution records (s).
     /// Default 0.01; the last reached configuration is always recorded.
     pub trace_interval_secs: f64,
+    /// Injected sensing faults (false and missed contacts), beyond the
+    /// paper. Default none.
+    pub faults: SensingFaults,
 }
 
 impl Default for TestbedParams {
@@ -152,6 +156,7 @@ impl Default for TestbedParams {
             contact_damping_ratio: 1.0,
             torque_filter_secs: 0.01,
             trace_interval_secs: 0.01,
+            faults: SensingFaults::default(),
         }
     }
 }
@@ -221,7 +226,7 @@ impl TestbedParams {
         {
             return Err(TestbedError::invalid("object.mass_kg", "must be > 0"));
         }
-        Ok(())
+        self.faults.validate()
     }
 }
 

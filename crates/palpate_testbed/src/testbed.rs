@@ -18,6 +18,7 @@ use rapier3d_f64::prelude::{
 use serde::{Deserialize, Serialize};
 
 use crate::error::TestbedError;
+use crate::faults::{FalseTrip, FaultInjector};
 use crate::params::{ObjectMode, TestbedParams};
 use crate::robot::RobotBodies;
 use crate::robot_spec::RobotSpec;
@@ -95,6 +96,16 @@ pub struct ExecutionReport {
     /// for scoring and traces only: a robot sensing by joint torque does not
     /// measure it, and the belief must never see it.
     pub touches: Vec<Touch>,
+    /// Ground truth of the injected faults ([`crate::SensingFaults`]): true
+    /// when the stop was a false contact (the guard in `contacts` tripped
+    /// with nothing there). For scoring only.
+    #[serde(default)]
+    pub false_contact: bool,
+    /// Ground truth: the chains whose guards tripped on a real touch that was
+    /// not reported (missed contacts), in the order they were missed. For
+    /// scoring only.
+    #[serde(default)]
+    pub missed_chains: Vec<String>,
 }
 
 /// The physics testbed.
@@ -121,6 +132,8 @@ pub struct Testbed {
     /// The low-pass filtered external torques: what the guards compare.
     pub(crate) sensed: JointTorques,
     pub(crate) time_secs: Real,
+    /// The source of injected sensing faults.
+    pub(crate) faults: FaultInjector,
 }
 
 impl std::fmt::Debug for Testbed {
@@ -247,6 +260,7 @@ impl Testbed {
         let (labels, link_label) = source_labels(&robot);
         let target = vec![0.0; robot.actuated.len()];
         let sensed = JointTorques::zeros(robot.actuated.len(), labels.len());
+        let faults = FaultInjector::new(params.faults, 0);
         Ok(Self {
             world,
             robot,
@@ -263,7 +277,15 @@ impl Testbed {
             target,
             sensed,
             time_secs: 0.0,
+            faults,
         })
+    }
+
+    /// Seeds the stream the sensing faults are drawn from (stream 0 until
+    /// called). Only the faults read it, so the seed changes nothing when
+    /// both fault probabilities are 0.
+    pub fn seed_faults(&mut self, seed: u64) {
+        self.faults = FaultInjector::new(self.params.faults, seed);
     }
 
     /// The object's true pose in the world, for scoring a trial. Nothing the
@@ -505,6 +527,16 @@ impl Testbed {
         let mut q_t = vec![0.0; dof];
         let mut qd = vec![0.0; dof];
         let mut last_forces = Vec::new();
+        let false_trip = if guarded {
+            let candidates = self.most_sensitive_guards();
+            self.faults
+                .false_trip(t0, t_end, candidates.len())
+                .map(|FalseTrip { at_secs, candidate }| (at_secs, candidates[candidate]))
+        } else {
+            None
+        };
+        let mut missed_chains: Vec<String> = Vec::new();
+        let mut decided_chains: Vec<String> = Vec::new();
         for k in 1..=steps {
             let t = (t0 + k as Real * dt).min(t_end);
             trajectory.sample(t, &mut q_t);
@@ -512,11 +544,22 @@ impl Testbed {
                 qd[i] = (q_t[i] - q_prev[i]) / dt;
             }
             let (forces, torques) = self.step_tracking(&q_t, &qd, None);
-            let tripped = if guarded {
+            let mut tripped = if guarded {
                 tripped_guards(&self.robot, &torques, &self.labels)
             } else {
                 Vec::new()
             };
+            if !tripped.is_empty() && self.params.faults.missed_contact_probability > 0.0 {
+                self.drop_missed(&mut tripped, &mut decided_chains, &mut missed_chains);
+            }
+            let mut false_contact = false;
+            if tripped.is_empty()
+                && let Some((at_secs, actuated)) = false_trip
+                && t >= at_secs
+            {
+                tripped.push(self.false_contact_on(actuated));
+                false_contact = true;
+            }
             let reached = self.configuration();
             if !tripped.is_empty() {
                 traversed.push((t, reached));
@@ -530,6 +573,8 @@ impl Testbed {
                     traversed,
                     contacts: tripped,
                     touches,
+                    false_contact,
+                    missed_chains,
                 });
             }
             last_forces = forces;
@@ -545,7 +590,56 @@ impl Testbed {
             traversed,
             contacts: Vec::new(),
             touches: touches(&self.robot, &last_forces, &self.link_label, &self.labels),
+            false_contact: false,
+            missed_chains,
         })
+    }
+
+    /// The actuated joints with the smallest guard (within 1e-9): where a
+    /// false contact trips.
+    fn most_sensitive_guards(&self) -> Vec<usize> {
+        let smallest = self
+            .robot
+            .actuated
+            .iter()
+            .map(|a| a.guard_nm)
+            .fold(Real::INFINITY, Real::min);
+        (0..self.robot.actuated.len())
+            .filter(|&i| self.robot.actuated[i].guard_nm <= smallest + 1e-9)
+            .collect()
+    }
+
+    /// A guard of actuated joint `actuated` tripping with nothing there,
+    /// reported as a touch of the object: the robot cannot tell it from one.
+    fn false_contact_on(&self, actuated: usize) -> SensedContact {
+        let a = &self.robot.actuated[actuated];
+        let joint = &self.robot.spec.joints[a.joint];
+        SensedContact {
+            chain: crate::robot::chain_of_joint(&joint.name).to_string(),
+            joint: joint.name.clone(),
+            torque_nm: a.guard_nm,
+            with_object: true,
+        }
+    }
+
+    /// Removes from `tripped` the guards of chains that miss their touch:
+    /// each chain is drawn once per execution, the first time it trips, and
+    /// a chain that missed stays unreported (its name goes to `missed`).
+    fn drop_missed(
+        &mut self,
+        tripped: &mut Vec<SensedContact>,
+        decided: &mut Vec<String>,
+        missed: &mut Vec<String>,
+    ) {
+        for contact in tripped.iter() {
+            if !decided.contains(&contact.chain) {
+                decided.push(contact.chain.clone());
+                if self.faults.misses() {
+                    missed.push(contact.chain.clone());
+                }
+            }
+        }
+        tripped.retain(|c| !missed.contains(&c.chain));
     }
 }
 

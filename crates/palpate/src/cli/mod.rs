@@ -9,6 +9,7 @@
 //! printed; the journal holds the finished trials).
 
 pub mod check;
+pub mod compare;
 pub mod fk;
 pub mod merge;
 pub mod output;

@@ -223,7 +223,7 @@ pub struct BeliefSpread {
 }
 
 /// What only the truth can say about an iteration (never seen by the robot).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IterationScoring {
     /// Error of the goal hypothesis planned to (of the last one tried when
@@ -238,6 +238,20 @@ pub struct IterationScoring {
     pub candidate_errors: Vec<PoseError>,
     /// The belief after this iteration's update (none when no update ran).
     pub belief_after: Option<BeliefSpread>,
+    /// Injected sensing fault (docs/faults.md): the approach stopped on a
+    /// false contact, a guard that tripped with nothing there.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub false_contact: bool,
+    /// Injected sensing fault: the chains whose real touch on the approach
+    /// went unreported (missed contacts).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub missed_chains: Vec<String>,
+    /// How far the object had moved from where it stood when the strategy
+    /// began, at the end of this iteration (after the withdrawal, or after
+    /// the grasp that held); absent when it did not move at all (a glued
+    /// object).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub object_displacement: Option<PoseError>,
 }
 
 /// The plan an iteration executed.
@@ -305,6 +319,10 @@ pub struct IterationRecord {
     /// records written before it existed.
     #[serde(default)]
     pub withdrawal: Option<WithdrawalRecord>,
+    /// What the camera saw of the object after the withdrawal, when the
+    /// scenario tracks it (`track_object`, docs/faults.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tracking: Option<crate::tracking::Tracking>,
     /// Scoring only.
     pub scoring: IterationScoring,
 }
@@ -460,11 +478,8 @@ mod tests {
                 contacts: Vec::new(),
                 update: None,
                 withdrawal: None,
-                scoring: IterationScoring {
-                    goal_error: None,
-                    candidate_errors: Vec::new(),
-                    belief_after: None,
-                },
+                tracking: None,
+                scoring: IterationScoring::default(),
             }],
         };
         let json = serde_json::to_string(&record).expect("serialises");

@@ -60,11 +60,13 @@ mod ppf;
 mod scene;
 mod spread;
 mod surface;
+mod track;
 
 pub use params::FitParams;
 pub use scene::Plane;
 pub use spread::PoseSpread;
 pub use surface::SurfaceModel;
+pub use track::{TrackedPose, track_pose};
 
 use palpate_geometry::point_cloud::PointCloud;
 use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
@@ -385,6 +387,33 @@ fn build_model<M: SurfaceModel + ?Sized>(
     params: &FitParams,
     rng: &mut SeededRng,
 ) -> Result<BuiltModel, FitError> {
+    let (samples, centre, diameter) = sample_model(model, params, rng)?;
+    let distance_step = params.distance_step_fraction * diameter;
+    // Coarsen the sampling until the pair table is small enough; the feature
+    // quantum stays at the documented fraction of the diameter.
+    let mut step = distance_step;
+    let mut points = voxel_subsample(&samples, step);
+    while points.len() > params.model_max_points {
+        step *= 1.1;
+        points = voxel_subsample(&samples, step);
+    }
+    let quantiser = Quantiser::new(distance_step, diameter, params.angle_bins);
+    Ok(BuiltModel {
+        ppf: PpfModel::new(&points, quantiser),
+        points: points.len(),
+        step,
+        diameter,
+        centre,
+    })
+}
+
+/// `params.model_samples` oriented samples of the model's surface, the
+/// centre of their bounding box (object frame) and its diagonal (m).
+fn sample_model<M: SurfaceModel + ?Sized>(
+    model: &M,
+    params: &FitParams,
+    rng: &mut SeededRng,
+) -> Result<(Vec<Oriented>, Point3<Real>, Real), FitError> {
     let samples: Vec<Oriented> = model
         .sample_surface(params.model_samples, rng)
         .into_iter()
@@ -414,23 +443,11 @@ fn build_model<M: SurfaceModel + ?Sized>(
             reason: "the surface samples are all one point".into(),
         });
     }
-    let distance_step = params.distance_step_fraction * diameter;
-    // Coarsen the sampling until the pair table is small enough; the feature
-    // quantum stays at the documented fraction of the diameter.
-    let mut step = distance_step;
-    let mut points = voxel_subsample(&samples, step);
-    while points.len() > params.model_max_points {
-        step *= 1.1;
-        points = voxel_subsample(&samples, step);
-    }
-    let quantiser = Quantiser::new(distance_step, diameter, params.angle_bins);
-    Ok(BuiltModel {
-        ppf: PpfModel::new(&points, quantiser),
-        points: points.len(),
-        step,
+    Ok((
+        samples,
+        Point3::from((lo.coords + hi.coords) / 2.0),
         diameter,
-        centre: Point3::from((lo.coords + hi.coords) / 2.0),
-    })
+    ))
 }
 
 /// What every fit of one call shares.

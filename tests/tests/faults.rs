@@ -1,0 +1,118 @@
+//! Sensing faults end to end (docs/faults.md), on the reduced setup: with a
+//! false contact scheduled in every guarded execution the records say which
+//! stops were false, the belief stays finite, and `palpate compare` pairs
+//! the faulty run with the clean one and counts the faults; reports of
+//! different studies are refused.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+use palpate::cli::compare::{CompareArgs, run as compare};
+use palpate::cli::trials::{TrialsArgs, run};
+use palpate::report::{IterationOutcome, TrialsReport};
+use palpate_tests::{reduced_table, set, write_scenario};
+
+fn test_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("faults")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("test dir");
+    dir
+}
+
+/// Runs `table`'s trials with ReGrasp alone, writing `dir/name.json`.
+fn study(mut table: toml::Table, dir: &Path, name: &str, seed: u64) -> (PathBuf, TrialsReport) {
+    table.insert(
+        "strategies".into(),
+        toml::Value::Array(vec!["regrasp".into()]),
+    );
+    let scenario = write_scenario(&table, dir, &format!("{name}.toml"));
+    let out = dir.join(format!("{name}.json"));
+    let args = TrialsArgs {
+        seed: Some(seed),
+        out: Some(out.clone()),
+        ..TrialsArgs::for_scenario(&scenario)
+    };
+    run(&args, &AtomicBool::new(false)).unwrap_or_else(|e| panic!("{e}"));
+    let report =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("written")).expect("a report");
+    (out, report)
+}
+
+#[test]
+fn false_contacts_are_recorded_survived_and_counted_by_compare() {
+    let dir = test_dir("false_contacts");
+    let clean = reduced_table(2, 3);
+    let mut faulty = clean.clone();
+    let mut faults = toml::Table::new();
+    faults.insert("false_contact_probability".into(), 1.0.into());
+    set(&mut faulty, "testbed", "faults", faults);
+    set(&mut faulty, "observation", "false_contact_probability", 0.2);
+    set(
+        &mut faulty,
+        "observation",
+        "missed_contact_probability",
+        0.05,
+    );
+
+    let (clean_path, _) = study(clean, &dir, "clean", 5);
+    let (faulty_path, report) = study(faulty, &dir, "faulty", 5);
+    let iterations: Vec<_> = report
+        .trials
+        .iter()
+        .flat_map(|t| &t.strategies)
+        .flat_map(|s| &s.iterations)
+        .collect();
+    let false_stops = iterations
+        .iter()
+        .filter(|it| it.scoring.false_contact)
+        .count();
+    assert!(false_stops > 0, "a false contact in every execution");
+    for it in &iterations {
+        if it.scoring.false_contact {
+            assert!(
+                matches!(it.outcome, IterationOutcome::ContactOnApproach { .. }),
+                "{:?}",
+                it.outcome
+            );
+        }
+        if let Some(u) = &it.update {
+            assert!(u.ess_before.is_finite() && u.ess_before >= 1.0, "{u:?}");
+            assert!(u.ess_after.is_finite() && u.ess_after >= 1.0, "{u:?}");
+        }
+    }
+
+    let (text, _) = compare(&CompareArgs {
+        a: clean_path.clone(),
+        b: faulty_path.clone(),
+        strategies: Vec::new(),
+    })
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert!(text.contains("trials paired: 2"), "{text}");
+    assert!(text.contains("false contacts 0,"), "A has none: {text}");
+    assert!(
+        text.contains(&format!("false contacts {false_stops},")),
+        "B has {false_stops}: {text}"
+    );
+
+    // Another master seed draws other trials: not a pair.
+    let (other_path, _) = study(reduced_table(2, 3), &dir, "other", 6);
+    let err = compare(&CompareArgs {
+        a: clean_path,
+        b: other_path,
+        strategies: Vec::new(),
+    })
+    .expect_err("different studies");
+    assert!(err.to_string().contains("different studies"), "{err}");
+    let unknown = compare(&CompareArgs {
+        a: faulty_path.clone(),
+        b: faulty_path,
+        strategies: vec!["regrasp-ig".into()],
+    })
+    .expect_err("a strategy neither ran");
+    assert!(
+        unknown.to_string().contains("--strategy regrasp-ig"),
+        "{unknown}"
+    );
+}
