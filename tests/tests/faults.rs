@@ -2,7 +2,8 @@
 //! false contact scheduled in every guarded execution the records say which
 //! stops were false, the belief stays finite, and `palpate compare` pairs
 //! the faulty run with the clean one and counts the faults; reports of
-//! different studies are refused.
+//! different studies are refused. A tracked object is looked at after every
+//! withdrawal, and a glued one is seen not to move.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
@@ -10,6 +11,7 @@ use std::sync::atomic::AtomicBool;
 use palpate::cli::compare::{CompareArgs, run as compare};
 use palpate::cli::trials::{TrialsArgs, run};
 use palpate::report::{IterationOutcome, TrialsReport};
+use palpate::tracking::{MIN_TRACKED_TRANSLATION_M, Tracking};
 use palpate_tests::{reduced_table, set, write_scenario};
 
 fn test_dir(name: &str) -> PathBuf {
@@ -114,5 +116,52 @@ fn false_contacts_are_recorded_survived_and_counted_by_compare() {
     assert!(
         unknown.to_string().contains("--strategy regrasp-ig"),
         "{unknown}"
+    );
+}
+
+#[test]
+fn a_tracked_object_is_looked_at_after_every_withdrawal() {
+    let dir = test_dir("tracking");
+    let mut glued = reduced_table(3, 3);
+    glued.insert("track_object".into(), true.into());
+    let mut free = glued.clone();
+    let mut object = toml::Table::new();
+    object.insert("mode".into(), "dynamic".into());
+    object.insert("mass_kg".into(), 0.35.into());
+    set(&mut free, "testbed", "object", object);
+
+    let mut tracked = 0;
+    for (name, table) in [("glued", glued), ("free", free)] {
+        let (_, report) = study(table, &dir, name, 5);
+        for it in report
+            .trials
+            .iter()
+            .flat_map(|t| &t.strategies)
+            .flat_map(|s| &s.iterations)
+        {
+            assert_eq!(
+                it.withdrawal.is_some(),
+                it.tracking.is_some(),
+                "{name}: a look after each withdrawal, none without: {it:?}"
+            );
+            if let Some(Tracking::Seen(motion)) = &it.tracking {
+                tracked += 1;
+                assert!(motion.translation_m.is_finite() && motion.rotation_rad.is_finite());
+                if name == "glued" {
+                    // A still mug: what the camera sees move is noise.
+                    assert!(
+                        motion.translation_m < MIN_TRACKED_TRANSLATION_M,
+                        "{motion:?}"
+                    );
+                }
+            }
+            if name == "glued" {
+                assert!(it.scoring.object_displacement.is_none(), "glued");
+            }
+        }
+    }
+    assert!(
+        tracked > 0,
+        "some attempt failed and was followed by a look"
     );
 }

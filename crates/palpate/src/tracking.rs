@@ -60,6 +60,25 @@ pub enum Tracking {
     },
 }
 
+/// A capture through the camera miscalibrated by `world_from_camera_error`:
+/// the cloud in the world frame as the robot believes it, and where it
+/// believes the camera is.
+///
+/// # Errors
+/// The testbed's, for a camera it cannot use.
+pub fn capture_believed(
+    testbed: &Testbed,
+    camera: &CameraParams,
+    world_from_camera_error: &Pose,
+) -> Result<(PointCloud, Point3<Real>), palpate_testbed::TestbedError> {
+    let capture = testbed.capture(camera, world_from_camera_error)?;
+    let cloud = capture
+        .cloud_in_camera
+        .transformed(&capture.world_from_camera_believed);
+    let viewpoint = Point3::from(capture.world_from_camera_believed.translation.vector);
+    Ok((cloud, viewpoint))
+}
+
 /// The camera and the last tracked pose of one strategy run.
 #[derive(Debug, Clone)]
 pub struct ObjectTracker {
@@ -126,13 +145,8 @@ impl ObjectTracker {
             seed,
             ..self.camera.clone()
         };
-        let capture = testbed
-            .capture(&camera, &self.world_from_camera_error)
+        let (cloud, viewpoint) = capture_believed(testbed, &camera, &self.world_from_camera_error)
             .map_err(|e| e.to_string())?;
-        let cloud = capture
-            .cloud_in_camera
-            .transformed(&capture.world_from_camera_believed);
-        let viewpoint = Point3::from(capture.world_from_camera_believed.translation.vector);
         let tracked = track_pose(
             &cloud,
             &viewpoint,

@@ -47,7 +47,7 @@ use crate::report::{
 use crate::scenario::WithdrawPolicy;
 use crate::scoring::{belief_spread, pose_error};
 use crate::trace::{StrategyTrace, StrategyTracer, TracePose, TraceScoring, TrialTrace};
-use crate::tracking::{ObjectTracker, Tracking};
+use crate::tracking::{ObjectTracker, Tracking, capture_believed};
 use crate::world::World;
 
 /// A way of reaching for the object. In a scenario's `strategies` by its
@@ -206,13 +206,8 @@ fn fitted_belief(
     let centre = scenario.world_from_object() * world.object().centroid();
     let error = calibration::error_transform(spec.linear_m, spec.angular, &centre, rng);
     let camera = scenario.camera.testbed_params(rng.random::<u64>());
-    let capture = testbed
-        .capture(&camera, &error)
+    let (cloud_world, viewpoint) = capture_believed(testbed, &camera, &error)
         .map_err(|e| failure(TrialStep::Capture)(e.to_string()))?;
-    let cloud_world = capture
-        .cloud_in_camera
-        .transformed(&capture.world_from_camera_believed);
-    let viewpoint = Point3::from(capture.world_from_camera_believed.translation.vector);
     let fit = fit_particles(
         &cloud_world,
         &viewpoint,

@@ -6,7 +6,7 @@
 mod fit_support;
 
 use fit_support::{BODY_HEIGHT, Camera, Scene, mug, mug_on_table};
-use palpate_belief::fit::{FitError, FitParams, track_pose};
+use palpate_belief::fit::{FitError, FitParams, TrackedPose, track_pose};
 use palpate_geometry::point_cloud::PointCloud;
 use palpate_geometry::rng::seeded_rng;
 use palpate_geometry::{Point3, Pose, Real};
@@ -26,6 +26,19 @@ fn capture(camera: &Camera, truth: &Pose, seed: u64) -> PointCloud {
     .render(camera, seed)
 }
 
+/// `start` tracked into `cloud`, seen by `camera`.
+fn track(camera: &Camera, cloud: &PointCloud, start: &Pose) -> TrackedPose {
+    track_pose(
+        cloud,
+        &camera.eye,
+        mug(),
+        start,
+        &FitParams::default(),
+        &mut seeded_rng(1),
+    )
+    .expect("tracked")
+}
+
 /// Distance between the poses' body centres (m) and their rotation (rad).
 fn apart(a: &Pose, b: &Pose) -> (Real, Real) {
     let c = Point3::new(0.0, 0.0, BODY_HEIGHT / 2.0);
@@ -39,16 +52,7 @@ fn apart(a: &Pose, b: &Pose) -> (Real, Real) {
 fn a_still_mug_is_found_where_it_was() {
     let first = mug_on_table(0.6, -0.2, 0.3);
     let camera = camera(&first);
-    let cloud = capture(&camera, &first, 2);
-    let tracked = track_pose(
-        &cloud,
-        &camera.eye,
-        mug(),
-        &first,
-        &FitParams::default(),
-        &mut seeded_rng(1),
-    )
-    .expect("tracked");
+    let tracked = track(&camera, &capture(&camera, &first, 2), &first);
     let (dx, dr) = apart(&tracked.pose, &first);
     assert!(dx < 0.002 && dr < 0.03, "moved {dx} m, {dr} rad");
     assert!(tracked.inlier_fraction > 0.8, "{}", tracked.inlier_fraction);
@@ -59,16 +63,7 @@ fn a_pushed_and_turned_mug_is_found_where_it_went() {
     let first = mug_on_table(0.6, -0.2, 0.3);
     let pushed = mug_on_table(0.625, -0.185, 0.45);
     let camera = camera(&first);
-    let cloud = capture(&camera, &pushed, 3);
-    let tracked = track_pose(
-        &cloud,
-        &camera.eye,
-        mug(),
-        &first,
-        &FitParams::default(),
-        &mut seeded_rng(1),
-    )
-    .expect("tracked");
+    let tracked = track(&camera, &capture(&camera, &pushed, 3), &first);
     let (dx, dr) = apart(&tracked.pose, &pushed);
     assert!(dx < 0.003 && dr < 0.05, "off by {dx} m, {dr} rad");
     let (moved, _) = apart(&first, &pushed);

@@ -8,7 +8,8 @@
 //! bootstrap interval and Wilcoxon signed-rank p. Then, for each report,
 //! what only the testbed knew: the sensing faults injected, the object's
 //! motion, and the belief's health (updates, collapses, the smallest ESS,
-//! any non-finite one).
+//! any non-finite one); how often the object was tracked; and what the
+//! updates after a fault did to the belief mass near the truth.
 //!
 //! Both reports must have the same master seed, and trials are paired by
 //! number, each with the same trial seed and injected error: two reports of
@@ -25,6 +26,7 @@ use super::merge::load;
 use super::{CliError, Outcome};
 use crate::report::summary::{BOOTSTRAP_RESAMPLES, CONFIDENCE};
 use crate::report::{Setup, StrategyRecord, TrialRecord, TrialsReport};
+use crate::tracking::Tracking;
 
 /// The command's arguments.
 #[derive(Debug, Clone, PartialEq, Eq, clap::Args)]
@@ -233,7 +235,16 @@ fn ground_truth_line(runs: &[(&TrialRecord, &StrategyRecord)]) -> String {
     let mut min_ess = f64::INFINITY;
     let mut moved: Vec<f64> = Vec::new();
     let mut turned: Vec<f64> = Vec::new();
+    let (mut seen, mut applied, mut lost) = (0, 0, 0);
     for it in iterations {
+        match &it.tracking {
+            Some(Tracking::Seen(motion)) => {
+                seen += 1;
+                applied += usize::from(motion.applied);
+            }
+            Some(Tracking::Lost { .. }) => lost += 1,
+            None => {}
+        }
         executions += usize::from(it.plan.is_some());
         false_contacts += usize::from(it.scoring.false_contact);
         missed += it.scoring.missed_chains.len();
@@ -268,6 +279,12 @@ fn ground_truth_line(runs: &[(&TrialRecord, &StrategyRecord)]) -> String {
             "-".into()
         }
     );
+    if seen + lost > 0 {
+        let _ = write!(
+            line,
+            "; tracked {seen} times (motion applied {applied}), lost {lost}"
+        );
+    }
     if moved.is_empty() {
         line.push_str("; object never moved");
     } else {
