@@ -98,13 +98,13 @@ pub fn run(args: &CompareArgs) -> Result<(String, Outcome), CliError> {
             derive_seed(BOOTSTRAP_SEED, k as u64),
         );
     }
-    for (label, report) in [("A", &a), ("B", &b)] {
+    for (label, second) in [("A", false), ("B", true)] {
         let _ = writeln!(out);
-        let _ = writeln!(out, "{label}: what the testbed knew");
+        let _ = writeln!(out, "{label}: what the testbed knew, on the paired trials");
         for name in &strategies {
-            let runs: Vec<(&TrialRecord, &StrategyRecord)> = report
-                .trials
+            let runs: Vec<(&TrialRecord, &StrategyRecord)> = pairs
                 .iter()
+                .map(|&(ta, tb)| if second { tb } else { ta })
                 .filter_map(|t| Some((t, t.strategy(name)?)))
                 .collect();
             let _ = writeln!(out, "  {name}: {}", ground_truth_line(&runs));
