@@ -45,12 +45,6 @@ pub struct SensingFaults {
 }
 
 impl SensingFaults {
-    /// True when either probability is above 0.
-    #[must_use]
-    pub fn any(&self) -> bool {
-        self.false_contact_probability > 0.0 || self.missed_contact_probability > 0.0
-    }
-
     /// Checks both probabilities lie in `[0, 1]`; the error names the field.
     pub fn validate(&self) -> Result<(), TestbedError> {
         for (name, p) in [

@@ -536,7 +536,6 @@ impl Testbed {
             None
         };
         let mut missed_chains: Vec<String> = Vec::new();
-        let mut decided_chains: Vec<String> = Vec::new();
         for k in 1..=steps {
             let t = (t0 + k as Real * dt).min(t_end);
             trajectory.sample(t, &mut q_t);
@@ -549,9 +548,7 @@ impl Testbed {
             } else {
                 Vec::new()
             };
-            if !tripped.is_empty() && self.params.faults.missed_contact_probability > 0.0 {
-                self.drop_missed(&mut tripped, &mut decided_chains, &mut missed_chains);
-            }
+            self.drop_missed(&mut tripped, &mut missed_chains);
             let mut false_contact = false;
             if tripped.is_empty()
                 && let Some((at_secs, actuated)) = false_trip
@@ -624,19 +621,14 @@ impl Testbed {
 
     /// Removes from `tripped` the guards of chains that miss their touch:
     /// each chain is drawn once per execution, the first time it trips, and
-    /// a chain that missed stays unreported (its name goes to `missed`).
-    fn drop_missed(
-        &mut self,
-        tripped: &mut Vec<SensedContact>,
-        decided: &mut Vec<String>,
-        missed: &mut Vec<String>,
-    ) {
-        for contact in tripped.iter() {
-            if !decided.contains(&contact.chain) {
-                decided.push(contact.chain.clone());
-                if self.faults.misses() {
-                    missed.push(contact.chain.clone());
-                }
+    /// a chain that missed stays unreported (its name goes to `missed`). A
+    /// chain that trips and is reported stops the execution, so the chains
+    /// already drawn are exactly those in `missed`.
+    fn drop_missed(&mut self, tripped: &mut Vec<SensedContact>, missed: &mut Vec<String>) {
+        for (i, contact) in tripped.iter().enumerate() {
+            let first_this_step = tripped[..i].iter().all(|c| c.chain != contact.chain);
+            if first_this_step && !missed.contains(&contact.chain) && self.faults.misses() {
+                missed.push(contact.chain.clone());
             }
         }
         tripped.retain(|c| !missed.contains(&c.chain));
