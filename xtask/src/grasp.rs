@@ -1,19 +1,27 @@
-//! `cargo xtask grasp`: computes the scenario's precomputed grasp and
+//! `cargo xtask grasp --scenario FILE [--design FILE]`: computes a
+//! scenario's precomputed grasp for its robot's hand and its object, and
 //! writes it into the scenario file between the `# BEGIN grasp` and
 //! `# END grasp` lines.
 //!
+//! The hand is the scenario's: its palm link (`[robot] palm`) and its finger
+//! chains with a pad (`[[robot.chains]]`, role `finger`), the first of them
+//! the thumb. Of a finger's actuated joints, the last two flex it (proximal,
+//! then middle; a one-joint finger has only the proximal) and any before
+//! them (abduction) stay at 0; mimic joints follow their leader.
+//!
 //! The procedure (documented in `docs/robot.md`, parameters in
-//! [`GraspDesign`]):
+//! [`GraspDesign`], read from `--design` or defaulted to the mug's):
 //! 1. The palm pose in the object frame is chosen, not searched: a side
-//!    grasp of the mug body from the robot's side, tilted 30 degrees down,
-//!    the pinch axis (palm x, thumb to fingers) along the mug's y axis, so
-//!    the handle (+x) is behind the mug, away from the hand. The palm sits
-//!    `standoff_m` back from the contact point on the mug axis along its
-//!    normal.
-//! 2. Pre-grasp: the fingers' proximal joints at `pregrasp_*_rad`, the
-//!    others at 0: the open hand around the mug.
+//!    grasp of the object's body from the robot's side, tilted
+//!    `tilt_rad` down, the pinch axis (palm x, thumb to fingers) along the
+//!    object's y axis (for the mug, its handle (+x) is then behind it, away
+//!    from the hand). The palm sits `standoff_m` back from the aim point on
+//!    the object's axis along its normal.
+//! 2. Pre-grasp: the thumb's proximal joint at `pregrasp_thumb_rad`, the
+//!    other fingers' at `pregrasp_finger_rad`, every other finger joint at
+//!    0: the open hand around the object.
 //! 3. Each finger closes from the pre-grasp along one line in joint space
-//!    (proximal `+s`, middle `+closing_ratio * s`, the distal joint follows
+//!    (proximal `+s`, middle `+closing_ratio * s`, a distal joint follows
 //!    by its mimic tag) until it first touches the mesh: a march in small
 //!    steps, then bisection, on the exact distance (parry) between the
 //!    finger links' collision primitives and the mesh. The finger stops
@@ -32,32 +40,65 @@ use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 use palpate_geometry::convert::pose_to_glam;
 use palpate_geometry::math::{Point3, Pose, Real, Translation3, Vector3};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
-use palpate_kinematics::{CollisionGeometry, LinkId, Model};
-use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, Shape};
+use palpate_kinematics::{ChainRole, ChainSpec, Model, RobotParts};
+use serde::Deserialize;
 
 const BEGIN: &str = "# BEGIN grasp";
 const END: &str = "# END grasp";
-const FINGERS: [&str; 4] = ["thumb", "index", "middle", "ring"];
 
 /// Arguments of `cargo xtask grasp`.
 #[derive(Debug, clap::Args)]
 pub struct GraspArgs {
-    /// The scenario file to update (relative to the workspace root).
+    /// The scenario file to update (relative to the workspace root): its
+    /// `[robot]` (URDF, palm, chains) and `[object]` mesh are used.
     #[arg(long, default_value = "scenarios/justin_mug.toml")]
     scenario: PathBuf,
-    /// The robot (relative to the workspace root).
-    #[arg(long, default_value = "scenarios/robots/justin.urdf")]
-    urdf: PathBuf,
-    /// The object mesh (relative to the workspace root).
-    #[arg(long, default_value = "scenarios/objects/mug.obj")]
-    mesh: PathBuf,
+    /// A TOML file of [`GraspDesign`] fields (relative to the workspace
+    /// root); fields left out keep the mug's defaults.
+    #[arg(long)]
+    design: Option<PathBuf>,
     /// Print the block instead of writing it into the scenario.
     #[arg(long)]
     dry_run: bool,
 }
 
+/// The parts of a scenario file the grasp needs (the rest is ignored:
+/// xtask does not depend on the `palpate` crate).
+#[derive(Debug, Deserialize)]
+struct ScenarioInputs {
+    robot: RobotInputs,
+    object: ObjectInputs,
+}
+
+#[derive(Debug, Deserialize)]
+struct RobotInputs {
+    urdf: PathBuf,
+    palm: String,
+    chains: Vec<ChainSpec>,
+}
+
+#[derive(Debug, Deserialize)]
+struct ObjectInputs {
+    mesh: PathBuf,
+}
+
+/// The scenario's robot model, its parts and its object, paths resolved
+/// against the scenario file's directory.
+pub fn load_inputs(scenario: &Path) -> anyhow::Result<(Model, RobotParts, ObjectModel)> {
+    let text = std::fs::read_to_string(scenario)
+        .with_context(|| format!("reading {}", scenario.display()))?;
+    let inputs: ScenarioInputs =
+        toml::from_str(&text).with_context(|| format!("parsing {}", scenario.display()))?;
+    let dir = scenario.parent().unwrap_or(Path::new("."));
+    let model = Model::from_urdf_path(&dir.join(&inputs.robot.urdf))?;
+    let parts = RobotParts::resolve(&model, &inputs.robot.palm, &inputs.robot.chains)?;
+    let object = ObjectModel::load(&dir.join(&inputs.object.mesh), &coarse_sdf())?;
+    Ok((model, parts, object))
+}
+
 /// The chosen grasp geometry.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct GraspDesign {
     /// Tilt of the palm normal below the horizontal (rad). Default 20 deg:
     /// the wrist stays 11 cm above the table while the index and ring
@@ -143,10 +184,17 @@ pub struct Grasp {
 /// Runs the task.
 pub fn run(args: &GraspArgs) -> anyhow::Result<()> {
     let root = crate::project_root();
-    let model = Model::from_urdf_path(&root.join(&args.urdf))?;
-    let mesh_path = root.join(&args.mesh);
-    let object = ObjectModel::load(&mesh_path, &coarse_sdf())?;
-    let grasp = compute(&model, &object, &GraspDesign::default())?;
+    let (model, parts, object) = load_inputs(&root.join(&args.scenario))?;
+    let design = match &args.design {
+        None => GraspDesign::default(),
+        Some(file) => {
+            let path = root.join(file);
+            let text = std::fs::read_to_string(&path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            toml::from_str(&text).with_context(|| format!("parsing {}", path.display()))?
+        }
+    };
+    let grasp = compute(&model, &parts, &object, &design)?;
     for (finger, d) in &grasp.tip_distances_m {
         println!("{finger} tip: {:+.6} m from the surface", d);
     }
@@ -173,45 +221,91 @@ fn coarse_sdf() -> SdfOptions {
     }
 }
 
-/// Computes the grasp of `design` (see the module doc).
-pub fn compute(model: &Model, object: &ObjectModel, design: &GraspDesign) -> anyhow::Result<Grasp> {
+/// One finger of the hand: its name, its actuated joints (in `q`), the
+/// proximal and middle flexion joints among them, its pad and its links.
+struct Finger<'a> {
+    name: &'a str,
+    joints: &'a [usize],
+    proximal: usize,
+    middle: Option<usize>,
+    pad: palpate_kinematics::LinkId,
+    links: &'a [palpate_kinematics::LinkId],
+}
+
+/// The finger chains with a pad, in chain order (the thumb first).
+fn fingers(parts: &RobotParts) -> anyhow::Result<Vec<Finger<'_>>> {
+    let fingers: Vec<Finger<'_>> = parts
+        .pads()
+        .filter(|(part, _)| part.role == ChainRole::Finger)
+        .map(|(part, pad)| {
+            let joints = part.chain.joints.as_slice();
+            let n = joints.len();
+            let (proximal, middle) = match n {
+                1 => (joints[0], None),
+                _ => (joints[n - 2], Some(joints[n - 1])),
+            };
+            Finger {
+                name: &part.name,
+                joints,
+                proximal,
+                middle,
+                pad,
+                links: &part.chain.links,
+            }
+        })
+        .collect();
+    if fingers.is_empty() {
+        bail!("the scenario's robot has no finger chain with a pad");
+    }
+    Ok(fingers)
+}
+
+/// Computes the grasp of `design` for the hand of `parts` (see the module
+/// doc).
+pub fn compute(
+    model: &Model,
+    parts: &RobotParts,
+    object: &ObjectModel,
+    design: &GraspDesign,
+) -> anyhow::Result<Grasp> {
     let object_from_palm = design.object_from_palm();
-    let palm = model.require_link("palm")?;
+    let palm = parts.palm();
+    let fingers = fingers(parts)?;
     let mut q = vec![0.0; model.dof()];
-    let joint = |name: String| -> anyhow::Result<usize> {
-        model
-            .joint_index(&name)
-            .with_context(|| format!("the robot has no actuated joint {name}"))
-    };
     let mut pregrasp = Vec::new();
-    for finger in FINGERS {
-        let proximal = if finger == "thumb" {
+    for (k, finger) in fingers.iter().enumerate() {
+        let proximal = if k == 0 {
             design.pregrasp_thumb_rad
         } else {
             design.pregrasp_finger_rad
         };
-        for (k, v) in [(0, 0.0), (1, proximal), (2, 0.0)] {
-            let name = format!("{finger}_joint_{k}");
-            q[joint(name.clone())?] = v;
-            pregrasp.push((name, v));
+        for &j in finger.joints {
+            let v = if j == finger.proximal { proximal } else { 0.0 };
+            q[j] = v;
+            pregrasp.push((model.joint_names()[j].clone(), v));
         }
     }
     let mut fk = model.new_scratch();
     let mut grasp_q = q.clone();
     let mut tip_distances_m = Vec::new();
-    for finger in FINGERS {
-        let shapes = finger_shapes(model, finger)?;
-        let tip = model.require_link(&format!("{finger}_tip"))?;
-        let (j1, j2) = (
-            joint(format!("{finger}_joint_1"))?,
-            joint(format!("{finger}_joint_2"))?,
-        );
-        let (start1, start2) = (q[j1], q[j2]);
+    for finger in &fingers {
+        let name = finger.name;
+        let mut shapes = Vec::new();
+        for &link in finger.links {
+            for s in model.link_parry_shapes(link)? {
+                shapes.push((link, s.link_from_shape * s.shape_from_parry, s.shape));
+            }
+        }
+        let tip = finger.pad;
+        let (j1, j2) = (finger.proximal, finger.middle);
+        let start1 = q[j1];
         // (clearance of the finger's links from the object, tip distance)
         let mut at = |s: Real| -> anyhow::Result<(Real, Real)> {
             let mut trial = q.clone();
             trial[j1] = start1 + s;
-            trial[j2] = start2 + design.closing_ratio * s;
+            if let Some(j2) = j2 {
+                trial[j2] = q[j2] + design.closing_ratio * s;
+            }
             model.forward_kinematics(&trial, &mut fk)?;
             let object_from_world = object_from_palm * fk.world_from_link(palm).inverse();
             let mut clearance = Real::INFINITY;
@@ -224,7 +318,7 @@ pub fn compute(model: &Model, object: &ObjectModel, design: &GraspDesign) -> any
                     &pose_to_glam(&Pose::identity()),
                     object.trimesh(),
                 )
-                .map_err(|e| anyhow::anyhow!("{finger}: distance query unsupported: {e:?}"))?;
+                .map_err(|e| anyhow::anyhow!("{name}: distance query unsupported: {e:?}"))?;
                 clearance = clearance.min(d.distance);
             }
             let object_from_tip = object_from_world * fk.world_from_link(tip);
@@ -233,7 +327,7 @@ pub fn compute(model: &Model, object: &ObjectModel, design: &GraspDesign) -> any
             Ok((clearance, tip_distance))
         };
         if at(0.0)?.0 <= design.contact_m {
-            bail!("{finger}: the pre-grasp finger already touches the object");
+            bail!("{name}: the pre-grasp finger already touches the object");
         }
         // March until the finger first touches the object (the mug is
         // hollow and has a handle: the clearance is not monotone along the
@@ -252,7 +346,7 @@ pub fn compute(model: &Model, object: &ObjectModel, design: &GraspDesign) -> any
         }
         let Some(mut hi) = hi else {
             bail!(
-                "{finger}: closing by {max_s:.4} rad (up to the joint limit) does not reach the object"
+                "{name}: closing by {max_s:.4} rad (up to the joint limit) does not reach the object"
             );
         };
         while hi - lo > design.angle_tolerance_rad {
@@ -264,8 +358,10 @@ pub fn compute(model: &Model, object: &ObjectModel, design: &GraspDesign) -> any
             }
         }
         grasp_q[j1] = start1 + lo;
-        grasp_q[j2] = start2 + design.closing_ratio * lo;
-        tip_distances_m.push((finger.to_owned(), at(lo)?.1));
+        if let Some(j2) = j2 {
+            grasp_q[j2] = q[j2] + design.closing_ratio * lo;
+        }
+        tip_distances_m.push((name.to_owned(), at(lo)?.1));
     }
     let grasp = pregrasp
         .iter()
@@ -282,56 +378,6 @@ pub fn compute(model: &Model, object: &ObjectModel, design: &GraspDesign) -> any
         grasp,
         tip_distances_m,
     })
-}
-
-/// One collision primitive of a finger: its link, `link_from_shape`, and
-/// the parry shape.
-type FingerShape = (LinkId, Pose, Box<dyn Shape>);
-
-/// A finger's collision primitives.
-/// URDF cylinders and capsules lie along z, parry's along y: the shape
-/// pose carries the rotation.
-fn finger_shapes(model: &Model, finger: &str) -> anyhow::Result<Vec<FingerShape>> {
-    let z_from_y = Pose::rotation(Vector3::x() * std::f64::consts::FRAC_PI_2);
-    let mut out: Vec<FingerShape> = Vec::new();
-    for link in model.chain_by_prefix(finger)?.links {
-        for shape in model.link_collision(link)? {
-            let pose = shape.link_from_shape;
-            match &shape.geometry {
-                CollisionGeometry::Box { half_extents } => out.push((
-                    link,
-                    pose,
-                    Box::new(Cuboid::new(palpate_geometry::convert::vec_to_glam(
-                        half_extents,
-                    ))),
-                )),
-                CollisionGeometry::Cylinder { radius, length } => {
-                    out.push((
-                        link,
-                        pose * z_from_y,
-                        Box::new(Cylinder::new(length / 2.0, *radius)),
-                    ));
-                }
-                CollisionGeometry::Capsule { radius, length } => {
-                    out.push((
-                        link,
-                        pose * z_from_y,
-                        Box::new(Capsule::new_y(length / 2.0, *radius)),
-                    ));
-                }
-                CollisionGeometry::Sphere { radius } => {
-                    out.push((link, pose, Box::new(Ball::new(*radius))))
-                }
-                CollisionGeometry::Mesh { file, .. } => {
-                    bail!(
-                        "{finger}: mesh collision geometry ({}) is not supported here",
-                        file.display()
-                    )
-                }
-            }
-        }
-    }
-    Ok(out)
 }
 
 /// The scenario text between (and including) the markers.
@@ -379,18 +425,14 @@ fn replace_block(text: &str, block: &str, path: &Path) -> anyhow::Result<String>
 mod tests {
     use super::*;
 
-    fn inputs() -> (Model, ObjectModel) {
-        let root = crate::project_root();
-        let model = Model::from_urdf_path(&root.join("scenarios/robots/justin.urdf")).unwrap();
-        let object =
-            ObjectModel::load(&root.join("scenarios/objects/mug.obj"), &coarse_sdf()).unwrap();
-        (model, object)
+    fn inputs() -> (Model, RobotParts, ObjectModel) {
+        load_inputs(&crate::project_root().join("scenarios/justin_mug.toml")).unwrap()
     }
 
     #[test]
     fn every_tip_closes_onto_the_surface() {
-        let (model, object) = inputs();
-        let grasp = compute(&model, &object, &GraspDesign::default()).unwrap();
+        let (model, parts, object) = inputs();
+        let grasp = compute(&model, &parts, &object, &GraspDesign::default()).unwrap();
         assert_eq!(grasp.tip_distances_m.len(), 4);
         // Each finger stopped at its first touch: the tip frame lies on the
         // surface up to the rounded pad's offset, well within 2 mm.
@@ -407,8 +449,8 @@ mod tests {
 
     #[test]
     fn the_committed_scenario_holds_the_computed_grasp() {
-        let (model, object) = inputs();
-        let grasp = compute(&model, &object, &GraspDesign::default()).unwrap();
+        let (model, parts, object) = inputs();
+        let grasp = compute(&model, &parts, &object, &GraspDesign::default()).unwrap();
         let path = crate::project_root().join("scenarios/justin_mug.toml");
         let text = std::fs::read_to_string(&path).unwrap();
         assert!(

@@ -44,7 +44,12 @@ fn plan(
         hypotheses,
         information_gain: None,
     };
-    let mut planner = ReachPlanner::new(world.model().clone(), scenario.planner.clone()).ok()?;
+    let mut planner = ReachPlanner::new(
+        world.model().clone(),
+        world.parts(),
+        scenario.planner.clone(),
+    )
+    .ok()?;
     match planner.plan(&query, &world.environment(goal), &mut seeded_rng(seed)) {
         Ok(ReachOutcome::Planned(found)) => Some(found),
         _ => None,

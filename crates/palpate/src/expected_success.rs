@@ -20,7 +20,7 @@ use palpate_belief::{Belief, BeliefError, Evidence, ParticleScore};
 use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_geometry::metrics::quaternion_distance;
 use palpate_geometry::rng::SeededRng;
-use palpate_kinematics::JointTrajectory;
+use palpate_kinematics::{ChainId, JointTrajectory};
 use palpate_planner::reach::ReachPlan;
 use rand::RngExt;
 
@@ -77,7 +77,7 @@ pub struct SuccessModel<'w> {
     world: &'w World,
     sample: Belief,
     /// Every chain that carries a fingertip sensor, sorted, once each.
-    sensed: Vec<String>,
+    sensed: Vec<ChainId>,
 }
 
 impl<'w> SuccessModel<'w> {
@@ -91,13 +91,10 @@ impl<'w> SuccessModel<'w> {
         belief: &Belief,
         rng: &mut SeededRng,
     ) -> Result<Self, BeliefError> {
-        let mut sensed: Vec<String> = world
-            .observed_robot()
-            .sensors()
-            .iter()
-            .map(|s| s.chain.clone())
-            .collect();
-        sensed.sort();
+        // The chains with a pad, in the order of their names.
+        let parts = world.parts();
+        let mut sensed: Vec<ChainId> = parts.pads().map(|(part, _)| part.id).collect();
+        sensed.sort_by(|a, b| parts.name(*a).cmp(parts.name(*b)));
         sensed.dedup();
         Ok(Self {
             world,

@@ -29,7 +29,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use palpate_geometry::math::{Point3, Pose, Real, pose_from_xyz_rpy};
-use palpate_kinematics::Model;
+use palpate_kinematics::{ChainSpec, Model, RobotParts};
 use serde::{Deserialize, Serialize};
 
 pub use error::ScenarioError;
@@ -96,6 +96,12 @@ pub type JointTable = BTreeMap<String, Real>;
 pub struct RobotSpec {
     /// The URDF, relative to the scenario file (absolute after loading).
     pub urdf: PathBuf,
+    /// The palm link: the frame the grasp's `object_from_palm` gives.
+    pub palm: String,
+    /// The robot's chains (`[[robot.chains]]`): each one's links, role, pad,
+    /// guard and contact reporting; every actuated joint in one of them
+    /// (docs/scenarios.md, "The robot's parts").
+    pub chains: Vec<ChainSpec>,
     /// The start configuration: actuated joints by name; joints not named
     /// are 0. The robot returns here after every attempt (paper, Sec. V).
     pub start: JointTable,
@@ -619,6 +625,20 @@ impl Scenario {
             }
         }
         p.found
+    }
+
+    /// The robot's parts (`robot.palm`, `[[robot.chains]]`) resolved in
+    /// `model`.
+    ///
+    /// # Errors
+    /// A part that does not fit the model, naming the field.
+    pub fn robot_parts(&self, model: &Model) -> Result<RobotParts, ScenarioError> {
+        RobotParts::resolve(model, &self.robot.palm, &self.robot.chains).map_err(|source| {
+            ScenarioError::Robot {
+                path: self.source.clone(),
+                source,
+            }
+        })
     }
 
     /// Loads the robot's URDF and checks that every joint the scenario

@@ -236,18 +236,21 @@ impl PathTrace {
     }
 }
 
-/// The links a trace follows: the planner's palm link, then each sensor's.
+/// The links a trace follows: the palm link, then each sensor's.
 fn traced_links(world: &World) -> Vec<TracedLink> {
-    let scenario = world.scenario();
-    std::iter::once(TracedLink {
-        chain: "palm".into(),
-        link: scenario.planner.palm_link.clone(),
-    })
-    .chain(scenario.observation.sensors.iter().map(|s| TracedLink {
-        chain: s.chain.clone(),
-        link: s.link.clone(),
-    }))
-    .collect()
+    let (model, parts) = (world.model(), world.parts());
+    let palm = TracedLink {
+        chain: parts
+            .chain_of_link(parts.palm())
+            .map_or_else(|| "palm".to_owned(), |c| parts.name(c).to_owned()),
+        link: model.link_name(parts.palm()).to_owned(),
+    };
+    std::iter::once(palm)
+        .chain(world.observed_robot().sensors().iter().map(|s| TracedLink {
+            chain: s.chain.clone(),
+            link: s.link.clone(),
+        }))
+        .collect()
 }
 
 impl TrialTrace {

@@ -30,6 +30,7 @@ use palpate_belief::{Belief, Evidence, fit::fit_particles};
 use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_geometry::point_cloud::PointCloud;
 use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
+use palpate_kinematics::{ChainId, RobotParts};
 use palpate_planner::Budget;
 use palpate_planner::reach::{
     HandGoal, InformationGain, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery, time_parameterise,
@@ -472,9 +473,13 @@ fn run_strategy_traced(
         .new_testbed()
         .map_err(|e| failure(TrialStep::Testbed)(e.to_string()))
         .and_then(|testbed| {
-            ReachPlanner::new(world.model().clone(), scenario.planner.clone())
-                .map(|planner| (testbed, planner))
-                .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
+            ReachPlanner::new(
+                world.model().clone(),
+                world.parts(),
+                scenario.planner.clone(),
+            )
+            .map(|planner| (testbed, planner))
+            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
         });
     let (mut testbed, planner) = match parts {
         Ok(parts) => parts,
@@ -571,7 +576,7 @@ impl<'a> StrategyRun<'a> {
             deadline_fired: plan.stats.deadline_fired,
         });
         rec.scoring.false_contact = report.false_contact;
-        rec.scoring.missed_chains.clone_from(&report.missed_chains);
+        rec.scoring.missed_chains = chain_names(world.parts(), &report.missed_chains);
         let traversed: Vec<Vec<Real>> = report.traversed.iter().map(|(_, q)| q.clone()).collect();
         if !report.completed {
             rec.contacts = report
@@ -579,7 +584,9 @@ impl<'a> StrategyRun<'a> {
                 .iter()
                 .map(|t| ContactRecord {
                     phase: ContactPhase::Approach,
-                    chain: t.chain.clone(),
+                    chain: t
+                        .chain
+                        .map_or_else(|| "base".to_owned(), |c| world.parts().name(c).to_owned()),
                     link: t.link.clone(),
                     point: t.point.coords.into(),
                     normal: t.normal.into(),
@@ -588,14 +595,12 @@ impl<'a> StrategyRun<'a> {
                 })
                 .collect();
             let object_chains = chains_with_object(
-                report
-                    .contacts
-                    .iter()
-                    .map(|c| (c.chain.as_str(), c.with_object)),
+                world.parts(),
+                report.contacts.iter().map(|c| (c.chain, c.with_object)),
             );
             rec.outcome = IterationOutcome::ContactOnApproach {
                 environment: report.contacts.iter().any(|c| !c.with_object),
-                object_chains: object_chains.clone(),
+                object_chains: chain_names(world.parts(), &object_chains),
             };
             // A touch of the environment alone says nothing about the
             // object: no update (Section IV-D).
@@ -615,7 +620,7 @@ impl<'a> StrategyRun<'a> {
             .iter()
             .map(|c| ContactRecord {
                 phase: ContactPhase::Grasp,
-                chain: c.chain.clone(),
+                chain: world.parts().name(c.chain).to_owned(),
                 link: c.link.clone(),
                 point: c.point.coords.into(),
                 normal: c.normal.into(),
@@ -627,13 +632,15 @@ impl<'a> StrategyRun<'a> {
         self.quality = quality;
         let force_closure = grasp.quality.is_some_and(|q| q.force_closure);
         let success = force_closure && quality >= scenario.min_grasp_quality;
-        let object_chains =
-            chains_with_object(grasp.contacts.iter().map(|c| (c.chain.as_str(), true)));
+        let object_chains = chains_with_object(
+            world.parts(),
+            grasp.contacts.iter().map(|c| (c.chain, true)),
+        );
         rec.outcome = IterationOutcome::Grasped {
             force_closure,
             quality,
             success,
-            object_chains: object_chains.clone(),
+            object_chains: chain_names(world.parts(), &object_chains),
         };
         if success {
             return Ok(Next::End(StrategyEnd::Grasped));
@@ -835,7 +842,7 @@ impl<'a> StrategyRun<'a> {
         &mut self,
         rec: &mut IterationRecord,
         traversed: Vec<Vec<Real>>,
-        contacts: Vec<String>,
+        contacts: Vec<ChainId>,
     ) -> Result<(), Failure> {
         let world = self.world;
         let evidence = Evidence {
@@ -973,14 +980,24 @@ pub const CAPTURE_POOL: usize = 32;
 /// likely to succeed.
 pub const CAPTURE_PLANS: usize = 3;
 
-fn chains_with_object<'a>(contacts: impl Iterator<Item = (&'a str, bool)>) -> Vec<String> {
-    let mut chains: Vec<String> = contacts
+/// The chains among `contacts` that touched the object, each once, in the
+/// order of their names (the order records list them in).
+fn chains_with_object(
+    parts: &RobotParts,
+    contacts: impl Iterator<Item = (ChainId, bool)>,
+) -> Vec<ChainId> {
+    let mut chains: Vec<ChainId> = contacts
         .filter(|(_, with_object)| *with_object)
-        .map(|(chain, _)| chain.to_owned())
+        .map(|(chain, _)| chain)
         .collect();
-    chains.sort();
+    chains.sort_by(|a, b| parts.name(*a).cmp(parts.name(*b)));
     chains.dedup();
     chains
+}
+
+/// The names of `chains`, for a record.
+fn chain_names(parts: &RobotParts, chains: &[ChainId]) -> Vec<String> {
+    chains.iter().map(|&c| parts.name(c).to_owned()).collect()
 }
 
 /// Joint-space length of a piecewise-straight path.

@@ -34,7 +34,11 @@ fn nominal_run(world: &World, planner_seed: u64) -> f64 {
         return 0.0;
     };
     let truth = testbed.true_object_pose();
-    let Ok(mut planner) = ReachPlanner::new(world.model().clone(), scenario.planner.clone()) else {
+    let Ok(mut planner) = ReachPlanner::new(
+        world.model().clone(),
+        world.parts(),
+        scenario.planner.clone(),
+    ) else {
         return 0.0;
     };
     let query = ReachQuery {

@@ -1,5 +1,5 @@
-//! Everything a trial shares, built once from a scenario: the robot model,
-//! the object model and its contact model, the robot as the belief sees it,
+//! Everything a trial shares, built once from a scenario: the robot model
+//! and its parts, the object model and its contact model, the robot as the belief sees it,
 //! the grasp as joint vectors, and the recipe of the testbed.
 //!
 //! The `World` is immutable and `Sync`: trials run in parallel against one
@@ -11,15 +11,12 @@ use palpate_belief::ObservedRobot;
 use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_geometry::object_model::ObjectModel;
-use palpate_kinematics::Model;
-use palpate_observation::{ContactModel, SensorLinks};
+use palpate_kinematics::{Model, RobotParts};
+use palpate_observation::{ContactModel, Sensor, SensorLinks};
 use palpate_planner::reach::Environment;
 use palpate_testbed::{TableBox, Testbed, TestbedSetup};
 
 use crate::scenario::{Scenario, ScenarioError};
-
-/// The chains a contact report names, in the order the belief groups links.
-pub const CONTACT_CHAINS: [&str; 7] = ["torso", "arm", "palm", "thumb", "index", "middle", "ring"];
 
 /// Why a world could not be built from a scenario. Each names the scenario
 /// file.
@@ -45,6 +42,7 @@ pub enum WorldError {
 pub struct World {
     scenario: Scenario,
     model: Arc<Model>,
+    parts: Arc<RobotParts>,
     object_mesh: TriangleMesh,
     object: Arc<ObjectModel>,
     contact_model: ContactModel,
@@ -72,6 +70,7 @@ impl World {
             }
         };
         let model = Arc::new(scenario.robot_model()?);
+        let parts = Arc::new(scenario.robot_parts(&model)?);
         let object_mesh = scenario.object_mesh()?;
         if let Some(problem) = scenario.setup_problems(&object_mesh).into_iter().next() {
             return Err(problem.into());
@@ -86,12 +85,11 @@ impl World {
         );
         let contact_model = ContactModel::new(object.clone(), scenario.observation.clone())
             .map_err(|e| part("observation")(e.to_string()))?;
-        let sensors = SensorLinks::resolve(&model, &scenario.observation.sensors)
-            .map_err(|e| part("observation.sensors")(e.to_string()))?;
+        let sensors = SensorLinks::resolve(&model, &Sensor::pads(&model, &parts))
+            .map_err(|e| part("robot.chains")(e.to_string()))?;
         let robot = ObservedRobot::new(
             model.clone(),
-            scenario.observation.sensors.clone(),
-            &CONTACT_CHAINS,
+            parts.clone(),
             scenario.belief.link_sample_spacing_m,
         )
         .map_err(|e| part("belief")(e.to_string()))?;
@@ -108,6 +106,7 @@ impl World {
         Ok(Self {
             scenario,
             model,
+            parts,
             object_mesh,
             object,
             contact_model,
@@ -130,6 +129,12 @@ impl World {
     #[must_use]
     pub fn model(&self) -> &Arc<Model> {
         &self.model
+    }
+
+    /// The robot's parts: chains, roles, pads, the palm.
+    #[must_use]
+    pub fn parts(&self) -> &Arc<RobotParts> {
+        &self.parts
     }
 
     /// The object model (signed distance, surface), object frame.
@@ -194,7 +199,7 @@ impl World {
     pub fn new_testbed(&self) -> Result<Testbed, WorldError> {
         let mut testbed = Testbed::new(TestbedSetup {
             model: self.model.clone(),
-            urdf_path: self.scenario.robot.urdf.clone(),
+            parts: self.parts.clone(),
             world_from_base: Pose::identity(),
             object_mesh: self.object_mesh.clone(),
             world_from_object_true: self.scenario.world_from_object(),

@@ -141,8 +141,7 @@ fn the_planner_finds_start_pregrasp_and_grasp_free() {
     let geometry = Arc::new(
         RobotGeometry::new(
             model.clone(),
-            &params.palm_link,
-            &params.global_chains,
+            &scenario.robot_parts(&model).unwrap(),
             params.self_collision_min_joints,
         )
         .unwrap(),

@@ -44,20 +44,13 @@ pub enum BeliefError {
         /// What the field must satisfy.
         reason: &'static str,
     },
-    /// A sensor names a link the robot model lacks.
-    #[error("sensor `{sensor}` names link `{link}`, which the robot model lacks")]
-    UnknownSensorLink {
-        /// The sensor's name.
-        sensor: String,
-        /// The link it names.
-        link: String,
-    },
-    /// A sensor or a contact report names a chain the robot does not group.
-    #[error("unknown contact chain `{name}` (known: {known:?})")]
+    /// A contact report names a chain that is not one of the robot's
+    /// contact chains.
+    #[error("chain {chain} is not a contact chain (contact chains: {known:?})")]
     UnknownChain {
-        /// The name found.
-        name: String,
-        /// The chains the robot was built with.
+        /// The chain id found.
+        chain: usize,
+        /// The robot's contact chains.
         known: Vec<String>,
     },
     /// The evidence has no traversed configuration.

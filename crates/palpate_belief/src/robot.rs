@@ -1,10 +1,10 @@
-//! The robot as the update sees it, built once: its model, the observed
-//! sensors, and surface samples of every link, each tagged with the contact
-//! name (chain) a contact report would give for it.
+//! The robot as the update sees it, built once: its model and parts, the
+//! observed sensors (the parts' pads), and surface samples of every link,
+//! each tagged with the chain a contact report would give for it.
 
 use std::sync::Arc;
 
-use palpate_kinematics::{CollisionShape, LinkId, Model};
+use palpate_kinematics::{ChainId, CollisionShape, LinkId, Model, RobotParts};
 use palpate_observation::Sensor;
 
 use crate::error::BeliefError;
@@ -18,17 +18,17 @@ pub(crate) struct RobotLink {
     pub(crate) shapes: Vec<CollisionShape>,
     /// Surface samples, for the touch test and the motion of the link.
     pub(crate) samples: LinkSamples,
-    /// Index into `ObservedRobot::contact_names`, `None` for links no chain
-    /// covers (e.g. the base), which can never report a contact.
-    pub(crate) group: Option<usize>,
+    /// The contact chain a touch on it reports, `None` for links no
+    /// contact chain covers (e.g. the base), which can never report one.
+    pub(crate) group: Option<ChainId>,
 }
 
 /// One observed sensor resolved against the model.
 #[derive(Debug, Clone)]
 pub(crate) struct RobotSensor {
     pub(crate) link: LinkId,
-    /// Index into `ObservedRobot::contact_names` of the sensor's chain.
-    pub(crate) group: usize,
+    /// The sensor's chain.
+    pub(crate) group: ChainId,
 }
 
 /// The robot model, its observed sensors, and sample points on every link's
@@ -36,27 +36,27 @@ pub(crate) struct RobotSensor {
 #[derive(Debug, Clone)]
 pub struct ObservedRobot {
     pub(crate) model: Arc<Model>,
+    pub(crate) parts: Arc<RobotParts>,
     pub(crate) sensors: Vec<Sensor>,
     pub(crate) robot_sensors: Vec<RobotSensor>,
     pub(crate) links: Vec<RobotLink>,
-    pub(crate) contact_names: Vec<String>,
+    /// Number of chains that report contacts.
+    pub(crate) contact_chains: usize,
 }
 
 impl ObservedRobot {
-    /// Resolves `sensors` (their links and chains) in `model`, groups the
-    /// links by the chains named in `contact_chains` (each found with
-    /// [`Model::chain_by_prefix`], e.g. `torso, arm, palm, thumb, ...`: the
-    /// names a contact report uses), and samples every link's collision
-    /// surface `sample_spacing_m` apart (see [`LinkSamples`]).
+    /// The robot `model` with its `parts`: one sensor per pad
+    /// ([`Sensor::pads`]), links grouped by the contact chain a touch on them
+    /// reports ([`RobotParts::contact_chain_of_link`]), and every link's
+    /// collision surface sampled `sample_spacing_m` apart (see
+    /// [`LinkSamples`]).
     ///
     /// # Errors
-    /// A sensor's link or chain unknown, a chain name the model cannot
-    /// resolve, a link's collision geometry that fails to load (a missing
-    /// mesh file), or a non-positive spacing.
+    /// A link's collision geometry that fails to load (a missing mesh
+    /// file), or a non-positive spacing.
     pub fn new(
         model: Arc<Model>,
-        sensors: Vec<Sensor>,
-        contact_chains: &[&str],
+        parts: Arc<RobotParts>,
         sample_spacing_m: f64,
     ) -> Result<Self, BeliefError> {
         if !(sample_spacing_m.is_finite() && sample_spacing_m > 0.0) {
@@ -66,28 +66,15 @@ impl ObservedRobot {
                 reason: "must be finite and > 0",
             });
         }
-        let chains = model.chains_by_prefix(contact_chains)?;
-        let contact_names: Vec<String> = chains.iter().map(|c| c.name.clone()).collect();
-        let group_of = |link: LinkId| chains.iter().position(|c| c.contains_link(link));
-
-        let mut robot_sensors = Vec::with_capacity(sensors.len());
-        for sensor in &sensors {
-            let link =
-                model
-                    .link_index(&sensor.link)
-                    .ok_or_else(|| BeliefError::UnknownSensorLink {
-                        sensor: sensor.name.clone(),
-                        link: sensor.link.clone(),
-                    })?;
-            let group = contact_names
-                .iter()
-                .position(|n| *n == sensor.chain)
-                .ok_or_else(|| BeliefError::UnknownChain {
-                    name: sensor.chain.clone(),
-                    known: contact_names.clone(),
-                })?;
-            robot_sensors.push(RobotSensor { link, group });
-        }
+        let sensors = Sensor::pads(&model, &parts);
+        let robot_sensors = parts
+            .pads()
+            .map(|(part, link)| RobotSensor {
+                link,
+                group: part.id,
+            })
+            .collect();
+        let contact_chains = parts.parts().iter().filter(|p| p.contact).count();
 
         let mut links = Vec::new();
         for index in 0..model.link_count() {
@@ -98,16 +85,17 @@ impl ObservedRobot {
                     link,
                     shapes: shapes.to_vec(),
                     samples,
-                    group: group_of(link),
+                    group: parts.contact_chain_of_link(link),
                 });
             }
         }
         Ok(Self {
             model,
+            parts,
             sensors,
             robot_sensors,
             links,
-            contact_names,
+            contact_chains,
         })
     }
 
@@ -123,10 +111,10 @@ impl ObservedRobot {
         &self.sensors
     }
 
-    /// The contact names (chains) the robot can report, in the order given.
+    /// The robot's parts: the chains a contact report names.
     #[must_use]
-    pub fn contact_names(&self) -> &[String] {
-        &self.contact_names
+    pub fn parts(&self) -> &Arc<RobotParts> {
+        &self.parts
     }
 
     /// Total number of link sample points.

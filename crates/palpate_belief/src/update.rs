@@ -41,6 +41,7 @@
 
 use palpate_geometry::math::{Point3, Pose, Vector3};
 use palpate_geometry::object_model::ObjectModel;
+use palpate_kinematics::ChainId;
 use palpate_observation::ContactModel;
 use rand::Rng;
 use rayon::prelude::*;
@@ -59,10 +60,9 @@ pub struct Evidence {
     /// The configurations visited, in order, up to and including the stop
     /// (the last entry).
     pub traversed: Vec<Vec<f64>>,
-    /// The chains (contact names of [`ObservedRobot::contact_names`]) that
-    /// sensed contact WITH THE OBJECT at the stop; empty when the motion
-    /// ended without one.
-    pub contacts: Vec<String>,
+    /// The chains (of [`ObservedRobot::parts`]) that sensed contact WITH THE
+    /// OBJECT at the stop; empty when the motion ended without one.
+    pub contacts: Vec<ChainId>,
 }
 
 /// One sensor reading that can matter for some particle.
@@ -218,15 +218,18 @@ fn prepare<'a>(
         return Err(BeliefError::NoConfigurations);
     }
     let mut contacted_groups = Vec::new();
-    for name in &evidence.contacts {
-        let group = robot
-            .contact_names
-            .iter()
-            .position(|n| n == name)
-            .ok_or_else(|| BeliefError::UnknownChain {
-                name: name.clone(),
-                known: robot.contact_names.clone(),
-            })?;
+    for &group in &evidence.contacts {
+        let parts = robot.parts.parts();
+        if !parts.get(group.0).is_some_and(|p| p.contact) {
+            return Err(BeliefError::UnknownChain {
+                chain: group.0,
+                known: parts
+                    .iter()
+                    .filter(|p| p.contact)
+                    .map(|p| p.name.clone())
+                    .collect(),
+            });
+        }
         if !contacted_groups.contains(&group) {
             contacted_groups.push(group);
         }
@@ -381,7 +384,7 @@ fn prepare<'a>(
             0 => Report::NoContact,
             1 => Report::Contact {
                 false_trip_ln: (contact_model.params().false_contact_probability
-                    / (reading_configs.len() * robot.contact_names.len()) as f64)
+                    / (reading_configs.len() * robot.contact_chains) as f64)
                     .ln(),
             },
             _ => Report::Contact {

@@ -66,7 +66,7 @@ fn a_contact_report_no_longer_wipes_out_the_particles_it_contradicts() {
     let stop_x = touched[0] - RADIUS - HALF_BOX;
     let evidence = Evidence {
         traversed: straight([stop_x - 0.15, 0.0, 0.1], [stop_x, 0.0, 0.1], 60),
-        contacts: vec!["index".to_owned()],
+        contacts: vec![common::INDEX],
     };
     let mut poses = cluster([0.45, 0.3, 0.1]);
     poses.extend(cluster(touched));
@@ -134,7 +134,7 @@ fn a_report_no_particle_explains_moves_no_weight_under_faults() {
     // the relative weights barely move.
     let evidence = Evidence {
         traversed: straight([0.0, 0.5, 0.1], [0.1, 0.5, 0.1], 10),
-        contacts: vec!["index".to_owned()],
+        contacts: vec![common::INDEX],
     };
     let mut belief = Belief::from_particles(cluster([0.45, 0.0, 0.1])).unwrap();
     let model = model(0.05, 0.05);

@@ -14,7 +14,7 @@ use common::{fixture, no_resampling, object_at, straight};
 use palpate_belief::{Belief, Evidence, update};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions, primitives};
 use palpate_geometry::rng::seeded_rng;
-use palpate_observation::{ContactModel, ObservationParams, Sensor};
+use palpate_observation::{ContactModel, ObservationParams};
 
 #[test]
 fn a_sweep_through_a_thin_wall_removes_the_wall_in_its_way() {
@@ -27,10 +27,7 @@ fn a_sweep_through_a_thin_wall_removes_the_wall_in_its_way() {
         ..SdfOptions::default()
     };
     let object = ObjectModel::from_mesh(plate, Path::new("<plate>"), &options).unwrap();
-    let observation = ObservationParams {
-        sensors: vec![Sensor::fingertip("index")],
-        ..ObservationParams::default()
-    };
+    let observation = ObservationParams::default();
     let contact_model = ContactModel::new(Arc::new(object), observation).unwrap();
     // Particle 0: the plate across the finger's path (y = 0.4); particle 1:
     // the same plate 20 cm to the side.

@@ -36,7 +36,7 @@ fn touch_evidence(truth: &Pose) -> Evidence {
     let stop_x = t.x - RADIUS - HALF_BOX;
     Evidence {
         traversed: straight([stop_x - 0.15, t.y, t.z], [stop_x, t.y, t.z], 60),
-        contacts: vec!["index".to_owned()],
+        contacts: vec![common::INDEX],
     }
 }
 
@@ -99,7 +99,7 @@ proptest! {
         for _ in 0..steps {
             let from: [f64; 3] = [0.2, rng.random_range(-0.08..0.08), rng.random_range(0.0..0.2)];
             let to: [f64; 3] = [rng.random_range(0.3..0.5), from[1], from[2]];
-            let contacts = if rng.random::<bool>() { vec!["index".to_owned()] } else { vec![] };
+            let contacts = if rng.random::<bool>() { vec![common::INDEX] } else { vec![] };
             let evidence = Evidence { traversed: straight(from, to, 30), contacts };
             let report = update(&mut belief, &evidence, &f.robot, &f.contact_model, &params, &mut rng).unwrap();
             let sum: f64 = belief.normalized_weights().iter().sum();
@@ -153,7 +153,7 @@ fn evidence_no_particle_explains_collapses_and_recovers() {
     // A contact reported 0.5 m away from every particle.
     let evidence = Evidence {
         traversed: straight([0.0, 0.5, 0.1], [0.1, 0.5, 0.1], 10),
-        contacts: vec!["index".to_owned()],
+        contacts: vec![common::INDEX],
     };
     let report = update(
         &mut belief,
@@ -197,7 +197,7 @@ fn bad_evidence_is_an_error_and_leaves_the_belief_alone() {
     );
     let unknown = Evidence {
         traversed: vec![vec![0.0; 3]],
-        contacts: vec!["tail".to_owned()],
+        contacts: vec![palpate_kinematics::ChainId(7)],
     };
     let err = update(
         &mut belief,
@@ -208,7 +208,13 @@ fn bad_evidence_is_an_error_and_leaves_the_belief_alone() {
         &mut rng,
     )
     .unwrap_err();
-    assert!(err.to_string().contains("tail"), "{err}");
+    assert!(
+        matches!(
+            err,
+            palpate_belief::BeliefError::UnknownChain { chain: 7, .. }
+        ),
+        "{err}"
+    );
     let short = Evidence {
         traversed: vec![vec![0.0; 3], vec![0.0; 2]],
         contacts: vec![],

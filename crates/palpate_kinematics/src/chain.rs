@@ -6,11 +6,6 @@ use std::ops::Range;
 use crate::error::KinematicsError;
 use crate::model::{JointMotion, LinkId, Model};
 
-/// The chain names of the Justin-like robot (`scenarios/robots/justin.urdf`),
-/// each also the prefix of its joints' names (`arm_joint_1`, `index_tip_joint`):
-/// use with [`Model::chains_by_prefix`].
-pub const JUSTIN_CHAIN_NAMES: [&str; 6] = ["torso", "arm", "thumb", "index", "middle", "ring"];
-
 /// A path of links from a base link down to a tip link.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Chain {
@@ -26,7 +21,7 @@ pub struct Chain {
 
 impl Chain {
     /// The range of `q` holding the chain's joints, when they are
-    /// contiguous (true of every chain of the Justin robot); `None`
+    /// contiguous (true of chains along a URDF written limb by limb); `None`
     /// otherwise or when the chain has no actuated joint.
     #[must_use]
     pub fn q_range(&self) -> Option<Range<usize>> {

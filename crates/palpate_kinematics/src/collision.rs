@@ -1,11 +1,16 @@
 //! Collision geometry of links: the URDF primitives and meshes, with meshes
-//! resolved to files and loaded only when a link's geometry is asked for.
+//! resolved to files and loaded only when a link's geometry is asked for,
+//! and their one conversion to parry shapes ([`CollisionShape::to_parry`]),
+//! which the planner's collision checks, the testbed's colliders and the
+//! grasp generator all use.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use palpate_geometry::math::{Pose, Real, Vector3, pose_from_xyz_rpy};
+use palpate_geometry::convert::vec_to_glam;
+use palpate_geometry::math::{Pose, Real, UnitQuaternion, Vector3, pose_from_xyz_rpy};
 use palpate_geometry::mesh::TriangleMesh;
+use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SharedShape};
 
 use crate::error::KinematicsError;
 
@@ -55,6 +60,94 @@ pub struct CollisionShape {
     pub link_from_shape: Pose,
     /// The shape.
     pub geometry: CollisionGeometry,
+}
+
+/// A collision shape as parry holds it.
+///
+/// URDF cylinders and capsules run along their frame's z axis, parry's
+/// cylinders along y: `shape_from_parry` turns one onto the other, so the
+/// parry shape sits at `link_from_shape * shape_from_parry` in the link.
+/// The two are kept apart so that callers compose poses in a fixed order
+/// (floating-point products do not associate).
+#[derive(Clone)]
+pub struct ParryShape {
+    /// The URDF shape frame in the link frame.
+    pub link_from_shape: Pose,
+    /// The parry shape's frame in the URDF shape frame (identity except for
+    /// cylinders).
+    pub shape_from_parry: Pose,
+    /// The shape.
+    pub shape: SharedShape,
+    /// Radius of a ball about the shape frame's origin enclosing the shape (m).
+    pub bounding_radius: Real,
+}
+
+impl std::fmt::Debug for ParryShape {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ParryShape")
+            .field("link_from_shape", &self.link_from_shape)
+            .field("shape_type", &self.shape.shape_type())
+            .field("bounding_radius", &self.bounding_radius)
+            .finish_non_exhaustive()
+    }
+}
+
+impl CollisionShape {
+    /// The parry shape of this collision element of `link` in the URDF
+    /// `file` (both for errors); see [`crate::Model::link_parry_shapes`].
+    ///
+    /// # Errors
+    /// [`KinematicsError::Mesh`] when a mesh is not a valid triangle mesh for
+    /// parry (e.g. no triangles).
+    pub fn to_parry(&self, file: &str, link: &str) -> Result<ParryShape, KinematicsError> {
+        let identity = Pose::identity();
+        let y_to_z = Pose::from_parts(
+            Vector3::zeros().into(),
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
+        );
+        let (shape_from_parry, shape, bounding_radius) = match &self.geometry {
+            CollisionGeometry::Box { half_extents } => (
+                identity,
+                SharedShape::new(Cuboid::new(vec_to_glam(half_extents))),
+                half_extents.norm(),
+            ),
+            CollisionGeometry::Cylinder { radius, length } => (
+                y_to_z,
+                SharedShape::new(Cylinder::new(length / 2.0, *radius)),
+                radius.hypot(length / 2.0),
+            ),
+            CollisionGeometry::Capsule { radius, length } => (
+                identity,
+                SharedShape::new(Capsule::new_z(length / 2.0, *radius)),
+                length / 2.0 + radius,
+            ),
+            CollisionGeometry::Sphere { radius } => {
+                (identity, SharedShape::new(Ball::new(*radius)), *radius)
+            }
+            CollisionGeometry::Mesh {
+                file: path, mesh, ..
+            } => {
+                let trimesh = mesh.to_parry(path).map_err(|e| KinematicsError::Mesh {
+                    file: file.to_owned(),
+                    link: link.to_owned(),
+                    mesh: path.clone(),
+                    reason: e.to_string(),
+                })?;
+                let radius = mesh
+                    .vertices
+                    .iter()
+                    .map(|v| v.coords.norm())
+                    .fold(0.0, Real::max);
+                (identity, SharedShape::new(trimesh), radius)
+            }
+        };
+        Ok(ParryShape {
+            link_from_shape: self.link_from_shape,
+            shape_from_parry,
+            shape,
+            bounding_radius,
+        })
+    }
 }
 
 /// A `<collision>` as read: everything checked except the mesh file.

@@ -77,6 +77,17 @@ pub enum KinematicsError {
         /// The name asked for.
         link: String,
     },
+    /// The scenario's robot parts (`[robot] palm`, `[[robot.chains]]`) do
+    /// not fit the model.
+    #[error("{file}: field `{field}`: {reason}")]
+    Part {
+        /// The URDF file.
+        file: String,
+        /// The scenario field, e.g. `robot.chains[2].tip`.
+        field: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// A chain could not be formed (tip not below base, no joint matches).
     #[error("{file}: chain `{chain}`: {reason}")]
     Chain {

@@ -10,8 +10,11 @@
 //!   world axis of every joint without allocating. "World" is the root link.
 //! - [`Model::jacobian`]: the geometric Jacobian (6 x dof, world frame, rows
 //!   `[linear; angular]`) of any point on any link.
-//! - [`Chain`]: named paths (`torso`, `arm`, each finger) with their indices
-//!   in `q` ([`Model::chain_between`], [`Model::chains_by_prefix`]).
+//! - [`Chain`]: named paths (an arm, each finger) with their indices in `q`
+//!   ([`Model::chain_between`], [`Model::chains_by_prefix`]).
+//! - [`RobotParts`]: the scenario's names for the robot's parts (chains with
+//!   their roles, pads, guards, the palm link) resolved once into typed ids
+//!   ([`ChainId`]) that contacts and evidence carry.
 //! - [`ik::solve_ik`]: damped least squares on chosen joints, within limits,
 //!   with seeded random restarts; unreachable targets are an outcome.
 //! - [`trajectory::JointTrajectory`]: time-stamped waypoints, linearly
@@ -44,8 +47,9 @@
 //! - Ignored with a [`LoadWarning`] in [`Model::warnings`]: `<transmission>`,
 //!   `<gazebo>`, unknown top-level elements, and per joint `<dynamics>`,
 //!   `<safety_controller>` (soft limits are not applied) and `<calibration>`.
-//!   Ignored silently: `<inertial>`, `<visual>`, `<material>` (kinematics
-//!   only). Namespaced elements (unexpanded `xacro:` macros) are an error.
+//!   Ignored silently: `<visual>`, `<material>`. `<inertial>` is read
+//!   (checked finite) into [`Link::inertial`] for a simulator; kinematics
+//!   does not use it. Namespaced elements (unexpanded `xacro:` macros) are an error.
 //! - A mimic joint's own `<limit>` is not enforced; only `q` is limited.
 //!   Mimic chains (a mimic of a mimic) are resolved to the actuated joint at
 //!   their end.
@@ -68,13 +72,17 @@ pub mod ik;
 mod jacobian;
 mod limits;
 mod model;
+mod parts;
 mod scan;
 pub mod trajectory;
 
-pub use chain::{Chain, JUSTIN_CHAIN_NAMES};
-pub use collision::{CollisionGeometry, CollisionShape};
+pub use chain::Chain;
+pub use collision::{CollisionGeometry, CollisionShape, ParryShape};
 pub use error::KinematicsError;
 pub use fk::FkScratch;
 pub use ik::{IkOptions, IkOutcome, IkProblem, solve_ik};
-pub use model::{Joint, JointKind, JointLimits, JointMotion, Link, LinkId, LoadWarning, Model};
+pub use model::{
+    Inertial, Joint, JointKind, JointLimits, JointMotion, Link, LinkId, LoadWarning, Model,
+};
+pub use parts::{ChainId, ChainRole, ChainSpec, Part, RobotParts};
 pub use trajectory::JointTrajectory;

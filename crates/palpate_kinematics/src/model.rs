@@ -11,9 +11,11 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use palpate_geometry::math::{Pose, Real, Vector3, pose_from_xyz_rpy};
+use palpate_geometry::math::{Matrix3, Pose, Real, Vector3, pose_from_xyz_rpy};
 
-use crate::collision::{CollisionShape, RawCollision, raw_collision, resolve_collision};
+use crate::collision::{
+    CollisionShape, ParryShape, RawCollision, raw_collision, resolve_collision,
+};
 use crate::error::KinematicsError;
 use crate::scan::{ScannedElement, scan_elements};
 
@@ -114,6 +116,18 @@ impl Joint {
     }
 }
 
+/// Mass properties of a link (the URDF `<inertial>`), for a simulator.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inertial {
+    /// Mass (kg), `> 0`.
+    pub mass_kg: Real,
+    /// The inertial frame (origin at the centre of mass) in the link frame.
+    pub link_from_inertial: Pose,
+    /// Inertia tensor about the centre of mass, in the inertial frame
+    /// (kg m^2), symmetric.
+    pub inertia: Matrix3<Real>,
+}
+
 /// One link of the model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Link {
@@ -122,6 +136,9 @@ pub struct Link {
     /// The joint whose child this link is (index into [`Model::joints`]);
     /// `None` for the root.
     pub parent_joint: Option<usize>,
+    /// Its mass properties; `None` when the URDF gives no `<inertial>` or a
+    /// zero mass.
+    pub inertial: Option<Inertial>,
 }
 
 /// Something in the URDF that the model ignores on purpose.
@@ -212,6 +229,7 @@ impl Model {
             links.push(Link {
                 name: l.name.clone(),
                 parent_joint: None,
+                inertial: read_inertial(&file, &l.name, &l.inertial)?,
             });
             let shapes = l
                 .collision
@@ -522,6 +540,24 @@ impl Model {
     }
 }
 
+impl Model {
+    /// The collision shapes of `link` as parry shapes (the one conversion
+    /// from URDF geometry that planner, testbed and grasp generator share).
+    ///
+    /// # Errors
+    /// As [`Model::link_collision`], and a mesh parry cannot take.
+    ///
+    /// # Panics
+    /// If `link` is not a link of this model.
+    pub fn link_parry_shapes(&self, link: LinkId) -> Result<Vec<ParryShape>, KinematicsError> {
+        let name = self.link_name(link);
+        self.link_collision(link)?
+            .iter()
+            .map(|shape| shape.to_parry(&self.source, name))
+            .collect()
+    }
+}
+
 /// What the pre-scan learnt that urdf-rs does not tell.
 struct ScanFacts {
     /// Joints that have a `<limit>` element.
@@ -591,6 +627,42 @@ fn check_elements(
         }
     }
     Ok(ScanFacts { joints_with_limit })
+}
+
+/// A link's `<inertial>`: finite, non-negative mass; `None` for a zero mass
+/// (urdf-rs reads a missing element as zero).
+fn read_inertial(
+    file: &str,
+    link: &str,
+    inertial: &urdf_rs::Inertial,
+) -> Result<Option<Inertial>, KinematicsError> {
+    let err = |reason: &str| KinematicsError::Link {
+        file: file.to_owned(),
+        link: link.to_owned(),
+        reason: format!("<inertial>: {reason}"),
+    };
+    let mass = inertial.mass.value;
+    let i = &inertial.inertia;
+    let values = [mass, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz];
+    if values.iter().any(|v| !v.is_finite()) || mass < 0.0 {
+        return Err(err("negative or non-finite mass or inertia"));
+    }
+    let (xyz, rpy) = (inertial.origin.xyz.0, inertial.origin.rpy.0);
+    if xyz.iter().chain(rpy.iter()).any(|v| !v.is_finite()) {
+        return Err(err("<origin> has a non-finite value"));
+    }
+    if mass == 0.0 {
+        return Ok(None);
+    }
+    Ok(Some(Inertial {
+        mass_kg: mass,
+        link_from_inertial: pose_from_xyz_rpy(xyz, rpy),
+        inertia: Matrix3::new(
+            i.ixx, i.ixy, i.ixz, //
+            i.ixy, i.iyy, i.iyz, //
+            i.ixz, i.iyz, i.izz,
+        ),
+    }))
 }
 
 /// The joint's limits, following urdfdom: revolute and prismatic joints

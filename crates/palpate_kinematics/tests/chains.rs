@@ -5,7 +5,7 @@ mod common;
 
 use std::path::PathBuf;
 
-use palpate_kinematics::{JUSTIN_CHAIN_NAMES, KinematicsError, Model};
+use palpate_kinematics::{KinematicsError, Model};
 
 #[test]
 fn chains_by_prefix_on_the_tree_hand() {
@@ -57,7 +57,9 @@ fn justin_chains_cover_the_configuration_in_contract_order() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/robots/justin.urdf");
     let model = Model::from_urdf_path(&path).unwrap();
     assert_eq!(model.dof(), 21);
-    let chains = model.chains_by_prefix(&JUSTIN_CHAIN_NAMES).unwrap();
+    let chains = model
+        .chains_by_prefix(&["torso", "arm", "thumb", "index", "middle", "ring"])
+        .unwrap();
     let ranges: Vec<_> = chains.iter().map(|c| c.q_range().unwrap()).collect();
     assert_eq!(ranges, [0..2, 2..9, 9..12, 12..15, 15..18, 18..21]);
     for finger in &chains[2..] {

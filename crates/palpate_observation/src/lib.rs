@@ -1,10 +1,11 @@
 //! The contact observation model of Zito et al. (Section IV-A) and the
 //! information-gain factor J of eq. (7).
 //!
-//! - [`ObservationParams`]: `lambda`, `d_max_m`, `eta`, the [`JVariant`] and
-//!   the observed [`Sensor`]s (default: the four fingertip frames `{f}_tip`;
-//!   the palm may join with [`Sensor::palm`]). Each sensor's pad is its
-//!   link's origin, its outward normal the link's +z.
+//! - [`ObservationParams`]: `lambda`, `d_max_m`, `eta`, the [`JVariant`]
+//!   and the fault probabilities.
+//! - [`Sensor`]: an observed pad, one per pad of the robot's parts
+//!   ([`Sensor::pads`]; the scenario's `pad` of a chain). Each sensor's pad
+//!   is its link's origin, its outward normal the link's +z.
 //! - [`ContactModel`]: for a pad pose and an object hypothesis pose,
 //!   `p(y = 1 | x, p) = eta exp(-lambda d)` if `d <= d_max` and the pad's
 //!   normal opposes the surface normal, else 0

@@ -2,6 +2,7 @@
 //! information-gain factor J (eq. (7)), with the authors' values as defaults.
 
 use palpate_geometry::math::Real;
+use palpate_kinematics::{Model, RobotParts};
 
 use crate::error::ObservationError;
 
@@ -23,49 +24,30 @@ pub enum JVariant {
 }
 
 /// One observed part of the robot: a contact sensor whose pad is the origin
-/// of `link`'s frame with the pad's outward normal along the frame's +z
-/// (the robot contract's `{f}_tip` frames; the Justin palm frame has its
-/// normal on +z as well).
+/// of `link`'s frame with the pad's outward normal along the frame's +z.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Sensor {
     /// Name used in logs and reports, unique in a sensor set.
     pub name: String,
-    /// The chain a contact report names when this sensor touches
-    /// (`thumb`, `index`, `middle`, `ring`, or `palm`).
+    /// The chain a contact report names when this sensor touches.
     pub chain: String,
     /// The link whose frame is the pad frame.
     pub link: String,
 }
 
 impl Sensor {
-    /// The fingertip sensor of finger `finger`: chain `finger`, link
-    /// `{finger}_tip`.
+    /// One sensor per pad of the robot's parts ([`RobotParts::pads`]), in
+    /// chain order, each named after its pad link.
     #[must_use]
-    pub fn fingertip(finger: &str) -> Self {
-        Self {
-            name: format!("{finger}_tip"),
-            chain: finger.to_owned(),
-            link: format!("{finger}_tip"),
-        }
-    }
-
-    /// The palm sensor: chain `palm`, link `palm`.
-    #[must_use]
-    pub fn palm() -> Self {
-        Self {
-            name: "palm".to_owned(),
-            chain: "palm".to_owned(),
-            link: "palm".to_owned(),
-        }
-    }
-
-    /// The default set: the four fingertips of thumb, index, middle, ring.
-    #[must_use]
-    pub fn fingertips() -> Vec<Self> {
-        ["thumb", "index", "middle", "ring"]
-            .into_iter()
-            .map(Self::fingertip)
+    pub fn pads(model: &Model, parts: &RobotParts) -> Vec<Self> {
+        parts
+            .pads()
+            .map(|(part, link)| Self {
+                name: model.link_name(link).to_owned(),
+                chain: part.name.clone(),
+                link: model.link_name(link).to_owned(),
+            })
             .collect()
     }
 }
@@ -88,9 +70,6 @@ pub struct ObservationParams {
     pub eta: Real,
     /// Which form of J. Default [`JVariant::Paper`], eq. (7).
     pub j_variant: JVariant,
-    /// The observed sensors, in the order of `h`. Default: the four
-    /// fingertips (`thumb_tip`, `index_tip`, `middle_tip`, `ring_tip`).
-    pub sensors: Vec<Sensor>,
     /// Probability in `[0, 1)` that a reported contact is false (a guard
     /// tripping with nothing there), beyond the paper. The belief update
     /// then weighs a contact report as a mixture of a real touch and a false
@@ -111,7 +90,6 @@ impl Default for ObservationParams {
             d_max_m: 0.10,
             eta: 1.0,
             j_variant: JVariant::Paper,
-            sensors: Sensor::fingertips(),
             false_contact_probability: 0.0,
             missed_contact_probability: 0.0,
         }
@@ -178,18 +156,6 @@ impl ObservationParams {
                 "must lie in [0, 1) (at 1 every reading would be ignored)",
             )?;
         }
-        if self.sensors.is_empty() {
-            return Err(ObservationError::InvalidSensors {
-                reason: "the list is empty".into(),
-            });
-        }
-        for (i, s) in self.sensors.iter().enumerate() {
-            if self.sensors[..i].iter().any(|t| t.name == s.name) {
-                return Err(ObservationError::InvalidSensors {
-                    reason: format!("sensor name {} appears twice", s.name),
-                });
-            }
-        }
         Ok(())
     }
 }
@@ -213,8 +179,6 @@ mod tests {
         let p = ObservationParams::default();
         p.validate().unwrap();
         assert_eq!((p.lambda, p.d_max_m, p.eta), (1.0, 0.10, 1.0));
-        assert_eq!(p.sensors.len(), 4);
-        assert_eq!(p.sensors[1], Sensor::fingertip("index"));
         assert!((p.authors_eta() - 0.095_162_581_964).abs() < 1e-9);
     }
 
@@ -241,16 +205,5 @@ mod tests {
             let err = p.validate().unwrap_err();
             assert!(err.to_string().contains(field), "{err}");
         }
-    }
-
-    #[test]
-    fn empty_or_duplicate_sensors_are_rejected() {
-        let mut p = ObservationParams {
-            sensors: Vec::new(),
-            ..ObservationParams::default()
-        };
-        assert!(p.validate().is_err());
-        p.sensors = vec![Sensor::palm(), Sensor::palm()];
-        assert!(p.validate().unwrap_err().to_string().contains("twice"));
     }
 }

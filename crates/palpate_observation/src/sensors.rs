@@ -17,9 +17,22 @@ impl SensorLinks {
     /// Looks up every sensor's link in `model`.
     ///
     /// # Errors
-    /// [`ObservationError::UnknownLink`] naming the first sensor whose link
-    /// the model lacks.
+    /// [`ObservationError::InvalidSensors`] for an empty list or a name
+    /// given twice; [`ObservationError::UnknownLink`] naming the first
+    /// sensor whose link the model lacks.
     pub fn resolve(model: &Model, sensors: &[Sensor]) -> Result<Self, ObservationError> {
+        if sensors.is_empty() {
+            return Err(ObservationError::InvalidSensors {
+                reason: "no sensor: give a chain a `pad`".into(),
+            });
+        }
+        for (i, s) in sensors.iter().enumerate() {
+            if sensors[..i].iter().any(|t| t.name == s.name) {
+                return Err(ObservationError::InvalidSensors {
+                    reason: format!("sensor name {} appears twice", s.name),
+                });
+            }
+        }
         let links = sensors
             .iter()
             .map(|s| {
@@ -71,17 +84,25 @@ mod tests {
     use super::*;
 
     const URDF: &str = r#"<robot name="r">
-      <link name="base"/><link name="index_tip"/>
+      <link name="base"/><link name="tip"/>
       <joint name="j" type="revolute">
-        <parent link="base"/><child link="index_tip"/>
+        <parent link="base"/><child link="tip"/>
         <origin xyz="0 0 0.5"/><axis xyz="0 0 1"/>
         <limit lower="-1" upper="1" effort="10" velocity="1"/>
       </joint></robot>"#;
 
+    fn sensor(link: &str) -> Sensor {
+        Sensor {
+            name: link.into(),
+            chain: "finger".into(),
+            link: link.into(),
+        }
+    }
+
     #[test]
     fn resolves_links_and_reads_pad_poses() {
         let model = Model::from_urdf_str(URDF, None).unwrap();
-        let links = SensorLinks::resolve(&model, &[Sensor::fingertip("index")]).unwrap();
+        let links = SensorLinks::resolve(&model, &[sensor("tip")]).unwrap();
         let mut fk = model.new_scratch();
         model.forward_kinematics(&[0.2], &mut fk).unwrap();
         let mut out = [Pose::identity()];
@@ -93,7 +114,15 @@ mod tests {
     #[test]
     fn unknown_link_names_the_sensor() {
         let model = Model::from_urdf_str(URDF, None).unwrap();
-        let err = SensorLinks::resolve(&model, &Sensor::fingertips()).unwrap_err();
-        assert!(err.to_string().contains("thumb_tip"), "{err}");
+        let err = SensorLinks::resolve(&model, &[sensor("tip"), sensor("pad")]).unwrap_err();
+        assert!(err.to_string().contains("pad"), "{err}");
+    }
+
+    #[test]
+    fn empty_or_duplicate_sensors_are_rejected() {
+        let model = Model::from_urdf_str(URDF, None).unwrap();
+        assert!(SensorLinks::resolve(&model, &[]).is_err());
+        let err = SensorLinks::resolve(&model, &[sensor("tip"), sensor("tip")]).unwrap_err();
+        assert!(err.to_string().contains("twice"), "{err}");
     }
 }

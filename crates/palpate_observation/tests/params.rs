@@ -2,7 +2,7 @@
 //! defaults for what is left out and errors for misspelt fields.
 
 use palpate_geometry::object_model::SdfOptions;
-use palpate_observation::{JVariant, ObservationParams, Sensor};
+use palpate_observation::{JVariant, ObservationParams};
 
 #[test]
 fn observation_params_parse_with_defaults() {
@@ -10,20 +10,12 @@ fn observation_params_parse_with_defaults() {
         r#"
         eta = 0.5
         j_variant = "authors_code"
-        sensors = [
-            { name = "thumb_tip", chain = "thumb", link = "thumb_tip" },
-            { name = "palm", chain = "palm", link = "palm" },
-        ]
         "#,
     )
     .unwrap();
     assert_eq!(params.eta, 0.5);
     assert_eq!(params.lambda, 1.0);
     assert_eq!(params.j_variant, JVariant::AuthorsCode);
-    assert_eq!(
-        params.sensors,
-        vec![Sensor::fingertip("thumb"), Sensor::palm()]
-    );
     params.validate().unwrap();
 }
 
@@ -32,6 +24,9 @@ fn misspelt_fields_are_errors() {
     let err = toml::from_str::<ObservationParams>("d_max = 0.2").unwrap_err();
     assert!(err.to_string().contains("d_max"), "{err}");
     assert!(toml::from_str::<ObservationParams>(r#"j_variant = "paper_form""#).is_err());
+    // Sensors are the robot's pads (`[[robot.chains]] pad`), not observation
+    // parameters.
+    assert!(toml::from_str::<ObservationParams>("sensors = []").is_err());
     assert!(toml::from_str::<SdfOptions>("cell = 0.003").is_err());
 }
 

@@ -24,8 +24,12 @@ fn plans(c: &mut Criterion) {
         group.bench_function(name, |b| {
             b.iter(|| {
                 seed += 1;
-                let mut planner =
-                    ReachPlanner::new(justin.model.clone(), PlannerParams::default()).unwrap();
+                let mut planner = ReachPlanner::new(
+                    justin.model.clone(),
+                    &justin.parts,
+                    PlannerParams::default(),
+                )
+                .unwrap();
                 let outcome = planner
                     .plan(&query, &justin.environment, &mut seeded_rng(seed))
                     .unwrap();

@@ -27,7 +27,12 @@ fn scenario() -> &'static Justin {
 }
 
 fn planner() -> ReachPlanner {
-    ReachPlanner::new(scenario().model.clone(), PlannerParams::default()).unwrap()
+    ReachPlanner::new(
+        scenario().model.clone(),
+        &scenario().parts,
+        PlannerParams::default(),
+    )
+    .unwrap()
 }
 
 fn plan(planner: &mut ReachPlanner, query: &ReachQuery, seed: u64) -> ReachPlan {
@@ -329,7 +334,8 @@ fn unreachable_goal_is_an_outcome() {
     query.world_from_palm_goal = pose_from_xyz_rpy([3.0, 0.0, 1.0], [0.0; 3]);
     let mut params = PlannerParams::default();
     params.ik.restarts = 3;
-    let mut planner = ReachPlanner::new(scenario().model.clone(), params).unwrap();
+    let mut planner =
+        ReachPlanner::new(scenario().model.clone(), &scenario().parts, params).unwrap();
     match planner
         .plan(&query, &scenario().environment, &mut seeded_rng(5))
         .unwrap()
@@ -403,7 +409,7 @@ fn a_start_at_the_pregrasp_gives_a_trivial_plan() {
 }
 
 fn planner_with(params: PlannerParams) -> ReachPlanner {
-    ReachPlanner::new(scenario().model.clone(), params).unwrap()
+    ReachPlanner::new(scenario().model.clone(), &scenario().parts, params).unwrap()
 }
 
 #[test]

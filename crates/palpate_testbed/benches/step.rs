@@ -9,7 +9,7 @@ use std::sync::Arc;
 use criterion::{Criterion, criterion_group, criterion_main};
 use palpate_geometry::math::{Pose, Vector3, pose_from_xyz_rpy};
 use palpate_geometry::mesh::TriangleMesh;
-use palpate_kinematics::Model;
+use palpate_kinematics::{ChainSpec, Model, RobotParts};
 use palpate_testbed::{TableBox, Testbed, TestbedParams, TestbedSetup};
 
 /// A pose written `{ xyz = [..], rpy = [..] }` in the scenario file.
@@ -53,9 +53,15 @@ fn testbed() -> (Testbed, Vec<f64>, Vec<(usize, f64)>) {
     let world_from_object = world_from_palm * object_from_palm.inverse();
     let mug = TriangleMesh::load(&root.join("scenarios/objects/mug.obj")).expect("mug mesh");
     let top = world_from_object.translation.z;
+    let chains: Vec<ChainSpec> = doc["robot"]["chains"]
+        .clone()
+        .try_into()
+        .expect("the scenario's chains");
+    let palm = doc["robot"]["palm"].as_str().expect("the scenario's palm");
+    let parts = Arc::new(RobotParts::resolve(&model, palm, &chains).expect("parts"));
     let mut testbed = Testbed::new(TestbedSetup {
         model,
-        urdf_path: urdf,
+        parts,
         world_from_base: Pose::identity(),
         object_mesh: mug,
         world_from_object_true: world_from_object,

@@ -1,36 +1,12 @@
 //! Why the testbed could not be built or could not do what it was asked.
 
-use std::path::PathBuf;
-
 /// A testbed error. Each variant names the file, field or joint at fault.
 #[derive(Debug, thiserror::Error)]
 pub enum TestbedError {
-    /// The URDF could not be read or parsed.
-    #[error("{path}: cannot read URDF: {reason}")]
-    Urdf {
-        /// The URDF file.
-        path: PathBuf,
-        /// What urdf-rs said.
-        reason: String,
-    },
-    /// The URDF parsed but describes something the testbed cannot simulate.
-    #[error("{path}: {field}: {reason}")]
-    UrdfField {
-        /// The URDF file.
-        path: PathBuf,
-        /// The element at fault (link, joint, attribute).
-        field: String,
-        /// What is wrong.
-        reason: String,
-    },
-    /// The URDF and the kinematic model disagree.
-    #[error("{path}: the URDF and the kinematic model disagree: {reason}")]
-    ModelMismatch {
-        /// The URDF file.
-        path: PathBuf,
-        /// The first disagreement found.
-        reason: String,
-    },
+    /// The robot model cannot be built into bodies (a link's collision
+    /// geometry fails to load or to become a parry shape).
+    #[error("robot: {0}")]
+    Robot(#[from] palpate_kinematics::KinematicsError),
     /// A parameter or input value is out of its domain.
     #[error("invalid `{field}`: {reason}")]
     InvalidInput {

@@ -10,10 +10,10 @@
 
 use palpate_geometry::math::{Point3, Real, Vector3};
 use palpate_grasp::{Contact, GraspQuality, QualityParams, evaluate};
+use palpate_kinematics::ChainId;
 use serde::{Deserialize, Serialize};
 
 use crate::error::TestbedError;
-use crate::robot::JointGroup;
 use crate::sensing::ContactForce;
 use crate::testbed::Testbed;
 
@@ -29,8 +29,8 @@ const CONE_EDGES: usize = 8;
 pub struct GraspContact {
     /// The robot link (`index_link_3`, `palm`, ...).
     pub link: String,
-    /// Its chain (`thumb`, `index`, `middle`, `ring`, `palm`).
-    pub chain: String,
+    /// Its chain (a finger or the palm).
+    pub chain: ChainId,
     /// Contact point, world frame: the normal-force-weighted mean of the
     /// link's contact points.
     pub point: Point3<Real>,
@@ -94,7 +94,7 @@ impl Testbed {
         let start = self.configuration();
         let mut goal = start.clone();
         for &(i, target) in grasp_fingers {
-            let joint = &self.robot.spec.joints[self.robot.actuated[i].joint];
+            let joint = &self.robot.model.joints()[self.robot.actuated[i].joint];
             // Joints that do not move for the grasp (abduction) get no squeeze.
             let direction = target - start[i];
             let beyond = if direction.abs() > 1e-9 {
@@ -102,10 +102,7 @@ impl Testbed {
             } else {
                 target
             };
-            goal[i] = match joint.limits {
-                Some((lo, hi)) => beyond.clamp(lo, hi),
-                None => beyond,
-            };
+            goal[i] = beyond.clamp(joint.limits.lower, joint.limits.upper);
         }
         let dt = p.time_step_secs;
         let max_steps = (p.grasp_timeout_secs / dt).ceil() as usize;
@@ -179,7 +176,7 @@ impl Testbed {
     /// Contacts between hand links (fingers and palm) and the object, one per
     /// link, from the last step's solver contacts.
     fn hand_contacts(&self, forces: &[ContactForce]) -> Vec<GraspContact> {
-        let n = self.robot.spec.links.len();
+        let n = self.robot.model.link_count();
         let mut weight = vec![0.0; n];
         let mut point = vec![Vector3::zeros(); n];
         let mut normal = vec![Vector3::zeros(); n];
@@ -196,8 +193,8 @@ impl Testbed {
             .filter(|&l| weight[l] > 0.0)
             .filter_map(|l| {
                 Some(GraspContact {
-                    link: self.robot.spec.links[l].name.clone(),
-                    chain: self.labels[self.link_label[l]].clone(),
+                    link: self.robot.model.link_names()[l].clone(),
+                    chain: ChainId(self.link_source[l]),
                     point: Point3::from(point[l] / weight[l]),
                     normal: normal[l].try_normalize(1e-12)?,
                     normal_force_n: weight[l],
@@ -206,16 +203,12 @@ impl Testbed {
             .collect()
     }
 
-    /// The palm and every link moved by a finger joint.
+    /// The links of the hand: those whose contact source is a finger or
+    /// the palm chain.
     fn is_hand_link(&self, link: usize) -> bool {
-        self.robot.spec.links[link].name == "palm"
-            || self.robot.ancestors[link].first().is_some_and(|&j| {
-                let j = match self.robot.spec.joints[j].mimic {
-                    Some((leader, _, _)) => leader,
-                    None => j,
-                };
-                self.robot.actuated_index[j]
-                    .is_some_and(|i| self.robot.actuated[i].group == JointGroup::Finger)
-            })
+        let parts = self.robot.parts.parts();
+        parts
+            .get(self.link_source[link])
+            .is_some_and(|part| part.role.is_hand())
     }
 }

@@ -71,7 +71,6 @@ mod faults;
 mod grasp;
 mod params;
 mod robot;
-mod robot_spec;
 mod sensing;
 mod testbed;
 

@@ -9,8 +9,11 @@
 //! factorising its dense mass matrix (measured, see docs/decisions.md),
 //! twenty times over the budget; impulse joints cost linear in the joints.
 
+use std::sync::Arc;
+
 use palpate_geometry::convert::{pose_from_glam, pose_to_glam, rotation_to_glam, vec_to_glam};
 use palpate_geometry::math::{Matrix3, Point3, Pose, Real, UnitQuaternion, Vector3};
+use palpate_kinematics::{ChainId, ChainRole, JointKind, JointMotion, LinkId, Model, RobotParts};
 use rapier3d_f64::parry::mass_properties::MassProperties;
 use rapier3d_f64::prelude::{
     ColliderBuilder, ColliderHandle, GenericJoint, GenericJointBuilder, Group, ImpulseJointHandle,
@@ -18,35 +21,8 @@ use rapier3d_f64::prelude::{
     RigidBodyBuilder, RigidBodyHandle,
 };
 
+use crate::error::TestbedError;
 use crate::params::{PdGains, RobotGravity, TestbedParams};
-use crate::robot_spec::{JointKind, Primitive, RobotSpec};
-
-/// Which guard and gains an actuated joint gets.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum JointGroup {
-    /// A torso joint.
-    Torso,
-    /// An arm joint.
-    Arm,
-    /// A finger joint.
-    Finger,
-}
-
-/// The chain a joint belongs to, from the robot contract's names:
-/// `torso_joint_1` -> `torso`, `arm_joint_3` -> `arm`, `index_joint_2` -> `index`.
-/// A name without `_joint` is its own chain.
-pub(crate) fn chain_of_joint(name: &str) -> &str {
-    name.find("_joint").map_or(name, |i| &name[..i])
-}
-
-/// The group of a chain: `torso`, `arm`, anything else is a finger.
-pub(crate) fn group_of_chain(chain: &str) -> JointGroup {
-    match chain {
-        "torso" => JointGroup::Torso,
-        "arm" => JointGroup::Arm,
-        _ => JointGroup::Finger,
-    }
-}
 
 /// Smallest mass and principal inertia given to a body whose links carry no
 /// inertial: a dynamic body needs positive mass.
@@ -60,14 +36,6 @@ const MIMIC_GAIN_FACTOR: Real = 10.0;
 /// Collision group of the robot's colliders: they meet the world, not each other.
 const ROBOT_GROUP: Group = Group::GROUP_1;
 
-/// Rapier's cylinder axis is y; URDF's is z.
-fn y_to_z() -> Pose {
-    Pose::from_parts(
-        Vector3::zeros().into(),
-        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
-    )
-}
-
 /// A rotation taking the x axis onto `axis` (rapier's joints move about or
 /// along their frame's x axis).
 fn x_onto(axis: &Vector3<Real>) -> UnitQuaternion<Real> {
@@ -80,13 +48,15 @@ fn x_onto(axis: &Vector3<Real>) -> UnitQuaternion<Real> {
 /// An actuated joint of the configuration vector.
 #[derive(Debug, Clone)]
 pub(crate) struct Actuated {
-    /// Index into `RobotSpec::joints`.
+    /// Index into `Model::joints`.
     pub joint: usize,
-    /// Its guard and gains group.
-    pub group: JointGroup,
+    /// Its chain.
+    pub chain: ChainId,
+    /// Its chain's role: its gains and guard group (torso, arm or finger).
+    pub group: ChainRole,
     /// Its PD gains, torque limit clipped to the URDF effort.
     pub gains: PdGains,
-    /// Its torque guard (Nm).
+    /// Its torque guard (Nm); infinite on an unguarded chain.
     pub guard_nm: Real,
 }
 
@@ -108,8 +78,10 @@ pub(crate) struct JointBodies {
 /// The robot's bodies and joints inside a [`PhysicsWorld`].
 #[derive(Debug)]
 pub(crate) struct RobotBodies {
-    /// The description it was built from.
-    pub spec: RobotSpec,
+    /// The robot it was built from.
+    pub model: Arc<Model>,
+    /// Its parts: roles, guards and the chain of every link.
+    pub parts: Arc<RobotParts>,
     /// The actuated joints, in configuration order.
     pub actuated: Vec<Actuated>,
     /// For each joint: its index in `actuated` when it is actuated.
@@ -128,28 +100,33 @@ pub(crate) struct RobotBodies {
 
 impl RobotBodies {
     /// Builds the robot in `world` with its base at `world_from_base`, at q = 0.
+    ///
+    /// # Errors
+    /// A link whose collision geometry cannot be loaded or given to parry.
     pub fn build(
-        spec: RobotSpec,
+        model: Arc<Model>,
+        parts: Arc<RobotParts>,
         world: &mut PhysicsWorld,
         world_from_base: &Pose,
         params: &TestbedParams,
-    ) -> Self {
-        let n_links = spec.links.len();
+    ) -> Result<Self, TestbedError> {
+        let n_links = model.link_count();
+        let joints = model.joints();
         let gravity_scale = match params.gravity {
             RobotGravity::Compensated => 0.0,
             RobotGravity::Uncompensated => 1.0,
         };
-        let order = spec.links_depth_first();
+        let order = links_depth_first(&model);
 
         // Bodies: one per link that is the root or the child of a moving joint.
         let mut body_of_link: Vec<Option<(usize, Pose)>> = vec![None; n_links];
         let mut body_links: Vec<usize> = Vec::new(); // the link defining each body
         for &l in &order {
-            match spec.links[l].parent_joint {
-                Some(j) if !spec.joints[j].is_moving() => {
-                    let joint = &spec.joints[j];
+            match model.link(LinkId(l)).parent_joint {
+                Some(j) if joints[j].kind == JointKind::Fixed => {
+                    let joint = &joints[j];
                     let (b, body_from_parent) =
-                        body_of_link[joint.parent_link].expect("parents precede children");
+                        body_of_link[joint.parent.0].expect("parents precede children");
                     body_of_link[l] = Some((b, body_from_parent * joint.parent_from_joint));
                 }
                 _ => {
@@ -165,16 +142,15 @@ impl RobotBodies {
 
         // Mass properties per body, summed over its merged links.
         let mut mprops = vec![MassProperties::default(); body_links.len()];
-        for (link, (b, body_from_link)) in spec.links.iter().zip(&body_of_link) {
-            if let Some(inertial) = &link.inertial {
+        for (l, (b, body_from_link)) in body_of_link.iter().enumerate() {
+            if let Some(inertial) = &model.link(LinkId(l)).inertial {
                 let body_from_inertial = body_from_link * inertial.link_from_inertial;
                 mprops[*b] +=
-                    mass_properties(inertial.mass, &body_from_inertial, &inertial.inertia);
+                    mass_properties(inertial.mass_kg, &body_from_inertial, &inertial.inertia);
             }
         }
 
-        let world_from_link =
-            forward_kinematics(&spec, world_from_base, &vec![0.0; spec.joints.len()]);
+        let world_from_link = forward_kinematics(&model, world_from_base, &vec![0.0; joints.len()]);
         let mut handles = Vec::with_capacity(body_links.len());
         for (b, &l) in body_links.iter().enumerate() {
             let builder = if b == 0 {
@@ -203,21 +179,11 @@ impl RobotBodies {
         // only add internal forces.
         let groups = InteractionGroups::new(ROBOT_GROUP, !ROBOT_GROUP, InteractionTestMode::And);
         let mut colliders = Vec::new();
-        for (l, (link, (b, body_from_link))) in spec.links.iter().zip(&body_of_link).enumerate() {
-            for c in &link.collisions {
-                let (builder, shape_from_rapier) = match c.primitive {
-                    Primitive::Cuboid { half_extents: h } => {
-                        (ColliderBuilder::cuboid(h.x, h.y, h.z), Pose::identity())
-                    }
-                    Primitive::Cylinder { radius, length } => {
-                        (ColliderBuilder::cylinder(0.5 * length, radius), y_to_z())
-                    }
-                    Primitive::Sphere { radius } => {
-                        (ColliderBuilder::ball(radius), Pose::identity())
-                    }
-                };
-                let body_from_shape = body_from_link * c.link_from_shape * shape_from_rapier;
-                let collider = builder
+        for (l, (b, body_from_link)) in body_of_link.iter().enumerate() {
+            let shapes = model.link_parry_shapes(LinkId(l))?;
+            for c in shapes {
+                let body_from_shape = body_from_link * c.link_from_shape * c.shape_from_parry;
+                let collider = ColliderBuilder::new(c.shape)
                     .position(pose_to_glam(&body_from_shape))
                     .density(0.0)
                     .friction(params.friction)
@@ -228,16 +194,16 @@ impl RobotBodies {
         }
 
         // Impulse joints, parents first (the solver order follows insertion).
-        let mut joint_bodies = vec![None; spec.joints.len()];
+        let mut joint_bodies = vec![None; joints.len()];
         for &l in order.iter().rev() {
-            let Some(j) = spec.links[l].parent_joint else {
+            let Some(j) = model.link(LinkId(l)).parent_joint else {
                 continue;
             };
-            let joint = &spec.joints[j];
-            if !joint.is_moving() {
+            let joint = &joints[j];
+            if joint.kind == JointKind::Fixed {
                 continue;
             }
-            let (pb, body_from_parent) = &body_of_link[joint.parent_link];
+            let (pb, body_from_parent) = &body_of_link[joint.parent.0];
             let frame = Pose::from_parts(Vector3::zeros().into(), x_onto(&joint.axis));
             let parent_from_frame = body_from_parent * joint.parent_from_joint * frame;
             let axis = motor_axis(joint.kind);
@@ -250,8 +216,8 @@ impl RobotBodies {
                 .local_frame2(pose_to_glam(&frame))
                 .contacts_enabled(false)
                 .build();
-            if let Some((lo, hi)) = joint.limits {
-                data.set_limits(axis, [lo, hi]);
+            if matches!(joint.kind, JointKind::Revolute | JointKind::Prismatic) {
+                data.set_limits(axis, [joint.limits.lower, joint.limits.upper]);
             }
             data.set_motor_model(axis, MotorModel::ForceBased);
             let (parent, child) = (handles[*pb], handles[body_of_link[l].0]);
@@ -265,24 +231,39 @@ impl RobotBodies {
             });
         }
 
-        // Actuated joints: motors with their group's gains.
-        let mut actuated = Vec::with_capacity(spec.actuated.len());
-        let mut actuated_index = vec![None; spec.joints.len()];
-        for (i, &j) in spec.actuated.iter().enumerate() {
-            let joint = &spec.joints[j];
-            let group = group_of_chain(chain_of_joint(&joint.name));
-            let (mut gains, guard_nm) = match group {
-                JointGroup::Torso => (params.torso_gains, params.torso_torque_guard_nm),
-                JointGroup::Arm => (params.arm_gains, params.arm_torque_guard_nm),
-                JointGroup::Finger => (params.finger_gains, params.finger_torque_guard_nm),
+        // Actuated joints: motors with their chain's gains and guard.
+        let mut actuated = Vec::with_capacity(model.dof());
+        let mut actuated_index = vec![None; joints.len()];
+        for (j, joint) in joints.iter().enumerate() {
+            let JointMotion::Actuated { index } = joint.motion else {
+                continue;
             };
-            if joint.effort > 0.0 {
-                gains.max_torque_nm = gains.max_torque_nm.min(joint.effort);
+            let chain = parts.chain_of_joint(index);
+            let part = parts.part(chain);
+            let (mut gains, guard_nm) = match part.role {
+                ChainRole::Torso => (params.torso_gains, params.torso_torque_guard_nm),
+                ChainRole::Arm => (params.arm_gains, params.arm_torque_guard_nm),
+                // A palm chain has no actuated joint (RobotParts checks it).
+                ChainRole::Finger | ChainRole::Palm => {
+                    (params.finger_gains, params.finger_torque_guard_nm)
+                }
+            };
+            let guard_nm = if part.guarded {
+                guard_nm
+            } else {
+                Real::INFINITY
+            };
+            // A joint without a URDF effort (0 or none) keeps its group's limit.
+            let effort = joint.limits.effort;
+            if effort > 0.0 {
+                gains.max_torque_nm = gains.max_torque_nm.min(effort);
             }
-            actuated_index[j] = Some(i);
+            debug_assert_eq!(index, actuated.len(), "q follows document order");
+            actuated_index[j] = Some(index);
             actuated.push(Actuated {
                 joint: j,
-                group,
+                chain,
+                group: part.role,
                 gains,
                 guard_nm,
             });
@@ -290,12 +271,12 @@ impl RobotBodies {
 
         let mut ancestors = vec![Vec::new(); n_links];
         for (l, list) in ancestors.iter_mut().enumerate() {
-            let mut link = l;
-            while let Some(j) = spec.links[link].parent_joint {
-                if spec.joints[j].is_moving() {
+            let mut link = LinkId(l);
+            while let Some(j) = model.link(link).parent_joint {
+                if joints[j].kind != JointKind::Fixed {
                     list.push(j);
                 }
-                link = spec.joints[j].parent_link;
+                link = joints[j].parent;
             }
         }
 
@@ -304,7 +285,8 @@ impl RobotBodies {
             .map(|(b, body_from_link)| (handles[*b], *body_from_link))
             .collect();
         let robot = Self {
-            spec,
+            model,
+            parts,
             actuated,
             actuated_index,
             link_body,
@@ -315,7 +297,7 @@ impl RobotBodies {
         };
         let q0 = vec![0.0; robot.actuated.len()];
         robot.set_motor_targets(world, &q0, &q0, None);
-        robot
+        Ok(robot)
     }
 
     /// Sets every actuated joint's motor to track `q` with velocity `qd`
@@ -328,23 +310,25 @@ impl RobotBodies {
         qd: &[Real],
         finger_torque_limit: Option<Real>,
     ) {
-        let mut commands = Vec::with_capacity(self.spec.joints.len());
+        let mut commands = Vec::with_capacity(self.model.joints().len());
         for (i, a) in self.actuated.iter().enumerate() {
             let max_torque = match (a.group, finger_torque_limit) {
-                (JointGroup::Finger, Some(limit)) => limit,
+                (ChainRole::Finger, Some(limit)) => limit,
                 _ => a.gains.max_torque_nm,
             };
             commands.push((a.joint, q[i], qd[i], a.gains, max_torque));
         }
-        for (j, joint) in self.spec.joints.iter().enumerate() {
-            let Some((leader, m, o)) = joint.mimic else {
-                continue;
-            };
-            let Some(i) = self.actuated_index[leader] else {
+        for (j, joint) in self.model.joints().iter().enumerate() {
+            let JointMotion::Mimic {
+                leader: i,
+                multiplier: m,
+                offset: o,
+            } = joint.motion
+            else {
                 continue;
             };
             // Follow the leader's measured position at its commanded speed.
-            let q_leader = self.joint_coordinate(world, leader);
+            let q_leader = self.joint_coordinate(world, self.actuated[i].joint);
             let qd_leader = qd[i];
             let g = self.actuated[i].gains;
             let gains = PdGains {
@@ -364,7 +348,7 @@ impl RobotBodies {
             let Some(jb) = &self.joint_bodies[j] else {
                 continue;
             };
-            let axis = motor_axis(self.spec.joints[j].kind);
+            let axis = motor_axis(self.model.joints()[j].kind);
             if let Some(joint) = world.impulse_joints.get_mut(jb.handle, false) {
                 joint
                     .data
@@ -385,7 +369,7 @@ impl RobotBodies {
         let frame1 = pose_from_glam(parent.position()) * jb.parent_from_frame;
         let frame2 = pose_from_glam(child.position()) * jb.child_from_frame;
         let relative = frame1.inverse() * frame2;
-        match self.spec.joints[j].kind {
+        match self.model.joints()[j].kind {
             JointKind::Prismatic => relative.translation.vector.x,
             _ => {
                 let r = relative.rotation.quaternion();
@@ -412,16 +396,10 @@ impl RobotBodies {
     /// The value every joint takes for configuration `q` (mimic joints follow
     /// their leader, fixed joints 0).
     pub fn joint_values(&self, q: &[Real]) -> Vec<Real> {
-        let value = |j: usize| self.actuated_index[j].map_or(0.0, |i| q[i]);
-        self.spec
-            .joints
+        self.model
+            .joints()
             .iter()
-            .enumerate()
-            .map(|(j, joint)| match (joint.is_moving(), joint.mimic) {
-                (false, _) => 0.0,
-                (true, Some((leader, m, o))) => m * value(leader) + o,
-                (true, None) => value(j),
-            })
+            .map(|joint| joint.value(q))
             .collect()
     }
 
@@ -429,7 +407,7 @@ impl RobotBodies {
     /// there with the motors.
     pub fn teleport(&self, world: &mut PhysicsWorld, q: &[Real]) {
         let world_from_link =
-            forward_kinematics(&self.spec, &self.world_from_base, &self.joint_values(q));
+            forward_kinematics(&self.model, &self.world_from_base, &self.joint_values(q));
         for (l, (body, body_from_link)) in self.link_body.iter().enumerate() {
             // Each body is placed once, by the link that defines its frame.
             if *body_from_link == Pose::identity()
@@ -457,8 +435,8 @@ impl RobotBodies {
         world: &PhysicsWorld,
         j: usize,
     ) -> (Point3<Real>, Vector3<Real>) {
-        let joint = &self.spec.joints[j];
-        let pose = self.world_from_link(world, joint.child_link);
+        let joint = &self.model.joints()[j];
+        let pose = self.world_from_link(world, joint.child.0);
         (
             Point3::from(pose.translation.vector),
             pose.rotation * joint.axis,
@@ -474,14 +452,33 @@ fn motor_axis(kind: JointKind) -> JointAxis {
     }
 }
 
+/// Link indices ordered so that every parent precedes its children: depth
+/// first from the root, children in document order. The order fixes the
+/// rigid bodies' insertion order, and so the solver's.
+fn links_depth_first(model: &Model) -> Vec<usize> {
+    let mut order = Vec::with_capacity(model.link_count());
+    let mut stack = vec![model.root_link().0];
+    while let Some(l) = stack.pop() {
+        order.push(l);
+        // Children in reverse document order so they pop in document order.
+        for j in model.joints().iter().rev() {
+            if j.parent.0 == l {
+                stack.push(j.child.0);
+            }
+        }
+    }
+    order
+}
+
 /// World pose of every link for the joint values `values` (one per joint).
-fn forward_kinematics(spec: &RobotSpec, world_from_base: &Pose, values: &[Real]) -> Vec<Pose> {
-    let mut out = vec![*world_from_base; spec.links.len()];
-    for l in spec.links_depth_first() {
-        let Some(j) = spec.links[l].parent_joint else {
+fn forward_kinematics(model: &Model, world_from_base: &Pose, values: &[Real]) -> Vec<Pose> {
+    let joints = model.joints();
+    let mut out = vec![*world_from_base; model.link_count()];
+    for l in links_depth_first(model) {
+        let Some(j) = model.link(LinkId(l)).parent_joint else {
             continue;
         };
-        let joint = &spec.joints[j];
+        let joint = &joints[j];
         let motion = match joint.kind {
             JointKind::Fixed => Pose::identity(),
             JointKind::Prismatic => {
@@ -495,7 +492,7 @@ fn forward_kinematics(spec: &RobotSpec, world_from_base: &Pose, values: &[Real])
                 ),
             ),
         };
-        out[l] = out[joint.parent_link] * joint.parent_from_joint * motion;
+        out[l] = out[joint.parent.0] * joint.parent_from_joint * motion;
     }
     out
 }
@@ -528,15 +525,6 @@ fn mass_properties(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn chains_follow_the_contract_names() {
-        assert_eq!(chain_of_joint("torso_joint_1"), "torso");
-        assert_eq!(chain_of_joint("arm_joint_7"), "arm");
-        assert_eq!(chain_of_joint("index_joint_2"), "index");
-        assert_eq!(group_of_chain("thumb"), JointGroup::Finger);
-        assert_eq!(group_of_chain("arm"), JointGroup::Arm);
-    }
 
     #[test]
     fn x_onto_maps_x_to_the_axis() {

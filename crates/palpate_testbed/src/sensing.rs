@@ -16,12 +16,12 @@
 
 use palpate_geometry::convert::{point_from_glam, pose_from_glam, vec_from_glam};
 use palpate_geometry::math::{Point3, Real, Vector3};
+use palpate_kinematics::{ChainId, JointKind, JointMotion};
 use rapier3d_f64::prelude::{ColliderHandle, PhysicsWorld};
 use rapier3d_f64::utils::OrthonormalBasis;
 use serde::{Deserialize, Serialize};
 
 use crate::robot::RobotBodies;
-use crate::robot_spec::JointKind;
 
 /// One contact point's force on a robot link, as the solver applied it.
 #[derive(Debug, Clone, PartialEq)]
@@ -120,11 +120,11 @@ pub(crate) struct JointTorques {
 }
 
 impl JointTorques {
-    /// All zero, for `n` joints and `n_labels` source labels.
-    pub fn zeros(n: usize, n_labels: usize) -> Self {
+    /// All zero, for `n` joints and `n_sources` contact sources.
+    pub fn zeros(n: usize, n_sources: usize) -> Self {
         Self {
             tau: vec![0.0; n],
-            by_source: vec![vec![0.0; 2 * n_labels]; n],
+            by_source: vec![vec![0.0; 2 * n_sources]; n],
         }
     }
 
@@ -143,30 +143,32 @@ impl JointTorques {
 }
 
 /// `tau = J^T f` over the contact forces, at the simulated joint axes.
-/// `link_label[l]` is the source label index of link `l`; `n_labels` their count.
+/// `link_source[l]` is the contact source of link `l`; `n_sources` their count.
 pub(crate) fn external_torques(
     world: &PhysicsWorld,
     robot: &RobotBodies,
     forces: &[ContactForce],
-    link_label: &[usize],
-    n_labels: usize,
+    link_source: &[usize],
+    n_sources: usize,
 ) -> JointTorques {
     let JointTorques {
         mut tau,
         mut by_source,
-    } = JointTorques::zeros(robot.actuated.len(), n_labels);
+    } = JointTorques::zeros(robot.actuated.len(), n_sources);
     for f in forces {
-        let source = 2 * link_label[f.link] + usize::from(f.with_object);
+        let source = 2 * link_source[f.link] + usize::from(f.with_object);
         for &j in &robot.ancestors[f.link] {
-            let joint = &robot.spec.joints[j];
+            let joint = &robot.model.joints()[j];
             let (origin, axis) = robot.joint_axis_world(world, j);
             let t = match joint.kind {
                 JointKind::Prismatic => axis.dot(&f.force_on_robot),
                 _ => axis.dot(&(f.point - origin).cross(&f.force_on_robot)),
             };
-            let (i, weight) = match joint.mimic {
-                Some((leader, multiplier, _)) => (robot.actuated_index[leader], multiplier),
-                None => (robot.actuated_index[j], 1.0),
+            let (i, weight) = match joint.motion {
+                JointMotion::Mimic {
+                    leader, multiplier, ..
+                } => (Some(leader), multiplier),
+                _ => (robot.actuated_index[j], 1.0),
             };
             if let Some(i) = i {
                 tau[i] += weight * t;
@@ -180,9 +182,9 @@ pub(crate) fn external_torques(
 /// A joint whose external torque exceeded its guard.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SensedContact {
-    /// Where the touch was: `thumb`, `index`, `middle`, `ring`, `palm`, `arm`
-    /// or `torso` (the link that contributed most of this joint's torque).
-    pub chain: String,
+    /// Where the touch was: the chain of the link that contributed most of
+    /// this joint's torque.
+    pub chain: ChainId,
     /// The actuated joint whose guard fired.
     pub joint: String,
     /// Its external torque (Nm), signed about the joint axis.
@@ -199,10 +201,9 @@ pub struct SensedContact {
 /// belief update reads may use it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Touch {
-    /// The touched link's chain, as [`SensedContact::chain`] names it
-    /// (`thumb`, `index`, `middle`, `ring`, `palm`, `arm`, `torso`, or
-    /// `base` for links fixed to the root).
-    pub chain: String,
+    /// The touched link's chain, as [`SensedContact::chain`] gives it;
+    /// `None` for links fixed to the root (the base).
+    pub chain: Option<ChainId>,
     /// The touched robot link (`index_tip`, `palm`, ...).
     pub link: String,
     /// The contact point on the robot link's surface (world frame).
@@ -223,14 +224,14 @@ pub struct Touch {
 pub(crate) fn touches(
     robot: &RobotBodies,
     forces: &[ContactForce],
-    link_label: &[usize],
-    labels: &[String],
+    link_source: &[usize],
 ) -> Vec<Touch> {
+    let n_chains = robot.parts.parts().len();
     forces
         .iter()
         .map(|f| Touch {
-            chain: labels[link_label[f.link]].clone(),
-            link: robot.spec.links[f.link].name.clone(),
+            chain: (link_source[f.link] < n_chains).then_some(ChainId(link_source[f.link])),
+            link: robot.model.link_names()[f.link].clone(),
             point: f.point,
             normal: f.normal_into_other,
             normal_force_n: f.normal_force,
@@ -240,11 +241,8 @@ pub(crate) fn touches(
 }
 
 /// The joints whose external torque exceeds their guard.
-pub(crate) fn tripped_guards(
-    robot: &RobotBodies,
-    torques: &JointTorques,
-    labels: &[String],
-) -> Vec<SensedContact> {
+pub(crate) fn tripped_guards(robot: &RobotBodies, torques: &JointTorques) -> Vec<SensedContact> {
+    let n_chains = robot.parts.parts().len();
     let mut out = Vec::new();
     for (i, a) in robot.actuated.iter().enumerate() {
         if torques.tau[i].abs() <= a.guard_nm {
@@ -254,9 +252,16 @@ pub(crate) fn tripped_guards(
         let dominant = (0..sources.len())
             .max_by(|&x, &y| sources[x].abs().total_cmp(&sources[y].abs()))
             .unwrap_or(0);
+        // Forces on links fixed to the root load no joint, so the dominant
+        // source is a chain; the joint's own chain stands in otherwise.
+        let chain = if dominant / 2 < n_chains {
+            ChainId(dominant / 2)
+        } else {
+            a.chain
+        };
         out.push(SensedContact {
-            chain: labels[dominant / 2].clone(),
-            joint: robot.spec.joints[a.joint].name.clone(),
+            chain,
+            joint: robot.model.joints()[a.joint].name.clone(),
             torque_nm: torques.tau[i],
             with_object: dominant % 2 == 1,
         });

@@ -1,14 +1,13 @@
 //! The testbed world: the robot, the table and the object at its true pose,
 //! stepped at a fixed rate with the joint PD law and the torque guards.
 
-use std::path::PathBuf;
 use std::sync::Arc;
 
 use palpate_geometry::convert::{pose_from_glam, pose_to_glam, vec_to_glam};
 use palpate_geometry::math::{Point3, Pose, Real, Vector3, pose_is_finite};
 use palpate_geometry::mesh::TriangleMesh;
-use palpate_kinematics::Model;
 use palpate_kinematics::trajectory::JointTrajectory;
+use palpate_kinematics::{ChainId, JointMotion, LinkId, Model, RobotParts};
 use rapier3d_f64::parry::mass_properties::MassProperties;
 use rapier3d_f64::parry::shape::TriMesh;
 use rapier3d_f64::prelude::{
@@ -21,7 +20,6 @@ use crate::error::TestbedError;
 use crate::faults::{FalseTrip, FaultInjector};
 use crate::params::{ObjectMode, TestbedParams};
 use crate::robot::RobotBodies;
-use crate::robot_spec::RobotSpec;
 use crate::sensing::{
     ContactForce, JointTorques, SensedContact, Touch, external_torques, robot_contact_forces,
     touches, tripped_guards,
@@ -60,10 +58,11 @@ pub struct TableBox {
 /// Everything the testbed is built from.
 #[derive(Debug, Clone)]
 pub struct TestbedSetup {
-    /// The robot's kinematic model (the configuration order is checked against it).
+    /// The robot: links, joints, inertials and collision shapes (the testbed
+    /// builds its bodies from it).
     pub model: Arc<Model>,
-    /// The URDF the model came from: the testbed reads inertials from it.
-    pub urdf_path: PathBuf,
+    /// The robot's parts: each joint's gains and guard, each link's chain.
+    pub parts: Arc<RobotParts>,
     /// Pose of the robot's root link in the world.
     pub world_from_base: Pose,
     /// The object's mesh, in the object frame.
@@ -105,7 +104,7 @@ pub struct ExecutionReport {
     /// not reported (missed contacts), in the order they were missed. For
     /// scoring only.
     #[serde(default)]
-    pub missed_chains: Vec<String>,
+    pub missed_chains: Vec<ChainId>,
 }
 
 /// The physics testbed.
@@ -123,10 +122,11 @@ pub struct Testbed {
     /// Largest distance from the centroid to the mesh (m).
     pub(crate) object_radius: Real,
     pub(crate) table: TableBox,
-    /// Source label of each robot link (index into `labels`).
-    pub(crate) link_label: Vec<usize>,
-    /// Source labels: the chains, `palm`, `base`.
-    pub(crate) labels: Vec<String>,
+    /// Contact source of each robot link: its chain's id, or the number of
+    /// chains for links fixed to the root ([`link_sources`]).
+    pub(crate) link_source: Vec<usize>,
+    /// Number of contact sources: the chains and the base.
+    pub(crate) n_sources: usize,
     /// The motor targets currently commanded.
     pub(crate) target: Vec<Real>,
     /// The low-pass filtered external torques: what the guards compare.
@@ -152,7 +152,7 @@ impl Testbed {
     pub fn new(setup: TestbedSetup) -> Result<Self, TestbedError> {
         let TestbedSetup {
             model,
-            urdf_path,
+            parts,
             world_from_base,
             object_mesh,
             world_from_object_true,
@@ -175,9 +175,6 @@ impl Testbed {
                 "must be finite and > 0",
             ));
         }
-        let spec = RobotSpec::from_urdf_file(&urdf_path)?;
-        check_against_model(&spec, &model)?;
-
         let mut world = PhysicsWorld::new();
         world.gravity = vec_to_glam(&Vector3::new(0.0, 0.0, -GRAVITY));
         world.integration_parameters = IntegrationParameters {
@@ -200,7 +197,13 @@ impl Testbed {
             ..IntegrationParameters::default()
         };
 
-        let robot = RobotBodies::build(spec, &mut world, &world_from_base, &params);
+        let robot = RobotBodies::build(
+            Arc::clone(&model),
+            parts,
+            &mut world,
+            &world_from_base,
+            &params,
+        )?;
 
         let table_body = world.insert_body(
             RigidBodyBuilder::fixed()
@@ -257,9 +260,10 @@ impl Testbed {
             Some(object_body),
         );
 
-        let (labels, link_label) = source_labels(&robot);
+        let link_source = link_sources(&robot);
+        let n_sources = robot.parts.parts().len() + 1;
         let target = vec![0.0; robot.actuated.len()];
-        let sensed = JointTorques::zeros(robot.actuated.len(), labels.len());
+        let sensed = JointTorques::zeros(robot.actuated.len(), n_sources);
         let faults = FaultInjector::new(params.faults, 0);
         Ok(Self {
             world,
@@ -272,8 +276,8 @@ impl Testbed {
             object_centroid,
             object_radius,
             table,
-            link_label,
-            labels,
+            link_source,
+            n_sources,
             target,
             sensed,
             time_secs: 0.0,
@@ -307,6 +311,12 @@ impl Testbed {
         &self.model
     }
 
+    /// The robot's parts: what a contact's [`ChainId`] names.
+    #[must_use]
+    pub fn parts(&self) -> &Arc<RobotParts> {
+        &self.robot.parts
+    }
+
     /// Number of actuated joints (length of `q`).
     #[must_use]
     pub fn dof(&self) -> usize {
@@ -334,8 +344,8 @@ impl Testbed {
     /// World pose of a robot link as simulated, `None` for an unknown name.
     #[must_use]
     pub fn link_pose(&self, link: &str) -> Option<Pose> {
-        let l = self.robot.spec.links.iter().position(|x| x.name == link)?;
-        Some(self.robot.world_from_link(&self.world, l))
+        let l = self.model.link_index(link)?;
+        Some(self.robot.world_from_link(&self.world, l.0))
     }
 
     /// Teleports the robot to `q` at rest and holds it there: for resets and
@@ -346,7 +356,7 @@ impl Testbed {
         self.check_configuration("q", q)?;
         self.robot.teleport(&mut self.world, q);
         q.clone_into(&mut self.target);
-        self.sensed = JointTorques::zeros(self.dof(), self.labels.len());
+        self.sensed = JointTorques::zeros(self.dof(), self.n_sources);
         Ok(())
     }
 
@@ -356,9 +366,10 @@ impl Testbed {
             .actuated
             .iter()
             .zip(q)
-            .map(|(a, &v)| match self.robot.spec.joints[a.joint].limits {
-                Some((lo, hi)) => v.clamp(lo, hi),
-                None => v,
+            .map(|(a, &v)| {
+                let limits = &self.robot.model.joints()[a.joint].limits;
+                // Continuous joints have infinite limits: clamping keeps them.
+                v.clamp(limits.lower, limits.upper)
             })
             .collect()
     }
@@ -371,16 +382,15 @@ impl Testbed {
             ));
         }
         for (i, a) in self.robot.actuated.iter().enumerate() {
-            let joint = &self.robot.spec.joints[a.joint];
+            let joint = &self.robot.model.joints()[a.joint];
             if !q[i].is_finite() {
                 return Err(TestbedError::invalid(
                     field,
                     format!("joint `{}` is not finite", joint.name),
                 ));
             }
-            if let Some((lo, hi)) = joint.limits
-                && !(lo - 1e-9..=hi + 1e-9).contains(&q[i])
-            {
+            let (lo, hi) = (joint.limits.lower, joint.limits.upper);
+            if !(lo - 1e-9..=hi + 1e-9).contains(&q[i]) {
                 return Err(TestbedError::invalid(
                     field,
                     format!("joint `{}` = {} outside [{lo}, {hi}]", joint.name, q[i]),
@@ -414,8 +424,8 @@ impl Testbed {
             &self.world,
             &self.robot,
             &forces,
-            &self.link_label,
-            self.labels.len(),
+            &self.link_source,
+            self.n_sources,
         );
         let dt = self.params.time_step_secs;
         self.sensed
@@ -502,7 +512,7 @@ impl Testbed {
             .enumerate()
         {
             if (a - b).abs() > START_TOLERANCE {
-                let name = &self.robot.spec.joints[self.robot.actuated[i].joint].name;
+                let name = &self.robot.model.joints()[self.robot.actuated[i].joint].name;
                 return Err(TestbedError::invalid(
                     "trajectory",
                     format!(
@@ -535,7 +545,7 @@ impl Testbed {
         } else {
             None
         };
-        let mut missed_chains: Vec<String> = Vec::new();
+        let mut missed_chains: Vec<ChainId> = Vec::new();
         for k in 1..=steps {
             let t = (t0 + k as Real * dt).min(t_end);
             trajectory.sample(t, &mut q_t);
@@ -544,7 +554,7 @@ impl Testbed {
             }
             let (forces, torques) = self.step_tracking(&q_t, &qd, None);
             let mut tripped = if guarded {
-                tripped_guards(&self.robot, &torques, &self.labels)
+                tripped_guards(&self.robot, &torques)
             } else {
                 Vec::new()
             };
@@ -562,7 +572,7 @@ impl Testbed {
                 traversed.push((t, reached));
                 // Read before the hold: the touch as it was when the guard
                 // fired, not after the contact relaxed.
-                let touches = touches(&self.robot, &forces, &self.link_label, &self.labels);
+                let touches = touches(&self.robot, &forces, &self.link_source);
                 self.hold(STOP_HOLD_SECS);
                 return Ok(ExecutionReport {
                     completed: false,
@@ -586,7 +596,7 @@ impl Testbed {
             stopped_at_secs: t_end,
             traversed,
             contacts: Vec::new(),
-            touches: touches(&self.robot, &last_forces, &self.link_label, &self.labels),
+            touches: touches(&self.robot, &last_forces, &self.link_source),
             false_contact: false,
             missed_chains,
         })
@@ -610,10 +620,9 @@ impl Testbed {
     /// reported as a touch of the object: the robot cannot tell it from one.
     fn false_contact_on(&self, actuated: usize) -> SensedContact {
         let a = &self.robot.actuated[actuated];
-        let joint = &self.robot.spec.joints[a.joint];
         SensedContact {
-            chain: crate::robot::chain_of_joint(&joint.name).to_string(),
-            joint: joint.name.clone(),
+            chain: a.chain,
+            joint: self.robot.model.joints()[a.joint].name.clone(),
             torque_nm: a.guard_nm,
             with_object: true,
         }
@@ -624,55 +633,40 @@ impl Testbed {
     /// a chain that missed stays unreported (its name goes to `missed`). A
     /// chain that trips and is reported stops the execution, so the chains
     /// already drawn are exactly those in `missed`.
-    fn drop_missed(&mut self, tripped: &mut Vec<SensedContact>, missed: &mut Vec<String>) {
+    fn drop_missed(&mut self, tripped: &mut Vec<SensedContact>, missed: &mut Vec<ChainId>) {
         for (i, contact) in tripped.iter().enumerate() {
             let first_this_step = tripped[..i].iter().all(|c| c.chain != contact.chain);
             if first_this_step && !missed.contains(&contact.chain) && self.faults.misses() {
-                missed.push(contact.chain.clone());
+                missed.push(contact.chain);
             }
         }
         tripped.retain(|c| !missed.contains(&c.chain));
     }
 }
 
-/// Checks that the URDF read here and the kinematic model agree on the
-/// configuration vector.
-fn check_against_model(spec: &RobotSpec, model: &Model) -> Result<(), TestbedError> {
-    let ours = spec.actuated_names();
-    let theirs = model.joint_names();
-    if ours.as_slice() != theirs {
-        return Err(TestbedError::ModelMismatch {
-            path: spec.path.clone(),
-            reason: format!("actuated joints {ours:?} vs the model's {theirs:?}"),
-        });
-    }
-    Ok(())
-}
-
-/// Labels of where a contact force came from: each link gets its chain's
-/// name (the chain of the nearest moving joint above it), `palm` for the
-/// palm link, `base` for links fixed to the root.
-fn source_labels(robot: &RobotBodies) -> (Vec<String>, Vec<usize>) {
-    let mut labels: Vec<String> = Vec::new();
-    let index = |name: &str, labels: &mut Vec<String>| {
-        labels.iter().position(|l| l == name).unwrap_or_else(|| {
-            labels.push(name.to_string());
-            labels.len() - 1
-        })
-    };
-    let link_label = (0..robot.spec.links.len())
+/// The contact source of every link (an index into the sensed torques'
+/// sources): its chain's id; for a link in no chain, the chain of the
+/// nearest moving joint above it; `n_chains` ("base") for links fixed to the
+/// root, whose forces load no joint.
+fn link_sources(robot: &RobotBodies) -> Vec<usize> {
+    let n_chains = robot.parts.parts().len();
+    (0..robot.model.link_count())
         .map(|l| {
-            let name = if robot.spec.links[l].name == "palm" {
-                "palm".to_string()
-            } else {
-                robot.ancestors[l].first().map_or("base".to_string(), |&j| {
-                    crate::robot::chain_of_joint(&robot.spec.joints[j].name).to_string()
+            robot
+                .parts
+                .chain_of_link(LinkId(l))
+                .or_else(|| {
+                    let &j = robot.ancestors[l].first()?;
+                    let leader = match robot.model.joints()[j].motion {
+                        JointMotion::Actuated { index }
+                        | JointMotion::Mimic { leader: index, .. } => index,
+                        JointMotion::Fixed => return None,
+                    };
+                    Some(robot.parts.chain_of_joint(leader))
                 })
-            };
-            index(&name, &mut labels)
+                .map_or(n_chains, |ChainId(c)| c)
         })
-        .collect();
-    (labels, link_label)
+        .collect()
 }
 
 /// The volume centroid of a closed mesh and the largest distance from it to
@@ -712,11 +706,18 @@ mod tests {
     use super::*;
 
     fn justin_far_from_a_cube() -> (Testbed, Arc<Model>) {
-        let urdf = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/robots/justin.urdf");
+        let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+        let urdf = scenarios.join("robots/justin.urdf");
         let model = Arc::new(Model::from_urdf_path(&urdf).expect("the scenario URDF loads"));
+        let text = std::fs::read_to_string(scenarios.join("justin_mug.toml")).expect("scenario");
+        let doc: toml::Value = toml::from_str(&text).expect("scenario TOML");
+        let chains: Vec<palpate_kinematics::ChainSpec> =
+            doc["robot"]["chains"].clone().try_into().expect("chains");
+        let palm = doc["robot"]["palm"].as_str().expect("palm");
+        let parts = Arc::new(RobotParts::resolve(&model, palm, &chains).expect("parts"));
         let testbed = Testbed::new(TestbedSetup {
             model: model.clone(),
-            urdf_path: urdf,
+            parts,
             world_from_base: Pose::identity(),
             object_mesh: palpate_geometry::object_model::primitives::cuboid([0.02; 3]),
             world_from_object_true: pose_from_xyz_rpy([2.0, 2.0, 0.0], [0.0; 3]),

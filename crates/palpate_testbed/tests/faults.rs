@@ -64,7 +64,7 @@ fn a_false_contact_stops_free_motion_on_a_finger_guard() {
     assert!(contact.with_object, "reported as a touch of the object");
     // The finger guards are the most sensitive (0.3 Nm against the arm's 6).
     assert!(
-        ["thumb", "index", "middle", "ring"].contains(&contact.chain.as_str()),
+        ["thumb", "index", "middle", "ring"].contains(&common::chain_name(&bed, contact.chain)),
         "{contact:?}"
     );
     assert!(report.touches.is_empty(), "nothing was there: {report:?}");
@@ -78,12 +78,9 @@ fn a_missed_contact_lets_the_finger_sweep_on() {
     };
     let mut missed = testbed(faults, true);
     let report = sweep_index(&mut missed);
-    assert_eq!(
-        report.missed_chains,
-        vec!["index".to_string()],
-        "{report:?}"
-    );
-    assert!(report.contacts.iter().all(|c| c.chain != "index"));
+    let index = missed.parts().id("index").expect("an index finger");
+    assert_eq!(report.missed_chains, vec![index], "{report:?}");
+    assert!(report.contacts.iter().all(|c| c.chain != index));
     let mut sensed = testbed(SensingFaults::default(), true);
     let baseline = sweep_index(&mut sensed);
     assert!(!baseline.completed && baseline.missed_chains.is_empty());

@@ -103,7 +103,11 @@ fn the_scenario_grasp_closes_to_force_closure() {
         assert!(!inside(c.point - c.normal * 0.003), "{c:?}");
         assert!(c.normal_force_n > 0.0);
     }
-    let chains: Vec<&str> = report.contacts.iter().map(|c| c.chain.as_str()).collect();
+    let chains: Vec<&str> = report
+        .contacts
+        .iter()
+        .map(|c| common::chain_name(&testbed, c.chain))
+        .collect();
     assert!(chains.contains(&"thumb"), "the thumb opposes: {chains:?}");
 }
 

@@ -143,7 +143,7 @@ fn finger_swept_into_a_fixed_box_trips_that_finger_only() {
     assert!(report.stopped_at_secs < 1.0);
     assert!(!report.contacts.is_empty());
     for c in &report.contacts {
-        assert_eq!(c.chain, "index", "{c:?}");
+        assert_eq!(common::chain_name(&testbed, c.chain), "index", "{c:?}");
         assert!(c.joint.starts_with("index_joint_"), "{c:?}");
         assert!(c.with_object, "{c:?}");
         assert!(c.torque_nm.abs() > 0.3);
@@ -196,7 +196,11 @@ fn a_finger_swept_into_a_box_face_reports_touches_on_that_face() {
     assert!(!report.completed, "the box is in the way");
     assert!(!report.touches.is_empty());
     for t in &report.touches {
-        assert_eq!(t.chain, "index", "{t:?}");
+        assert_eq!(
+            t.chain.map(|c| common::chain_name(&testbed, c)),
+            Some("index"),
+            "{t:?}"
+        );
         assert!(t.link.starts_with("index_"), "{t:?}");
         assert!(t.with_object, "{t:?}");
         assert!((t.normal.norm() - 1.0).abs() < 1e-9, "{t:?}");
@@ -241,12 +245,16 @@ fn a_finger_swept_into_the_table_senses_the_environment() {
     assert!(!report.completed);
     assert!(!report.contacts.is_empty());
     for c in &report.contacts {
-        assert_eq!(c.chain, "index", "{c:?}");
+        assert_eq!(common::chain_name(&testbed, c.chain), "index", "{c:?}");
         assert!(!c.with_object, "the table is not the object: {c:?}");
     }
     assert!(!report.touches.is_empty());
     for t in &report.touches {
-        assert_eq!(t.chain, "index", "{t:?}");
+        assert_eq!(
+            t.chain.map(|c| common::chain_name(&testbed, c)),
+            Some("index"),
+            "{t:?}"
+        );
         assert!(!t.with_object, "the table is not the object: {t:?}");
     }
 }
@@ -267,7 +275,7 @@ fn the_palm_pushed_into_a_box_is_sensed_through_the_arm_as_palm() {
     assert!(!report.completed, "the box stops the palm");
     assert!(!report.contacts.is_empty());
     for c in &report.contacts {
-        assert_eq!(c.chain, "palm", "{c:?}");
+        assert_eq!(common::chain_name(&testbed, c.chain), "palm", "{c:?}");
         assert!(
             c.joint.starts_with("arm_") || c.joint.starts_with("torso_"),
             "{c:?}"
@@ -349,35 +357,6 @@ fn teleported_links_sit_where_the_kinematic_model_puts_them() {
     for (a, b) in measured.iter().zip(&q) {
         assert!((a - b).abs() < 1e-9);
     }
-}
-
-#[test]
-fn a_model_of_another_robot_is_refused() {
-    let dir = std::env::temp_dir().join(format!("palpate_testbed_mm_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let urdf = dir.join("finger.urdf");
-    std::fs::write(&urdf, FINGER).unwrap();
-    let mut setup = common::setup(
-        &common::justin_urdf(),
-        common::cube_mesh(0.02),
-        pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]),
-        common::far_table(),
-        TestbedParams::default(),
-    );
-    setup.urdf_path = urdf;
-    let err = Testbed::new(setup).unwrap_err();
-    assert!(err.to_string().contains("disagree"), "{err}");
-    let mut missing = common::setup(
-        &common::justin_urdf(),
-        common::cube_mesh(0.02),
-        Pose::identity(),
-        common::far_table(),
-        TestbedParams::default(),
-    );
-    missing.urdf_path = dir.join("nope.urdf");
-    let err = Testbed::new(missing).unwrap_err();
-    assert!(err.to_string().contains("nope.urdf"), "{err}");
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

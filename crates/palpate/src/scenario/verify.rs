@@ -18,16 +18,13 @@ use palpate_geometry::math::{Point3, Pose, Real, Vector3};
 use palpate_geometry::object_model::ObjectModel;
 use palpate_geometry::rng::seeded_rng;
 use palpate_kinematics::{
-    CollisionGeometry, FkScratch, IkOptions, IkOutcome, IkProblem, KinematicsError, LinkId, Model,
-    solve_ik,
+    ChainRole, CollisionGeometry, FkScratch, IkOptions, IkOutcome, IkProblem, KinematicsError,
+    LinkId, Model, RobotParts, solve_ik,
 };
 
 use palpate_grasp::{Contact, GraspError, GraspQuality, QualityParams, evaluate};
 
 use super::{JointTable, Scenario, apply_joints};
-
-/// The fingers of the hand, in configuration order.
-pub const FINGERS: [&str; 4] = ["thumb", "index", "middle", "ring"];
 
 /// Points on the collision surfaces of some links, in each link's frame.
 #[derive(Debug, Clone)]
@@ -216,13 +213,15 @@ pub fn box_signed_distance(centre: &[Real; 3], half_extents: &[Real; 3], p: &Poi
     outside + inside
 }
 
-/// The hand's links: `palm` and every link of the four fingers.
-pub fn hand_links(model: &Model) -> Result<Vec<LinkId>, KinematicsError> {
-    let mut links = vec![model.require_link("palm")?];
-    for finger in FINGERS {
-        links.extend(model.chain_by_prefix(finger)?.links);
+/// The hand's links: the palm link, then every link of the palm and finger
+/// chains, in chain order.
+#[must_use]
+pub fn hand_links(parts: &RobotParts) -> Vec<LinkId> {
+    let mut links = vec![parts.palm()];
+    for part in parts.parts().iter().filter(|p| p.role.is_hand()) {
+        links.extend(part.chain.links.iter().filter(|&&l| l != parts.palm()));
     }
-    Ok(links)
+    links
 }
 
 /// Every link of the model.
@@ -248,32 +247,40 @@ pub struct TipContact {
     pub inward_normal: Vector3<Real>,
 }
 
-/// The fingertip frames `{finger}_tip` at the configuration in `fk`,
-/// measured against `object` placed at `world_from_object`.
+/// The pads of the finger chains at the configuration in `fk`, in chain
+/// order, measured against `object` placed at `world_from_object`.
+#[must_use]
 pub fn fingertip_contacts(
-    model: &Model,
+    parts: &RobotParts,
     fk: &FkScratch,
     object: &ObjectModel,
     world_from_object: &Pose,
-) -> Result<Vec<TipContact>, KinematicsError> {
+) -> Vec<TipContact> {
     let object_from_world = world_from_object.inverse();
-    FINGERS
-        .iter()
-        .map(|&finger| {
-            let tip = model.require_link(&format!("{finger}_tip"))?;
+    finger_pads(parts)
+        .map(|(finger, tip)| {
             let object_from_tip = object_from_world * fk.world_from_link(tip);
             let tip_point = Point3::from(object_from_tip.translation.vector);
             let (distance_m, outward) = object.exact_distance_and_normal(&tip_point);
             let pad_normal = object_from_tip.rotation * Vector3::z();
-            Ok(TipContact {
+            TipContact {
                 finger: finger.to_owned(),
                 distance_m,
                 pad_alignment: -pad_normal.dot(&outward),
                 surface_point: tip_point - outward * distance_m,
                 inward_normal: -outward,
-            })
+            }
         })
         .collect()
+}
+
+/// The finger chains that carry a pad, with the pad link, in chain order:
+/// the first is the thumb, which opposes the others.
+pub fn finger_pads(parts: &RobotParts) -> impl Iterator<Item = (&str, LinkId)> {
+    parts
+        .pads()
+        .filter(|(part, _)| part.role == ChainRole::Finger)
+        .map(|(part, pad)| (part.name.as_str(), pad))
 }
 
 /// How [`check_grasp`] measures.
@@ -423,20 +430,21 @@ pub fn with_joints(model: &Model, base: &[Real], fingers: &JointTable) -> Vec<Re
     q
 }
 
-/// IK of the palm onto `world_from_palm`, moving the arm joints only,
-/// seeded with `start`.
+/// IK of the palm onto `world_from_palm`, moving the arm chains' joints
+/// only (not the torso), seeded with `start`.
 pub fn reach_palm(
     model: &Model,
+    parts: &RobotParts,
     start: &[Real],
     world_from_palm: &Pose,
     options: &IkOptions,
     seed: u64,
 ) -> Result<IkOutcome, KinematicsError> {
     let problem = IkProblem {
-        link: model.require_link("palm")?,
+        link: parts.palm(),
         link_from_tool: Pose::identity(),
         world_from_target: *world_from_palm,
-        active_joints: model.chain_by_prefix("arm")?.joints,
+        active_joints: parts.joints_where(|role| role == ChainRole::Arm),
         seed: start.to_vec(),
     };
     solve_ik(model, &problem, options, &mut seeded_rng(seed))
@@ -449,10 +457,12 @@ pub fn check_grasp(
     object: &ObjectModel,
     options: &GraspCheckOptions,
 ) -> Result<GraspCheck, KinematicsError> {
+    let parts = RobotParts::resolve(model, &scenario.robot.palm, &scenario.robot.chains)?;
     let start = scenario.start_configuration(model);
     let world_from_object = scenario.world_from_object();
     let ik = reach_palm(
         model,
+        &parts,
         &start,
         &scenario.world_from_grasp_palm(),
         &options.ik,
@@ -465,7 +475,7 @@ pub fn check_grasp(
     let q_pregrasp = with_joints(model, &arm_q, &scenario.grasp.pregrasp);
     let q_grasp = with_joints(model, &arm_q, &scenario.grasp.grasp);
 
-    let hand = LinkSamples::new(model, &hand_links(model)?, options.hand_spacing_m)?;
+    let hand = LinkSamples::new(model, &hand_links(&parts), options.hand_spacing_m)?;
     let robot = LinkSamples::new(model, &all_links(model), options.robot_spacing_m)?;
     let object_from_world = world_from_object.inverse();
     let object_distance = |p: &Point3<Real>| object.exact_signed_distance(&(object_from_world * p));
@@ -478,13 +488,13 @@ pub fn check_grasp(
     let table_start = robot.min(model, &fk, table_distance);
 
     model.forward_kinematics(&q_pregrasp, &mut fk)?;
-    let pregrasp_tips = fingertip_contacts(model, &fk, object, &world_from_object)?;
+    let pregrasp_tips = fingertip_contacts(&parts, &fk, object, &world_from_object);
     let pregrasp_clearance = hand.min(model, &fk, object_distance);
-    let pregrasp_cages = cages(model, &fk, &(world_from_object * object.centroid()))?;
+    let pregrasp_cages = cages(&parts, &fk, &(world_from_object * object.centroid()));
     let table_pregrasp = robot.min(model, &fk, table_distance);
 
     model.forward_kinematics(&q_grasp, &mut fk)?;
-    let grasp_tips = fingertip_contacts(model, &fk, object, &world_from_object)?;
+    let grasp_tips = fingertip_contacts(&parts, &fk, object, &world_from_object);
     let grasp_clearance = hand.min(model, &fk, object_distance);
     let table_grasp = robot.min(model, &fk, table_distance);
 
@@ -505,26 +515,19 @@ pub fn check_grasp(
     })
 }
 
-/// True when `centre` projects strictly between the thumb tip and each
-/// other fingertip.
-fn cages(model: &Model, fk: &FkScratch, centre: &Point3<Real>) -> Result<bool, KinematicsError> {
-    let tip = |f: &str| -> Result<Point3<Real>, KinematicsError> {
-        Ok(Point3::from(
-            fk.world_from_link(model.require_link(&format!("{f}_tip"))?)
-                .translation
-                .vector,
-        ))
+/// True when `centre` projects strictly between the thumb's pad (the first
+/// finger pad) and each other finger's pad.
+fn cages(parts: &RobotParts, fk: &FkScratch, centre: &Point3<Real>) -> bool {
+    let tip = |pad: LinkId| Point3::from(fk.world_from_link(pad).translation.vector);
+    let mut pads = finger_pads(parts).map(|(_, pad)| tip(pad));
+    let Some(thumb) = pads.next() else {
+        return false;
     };
-    let thumb = tip("thumb")?;
-    for finger in &FINGERS[1..] {
-        let other = tip(finger)?;
+    pads.all(|other| {
         let d = other - thumb;
         let t = (centre - thumb).dot(&d) / d.norm_squared();
-        if !(t > 0.0 && t < 1.0) {
-            return Ok(false);
-        }
-    }
-    Ok(true)
+        t > 0.0 && t < 1.0
+    })
 }
 
 #[cfg(test)]

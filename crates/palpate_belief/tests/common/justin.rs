@@ -17,8 +17,8 @@ use palpate_belief::{Belief, BeliefParams, Evidence, ObservedRobot};
 use palpate_geometry::math::{Point3, Pose, Translation3, UnitQuaternion, Vector3};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
 use palpate_geometry::rng::seeded_rng;
-use palpate_kinematics::Model;
-use palpate_observation::{ContactModel, ObservationParams, Sensor};
+use palpate_kinematics::{ChainSpec, Model, RobotParts};
+use palpate_observation::{ContactModel, ObservationParams};
 use rand::RngExt;
 use rand_distr::StandardNormal;
 
@@ -55,26 +55,26 @@ pub fn workload(particles: usize, cell_size_m: f64) -> Workload {
         ..SdfOptions::default()
     };
     let object = ObjectModel::load(&root.join("objects/mug.obj"), &options).unwrap();
-    let mut sensors = Sensor::fingertips();
-    sensors.push(Sensor::palm());
+    // The scenario's parts, with a pad on the palm as well: five sensors.
+    let text = std::fs::read_to_string(root.join("justin_mug.toml")).unwrap();
+    let doc: toml::Value = toml::from_str(&text).unwrap();
+    let mut chains: Vec<ChainSpec> = doc["robot"]["chains"].clone().try_into().unwrap();
+    for chain in &mut chains {
+        if chain.name == "palm" {
+            chain.pad = Some("palm".into());
+        }
+    }
+    let palm = doc["robot"]["palm"].as_str().unwrap();
+    let parts = Arc::new(RobotParts::resolve(&model, palm, &chains).unwrap());
     // The authors' normaliser eta = 1 - exp(-lambda d_max), as the tests'
     // fixture: with eta = 1 the no-contact terms 1 - h would penalise every
     // pose whose surface passed within a few cm of a pad (docs/decisions.md).
-    let mut observation = ObservationParams {
-        sensors: sensors.clone(),
-        ..ObservationParams::default()
-    };
+    let mut observation = ObservationParams::default();
     observation.eta = observation.authors_eta();
     let contact_model = ContactModel::new(Arc::new(object), observation).unwrap();
-    let chains = ["torso", "arm", "palm", "thumb", "index", "middle", "ring"];
     let params = BeliefParams::default();
-    let robot = ObservedRobot::new(
-        model.clone(),
-        sensors,
-        &chains,
-        params.link_sample_spacing_m,
-    )
-    .unwrap();
+    let index = parts.id("index").unwrap();
+    let robot = ObservedRobot::new(model.clone(), parts, params.link_sample_spacing_m).unwrap();
 
     // End: arm bent forward, fingers straight. The approach is the index
     // pad's retreat from the end along its outward normal, 25 cm in 5 mm
@@ -93,7 +93,12 @@ pub fn workload(particles: usize, cell_size_m: f64) -> Workload {
     let tip = model.link_index("index_tip").unwrap();
     let world_from_tip = model.world_from_link(&q_end, tip).unwrap();
     let normal = world_from_tip.rotation * Vector3::z();
-    let arm = model.chain_by_prefix("arm").unwrap().joints;
+    let arm = robot
+        .parts()
+        .part(robot.parts().id("arm").unwrap())
+        .chain
+        .joints
+        .clone();
     let mut fk = model.new_scratch();
     let mut jacobian = Matrix6xX::zeros(dof);
     let mut path = vec![q_end.clone()];
@@ -149,7 +154,7 @@ pub fn workload(particles: usize, cell_size_m: f64) -> Workload {
         belief: Belief::from_particles(poses).unwrap(),
         evidence: Evidence {
             traversed,
-            contacts: vec!["index".to_owned()],
+            contacts: vec![index],
         },
         robot,
         contact_model,

@@ -12,8 +12,8 @@ use std::sync::{Arc, LazyLock};
 use palpate_belief::{BeliefParams, ObservedRobot};
 use palpate_geometry::math::{Pose, pose_from_xyz_rpy};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions, primitives};
-use palpate_kinematics::Model;
-use palpate_observation::{ContactModel, ObservationParams, Sensor};
+use palpate_kinematics::{ChainId, ChainRole, ChainSpec, Model, RobotParts};
+use palpate_observation::{ContactModel, ObservationParams};
 
 /// Radius and height of the cylinder object (m), axis along its z.
 pub const RADIUS: f64 = 0.04;
@@ -48,6 +48,9 @@ const URDF: &str = r#"<robot name="finger">
   </joint>
 </robot>"#;
 
+/// The finger's one chain, `index`, as contacts name it.
+pub const INDEX: ChainId = ChainId(0);
+
 /// The object, the robot and the contact model of the tests.
 pub struct Fixture {
     /// The contact model (holds the object).
@@ -70,10 +73,7 @@ fn build() -> Fixture {
         ..SdfOptions::default()
     };
     let object = ObjectModel::from_mesh(mesh, Path::new("<cylinder>"), &options).unwrap();
-    let mut observation = ObservationParams {
-        sensors: vec![Sensor::fingertip("index")],
-        ..ObservationParams::default()
-    };
+    let mut observation = ObservationParams::default();
     // The authors' normaliser: with it `1 - h` is the nearly flat "nothing
     // within reach" likelihood of Section IV-D (with eta = 1 it would say
     // that a surface 5 cm away is sensed 95 % of the time; see
@@ -81,13 +81,18 @@ fn build() -> Fixture {
     observation.eta = observation.authors_eta();
     let contact_model = ContactModel::new(Arc::new(object), observation).unwrap();
     let model = Arc::new(Model::from_urdf_str(URDF, None).unwrap());
-    let robot = ObservedRobot::new(
-        model,
-        vec![Sensor::fingertip("index")],
-        &["index"],
-        BeliefParams::default().link_sample_spacing_m,
-    )
-    .unwrap();
+    let index = ChainSpec {
+        name: "index".into(),
+        base: "base_link".into(),
+        tip: "index_tip".into(),
+        role: ChainRole::Finger,
+        pad: Some("index_tip".into()),
+        guarded: true,
+        contact: true,
+    };
+    let parts = Arc::new(RobotParts::resolve(&model, "base_link", &[index]).unwrap());
+    let robot =
+        ObservedRobot::new(model, parts, BeliefParams::default().link_sample_spacing_m).unwrap();
     Fixture {
         contact_model,
         robot,

@@ -255,7 +255,7 @@ impl Objective for ReachObjective {
 mod tests {
     use super::*;
     use palpate_geometry::math::pose_from_xyz_rpy;
-    use palpate_kinematics::Model;
+    use palpate_kinematics::{ChainRole, ChainSpec, Model, RobotParts};
 
     const URDF: &str = r#"<robot name="r">
       <link name="base"/><link name="palm"/>
@@ -267,7 +267,17 @@ mod tests {
 
     fn objective(goal_term: GoalTerm) -> ReachObjective {
         let model = Arc::new(Model::from_urdf_str(URDF, None).unwrap());
-        let geometry = Arc::new(RobotGeometry::new(model, "palm", &["arm".into()], 3).unwrap());
+        let arm = ChainSpec {
+            name: "arm".into(),
+            base: "base".into(),
+            tip: "palm".into(),
+            role: ChainRole::Arm,
+            pad: None,
+            guarded: true,
+            contact: true,
+        };
+        let parts = RobotParts::resolve(&model, "palm", &[arm]).unwrap();
+        let geometry = Arc::new(RobotGeometry::new(model, &parts, 3).unwrap());
         ReachObjective::new(
             geometry,
             PlannerParams::default(),

@@ -62,7 +62,7 @@ pub use timing::{MotionLimits, time_parameterise};
 use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::pose_is_finite;
 use palpate_geometry::rng::SeededRng;
-use palpate_kinematics::{IkOutcome, IkProblem, JointTrajectory, Model, solve_ik};
+use palpate_kinematics::{IkOutcome, IkProblem, JointTrajectory, Model, RobotParts, solve_ik};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -230,17 +230,21 @@ impl std::fmt::Debug for ReachPlanner {
 }
 
 impl ReachPlanner {
-    /// A planner for `model` with `params`.
+    /// A planner for `model`, whose `parts` name the palm and the chains
+    /// the global roadmap moves (torso and arm), with `params`.
     ///
     /// # Errors
-    /// [`ReachError`] for invalid parameters or a model lacking the palm link
-    /// or the global chains.
-    pub fn new(model: Arc<Model>, params: PlannerParams) -> Result<Self, ReachError> {
+    /// [`ReachError`] for invalid parameters or a collision mesh that does
+    /// not load.
+    pub fn new(
+        model: Arc<Model>,
+        parts: &RobotParts,
+        params: PlannerParams,
+    ) -> Result<Self, ReachError> {
         params.validate()?;
         let geometry = Arc::new(RobotGeometry::new(
             model,
-            &params.palm_link,
-            &params.global_chains,
+            parts,
             params.self_collision_min_joints,
         )?);
         Ok(Self {

@@ -41,12 +41,6 @@ pub struct PlannerParams {
     /// standard deviations as printed. Default true (see the `costs` module
     /// documentation and docs/decisions.md).
     pub mahalanobis_in_metres: bool,
-    /// Chains (joint-name prefixes) the global PRM moves. Default `["torso",
-    /// "arm"]`.
-    pub global_chains: Vec<String>,
-    /// The link whose pose the goal gives; the links below it are the hand.
-    /// Default `"palm"`.
-    pub palm_link: String,
     /// Samples of the global PRM. Default 200 (the authors used 10000 over
     /// the whole arm space; palpate samples only the joint box spanned by
     /// start and goal widened by `global_margin_rad`, where 200 give a
@@ -148,8 +142,6 @@ impl Default for PlannerParams {
             palm_radius_angular: 0.5,
             joint_limit_margin: 0.1,
             mahalanobis_in_metres: true,
-            global_chains: vec!["torso".into(), "arm".into()],
-            palm_link: "palm".into(),
             global_nodes: 200,
             global_max_nodes: 800,
             global_margin_rad: 0.5,
@@ -244,9 +236,6 @@ impl PlannerParams {
         }
         if self.ik_attempts == 0 {
             return bad("ik_attempts", "must be > 0");
-        }
-        if self.global_chains.is_empty() {
-            return bad("global_chains", "must name at least one chain");
         }
         Ok(())
     }

@@ -2,10 +2,9 @@
 //! moves, the collision shapes of every link, the self-collision pairs, and
 //! a bound on how far any point of the robot moves for a joint motion.
 
-use palpate_geometry::convert::vec_to_glam;
-use palpate_geometry::math::{Pose, Real, UnitQuaternion, Vector3};
-use palpate_kinematics::{CollisionGeometry, JointKind, JointMotion, LinkId, Model};
-use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SharedShape};
+use palpate_geometry::math::{Pose, Real};
+use palpate_kinematics::{ChainRole, JointKind, JointMotion, LinkId, Model, RobotParts};
+use parry3d_f64::shape::SharedShape;
 use std::sync::Arc;
 
 use super::ReachError;
@@ -52,35 +51,22 @@ impl std::fmt::Debug for RobotGeometry {
 impl RobotGeometry {
     /// Reads the robot's collision shapes and joint layout.
     ///
-    /// - `palm_link`: the link whose pose the goal gives; every link below it
-    ///   belongs to the hand, and pairs of hand links are not checked for
-    ///   self-collision (the fingers' pre-grasp comes from the grasp).
-    /// - `global_chains`: the chains (name prefixes, e.g. `torso`, `arm`)
-    ///   whose joints the global planner moves.
+    /// - `parts`: the palm link (whose pose the goal gives; every link below
+    ///   it belongs to the hand, and pairs of hand links are not checked for
+    ///   self-collision: the fingers' pre-grasp comes from the grasp) and the
+    ///   chains; the global planner moves the torso and arm chains' joints.
     /// - `self_collision_min_joints`: two links are checked against each
     ///   other only when at least this many joints separate them in the tree.
     ///
     /// # Errors
-    /// [`ReachError`] for an unknown link or chain, or a collision mesh that
-    /// does not load.
+    /// [`ReachError`] for a collision mesh that does not load.
     pub fn new(
         model: Arc<Model>,
-        palm_link: &str,
-        global_chains: &[String],
+        parts: &RobotParts,
         self_collision_min_joints: usize,
     ) -> Result<Self, ReachError> {
-        let palm = model.link_index(palm_link).ok_or_else(|| {
-            ReachError::Robot(format!("no link `{palm_link}` in the robot model"))
-        })?;
-        let mut global_joints = Vec::new();
-        for name in global_chains {
-            let chain = model
-                .chain_by_prefix(name)
-                .map_err(|e| ReachError::Robot(format!("chain `{name}`: {e}")))?;
-            global_joints.extend(chain.joints);
-        }
-        global_joints.sort_unstable();
-        global_joints.dedup();
+        let palm = parts.palm();
+        let global_joints = parts.joints_where(ChainRole::is_arm);
         let hand_joints = (0..model.dof())
             .filter(|i| !global_joints.contains(i))
             .collect();
@@ -88,10 +74,15 @@ impl RobotGeometry {
         for link in 0..model.link_count() {
             let link = LinkId(link);
             let link_shapes = model
-                .link_collision(link)
+                .link_parry_shapes(link)
                 .map_err(|e| ReachError::Robot(e.to_string()))?;
             for s in link_shapes {
-                shapes.push(robot_shape(link, &s.link_from_shape, &s.geometry)?);
+                shapes.push(RobotShape {
+                    link,
+                    link_from_shape: s.link_from_shape * s.shape_from_parry,
+                    shape: s.shape,
+                    radius: s.bounding_radius,
+                });
             }
         }
         let tree = Tree::new(&model);
@@ -157,59 +148,6 @@ impl RobotGeometry {
     pub fn collision_counts(&self) -> (usize, usize) {
         (self.shapes.len(), self.self_pairs.len())
     }
-}
-
-/// The parry shape of a URDF primitive, and its enclosing radius.
-fn robot_shape(
-    link: LinkId,
-    link_from_shape: &Pose,
-    geometry: &CollisionGeometry,
-) -> Result<RobotShape, ReachError> {
-    // parry's cylinders and this capsule constructor run along y and z; URDF
-    // cylinders along z: turn y onto z.
-    let y_to_z = Pose::from_parts(
-        Default::default(),
-        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
-    );
-    let (frame, shape, radius) = match geometry {
-        CollisionGeometry::Box { half_extents } => (
-            *link_from_shape,
-            SharedShape::new(Cuboid::new(vec_to_glam(half_extents))),
-            half_extents.norm(),
-        ),
-        CollisionGeometry::Cylinder { radius, length } => (
-            link_from_shape * y_to_z,
-            SharedShape::new(Cylinder::new(length / 2.0, *radius)),
-            radius.hypot(length / 2.0),
-        ),
-        CollisionGeometry::Capsule { radius, length } => (
-            *link_from_shape,
-            SharedShape::new(Capsule::new_z(length / 2.0, *radius)),
-            length / 2.0 + radius,
-        ),
-        CollisionGeometry::Sphere { radius } => (
-            *link_from_shape,
-            SharedShape::new(Ball::new(*radius)),
-            *radius,
-        ),
-        CollisionGeometry::Mesh { file, mesh, .. } => {
-            let trimesh = mesh
-                .to_parry(file)
-                .map_err(|e| ReachError::Robot(e.to_string()))?;
-            let radius = mesh
-                .vertices
-                .iter()
-                .map(|v| v.coords.norm())
-                .fold(0.0, Real::max);
-            (*link_from_shape, SharedShape::new(trimesh), radius)
-        }
-    };
-    Ok(RobotShape {
-        link,
-        link_from_shape: frame,
-        shape,
-        radius,
-    })
 }
 
 /// Parent/child structure of the link tree.

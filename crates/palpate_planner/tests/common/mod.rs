@@ -6,8 +6,8 @@
 
 use palpate_geometry::math::{Pose, Vector3, pose_from_xyz_rpy};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
-use palpate_kinematics::Model;
-use palpate_observation::{ContactModel, ObservationParams, SensorLinks};
+use palpate_kinematics::{ChainSpec, Model, RobotParts};
+use palpate_observation::{ContactModel, ObservationParams, Sensor, SensorLinks};
 use palpate_planner::reach::{Environment, HandGoal, InformationGain, ReachQuery};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -15,6 +15,7 @@ use std::sync::Arc;
 /// Everything a reach query on the Justin scenario needs.
 pub struct Justin {
     pub model: Arc<Model>,
+    pub parts: RobotParts,
     pub environment: Environment,
     pub start: Vec<f64>,
     pub object_from_palm: Pose,
@@ -61,6 +62,9 @@ pub fn justin(cell_size_m: f64) -> Justin {
     let text = std::fs::read_to_string(dir.join("justin_mug.toml")).unwrap();
     let scenario: toml::Value = toml::from_str(&text).unwrap();
     let model = Arc::new(Model::from_urdf_path(&dir.join("robots/justin.urdf")).unwrap());
+    let chains: Vec<ChainSpec> = scenario["robot"]["chains"].clone().try_into().unwrap();
+    let palm = scenario["robot"]["palm"].as_str().unwrap();
+    let parts = RobotParts::resolve(&model, palm, &chains).unwrap();
     let mut start = vec![0.0; model.dof()];
     for (i, v) in joints(&model, &scenario["robot"]["start"]) {
         start[i] = v;
@@ -86,7 +90,7 @@ pub fn justin(cell_size_m: f64) -> Justin {
         world_from_object: pose(&scenario["object"]["world_from_object"]),
     };
     let contact_model = ContactModel::new(object, ObservationParams::default()).unwrap();
-    let sensors = SensorLinks::resolve(&model, &ObservationParams::default().sensors).unwrap();
+    let sensors = SensorLinks::resolve(&model, &Sensor::pads(&model, &parts)).unwrap();
     Justin {
         start,
         object_from_palm: pose(&scenario["grasp"]["object_from_palm"]),
@@ -97,6 +101,7 @@ pub fn justin(cell_size_m: f64) -> Justin {
         },
         environment,
         model,
+        parts,
     }
 }
 
