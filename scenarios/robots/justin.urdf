@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- Justin-like 21-DoF robot for palpate. Layout, numbers and their sources: docs/robot.md.
-     Frames follow /work contract: world = base_link (z up, x forward towards the table).
+     Frames follow the frame contract of docs/robot.md ("Frames"): world = base_link (z up, x forward towards the table).
      Collision geometry is primitives only; every moving link has an inertial. -->
 <robot name="justin">
   <!-- Mobile platform stand-in: 0.6 x 0.6 m footprint, 0.70 m high, standing on the floor (z = 0). -->

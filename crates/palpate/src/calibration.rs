@@ -16,7 +16,7 @@
 //! knows. An error with a vertical or tilting part would put the estimate
 //! into the table or tip the mug over, which a robot that knows its table
 //! rejects outright; the error that survives that check, and that touch has
-//! to resolve, is the one in the table plane (docs/decisions.md).
+//! to resolve, is the one in the table plane (docs/deviations.md#d-05).
 //!
 //! The robot knows its calibration is uncertain: [`CalibrationPrior`] spreads
 //! the fitted particles by that uncertainty, in the same three degrees of

@@ -242,8 +242,8 @@ fn the_parameter_sections_reject_unknown_and_bad_fields() {
 fn the_parameter_sections_hold_the_authors_values() {
     let scenario = Scenario::load(&scenarios_dir().join("justin_mug.toml")).unwrap();
     assert_eq!(
-        // lambda is 100 /m, not the authors' 1: docs/decisions.md, "palpate:
-        // the trial loop", says why and what it measured.
+        // lambda is 100 /m, not the authors' 1: docs/deviations.md#d-01
+        // says why and what it measured.
         (scenario.observation.lambda, scenario.observation.d_max_m),
         (100.0, 0.10)
     );

@@ -34,7 +34,7 @@
 //!   model's `h`: with `eta = 1`, `1 - h` is about `lambda d` near a pad and
 //!   pushes the belief away from every pad that passed close by; the
 //!   authors' `eta` (or `no_contact_exponent = 0`) avoids that
-//!   (docs/decisions.md).
+//!   (docs/belief.md#the-1---h-terms-and-eta).
 //! - Penetration is resolved to the voxel size (2.5 mm) and the object's
 //!   sample spacing (7 mm); mesh collision geometry of robot links is
 //!   approximated by its bounding box (Justin has primitives only).

@@ -2,7 +2,8 @@
 //!
 //! Table I of the paper reports an "angular (quaternion)" error. palpate uses
 //! [`quaternion_distance`] `= 1 - |<q1, q2>|` for it (the authors' code; see
-//! `docs/decisions.md`), and offers [`rotation_angle`] in radians beside it.
+//! `docs/geometry.md#angular-error-metric-table-i`), and offers
+//! [`rotation_angle`] in radians beside it.
 
 use crate::math::{Pose, Real, UnitQuaternion};
 

@@ -83,7 +83,7 @@ pub struct ObservationParams {
     pub d_max_m: Real,
     /// The normaliser eta: the likelihood at the surface, in `(0, 1]`.
     /// Default 1, so that a touch is certain to be sensed and the
-    /// likelihood is a probability (docs/decisions.md). The authors' code
+    /// likelihood is a probability (docs/deviations.md#d-02). The authors' code
     /// used `1 - exp(-lambda d_max)` (0.0952 with the defaults).
     pub eta: Real,
     /// Which form of J. Default [`JVariant::Paper`], eq. (7).

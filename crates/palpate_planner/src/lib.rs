@@ -24,9 +24,12 @@
 //! costs of eqs. (4)-(7) and collision checking against the table and the
 //! object at `p1`. See the module documentation.
 //!
-//! Measured with `cargo bench -p palpate_planner --bench plan` on a shared,
-//! loaded 2-core machine: Justin plain plan median 109 ms, IG plan median
-//! 139 ms (ratio 1.27).
+//! `cargo bench -p palpate_planner --bench plan` times one plain and one IG
+//! plan from the same belief, each from a fresh planner: an earlier session
+//! measured medians of 109 ms and 139 ms (IG/plain 1.27). That is not the
+//! trials' `timing:` line, a median over iterations with the roadmap reused
+//! and each plan from its own belief (IG/plain 0.63-0.77 on Table I); see
+//! `docs/results.md#plan-times-the-planners-bench-and-the-trials`.
 //!
 //! # Limitations
 //! - States are `f64` vectors; there is no SO(3) or SE(3) state space.

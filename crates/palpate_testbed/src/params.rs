@@ -57,7 +57,7 @@ pub enum ObjectMode {
 pub struct TestbedParams {
     /// Physics and control period (s). Default 0.004 (250 Hz): the joint PD
     /// law, the torque filter and the guards run at this rate. Chosen for
-    /// speed (docs/decisions.md); the joint motors are implicit, so smaller
+    /// speed (docs/testbed.md#rate-and-contact-margin); the joint motors are implicit, so smaller
     /// steps change accuracy, not stability.
     pub time_step_secs: f64,
     /// Constraint-solver iterations (substeps) per step. Default 4 (rapier's).

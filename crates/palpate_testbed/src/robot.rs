@@ -6,7 +6,8 @@
 //!
 //! Impulse joints rather than rapier's reduced-coordinate multibody: the
 //! multibody of this 25-DoF tree spent ~1 ms per step assembling and
-//! factorising its dense mass matrix (measured, see docs/decisions.md),
+//! factorising its dense mass matrix (measured, see
+//! docs/results.md#testbed-physics-step),
 //! twenty times over the budget; impulse joints cost linear in the joints.
 
 use palpate_geometry::convert::{pose_from_glam, pose_to_glam, rotation_to_glam, vec_to_glam};

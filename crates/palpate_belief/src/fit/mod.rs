@@ -30,7 +30,7 @@
 //!    ([`FitParams::score_margin`]).
 //! 4. **Refits** for the remaining particles: an accepted fit drawn at random,
 //!    perturbed, re-refined by a short ICP on a fresh random subset. A refit
-//!    costs a fraction of a full fit (see `docs/decisions.md`).
+//!    costs a fraction of a full fit (see `docs/results.md#initial-fit`).
 //! 5. **Jitter**: every particle moves by a normal draw with the particles'
 //!    own diagonal standard deviations ([`PoseSpread`]).
 //!

@@ -2,8 +2,8 @@
 
 /// Parameters of [`super::fit_particles`]. Every length is in metres, every
 /// angle in radians. The defaults are palpate's choices (the paper and the
-/// authors' notes give no figures for the fit); `docs/decisions.md` under
-/// "palpate_belief: initial fit" gives the reasons.
+/// authors' notes give no figures for the fit); `docs/belief.md#initial-fit`
+/// gives the reasons.
 #[derive(Debug, Clone, PartialEq, serde::Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FitParams {

@@ -59,7 +59,8 @@ pub fn workload(particles: usize, cell_size_m: f64) -> Workload {
     sensors.push(Sensor::palm());
     // The authors' normaliser eta = 1 - exp(-lambda d_max), as the tests'
     // fixture: with eta = 1 the no-contact terms 1 - h would penalise every
-    // pose whose surface passed within a few cm of a pad (docs/decisions.md).
+    // pose whose surface passed within a few cm of a pad
+    // (docs/belief.md#the-1---h-terms-and-eta).
     let mut observation = ObservationParams {
         sensors: sensors.clone(),
         ..ObservationParams::default()

@@ -77,7 +77,7 @@ fn build() -> Fixture {
     // The authors' normaliser: with it `1 - h` is the nearly flat "nothing
     // within reach" likelihood of Section IV-D (with eta = 1 it would say
     // that a surface 5 cm away is sensed 95 % of the time; see
-    // docs/decisions.md, palpate_belief).
+    // docs/belief.md#the-1---h-terms-and-eta).
     observation.eta = observation.authors_eta();
     let contact_model = ContactModel::new(Arc::new(object), observation).unwrap();
     let model = Arc::new(Model::from_urdf_str(URDF, None).unwrap());

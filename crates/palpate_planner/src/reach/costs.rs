@@ -25,7 +25,7 @@
 //!   3)`: the same shape, but in metres for an isotropic belief, so that
 //!   `beta` weighs the goal term of eq. (6) as it weighs `d` in eq. (5).
 //!   Without it, a belief with a 3 cm spread makes `d_A` ~30 times `d` and
-//!   the IG search pure greedy, blind to J (docs/decisions.md).
+//!   the IG search pure greedy, blind to J (docs/deviations.md#d-13).
 //! - `J(x, x')` is [`palpate_observation::ContactModel::information_gain_factor`]
 //!   at `x'` (the paper's `h_t(x, x', p) = h(x', p)`), the pads being the
 //!   world poses of the sensors' links.

@@ -7,7 +7,7 @@ use super::ReachError;
 
 /// Parameters of [`super::ReachPlanner`]. Defaults are stated per field; the
 /// paper gives none of alpha, beta, gamma, zeta or the radii, so those are
-/// palpate's choices (docs/decisions.md). Node counts are far below the
+/// palpate's choices (docs/deviations.md#d-15). Node counts are far below the
 /// authors' 10000 global / 1000 local: see `global_nodes`.
 #[derive(Debug, Clone, PartialEq, serde::Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields, default)]
@@ -39,7 +39,7 @@ pub struct PlannerParams {
     /// Express `d_A` of eq. (6) in metres (multiply it by the RMS
     /// translational standard deviation of the hypotheses) rather than in
     /// standard deviations as printed. Default true (see the `costs` module
-    /// documentation and docs/decisions.md).
+    /// documentation and docs/deviations.md#d-13).
     pub mahalanobis_in_metres: bool,
     /// Chains (joint-name prefixes) the global PRM moves. Default `["torso",
     /// "arm"]`.
