@@ -68,7 +68,8 @@ pub fn workload(particles: usize, cell_size_m: f64) -> Workload {
     let parts = Arc::new(RobotParts::resolve(&model, palm, &chains).unwrap());
     // The authors' normaliser eta = 1 - exp(-lambda d_max), as the tests'
     // fixture: with eta = 1 the no-contact terms 1 - h would penalise every
-    // pose whose surface passed within a few cm of a pad (docs/decisions.md).
+    // pose whose surface passed within a few cm of a pad
+    // (docs/belief.md#the-1---h-terms-and-eta).
     let mut observation = ObservationParams::default();
     observation.eta = observation.authors_eta();
     let contact_model = ContactModel::new(Arc::new(object), observation).unwrap();
