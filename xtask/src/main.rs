@@ -1,10 +1,12 @@
 //! `cargo xtask <task>`: repository tasks for palpate that produce committed
-//! artefacts (the mug mesh, the scenario's grasp). One module per task; each
-//! task is a plain function over a small argument struct.
+//! artefacts (the mug mesh, the scenario's grasp), run the trials, and check
+//! the architecture (`tidy`). One module per task; each task is a plain
+//! function over a small argument struct.
 
 mod grasp;
 mod mesh_topology;
 mod mug;
+mod tidy;
 mod trials;
 
 use std::path::PathBuf;
@@ -27,6 +29,9 @@ enum Task {
     Grasp(grasp::GraspArgs),
     /// Build palpate in release and run the scenario's trials (Table I).
     Trials(trials::TrialsArgs),
+    /// Check the crate dependencies and the places rapier and glam are named
+    /// against ARCHITECTURE.md.
+    Tidy(tidy::TidyArgs),
 }
 
 fn main() -> anyhow::Result<()> {
@@ -34,6 +39,7 @@ fn main() -> anyhow::Result<()> {
         Task::Mug(args) => mug::run(&args),
         Task::Grasp(args) => grasp::run(&args),
         Task::Trials(args) => trials::run(&args),
+        Task::Tidy(args) => tidy::run(&args),
     }
 }
 
