@@ -239,11 +239,13 @@ impl PathTrace {
 /// The links a trace follows: the palm link, then each sensor's.
 fn traced_links(world: &World) -> Vec<TracedLink> {
     let (model, parts) = (world.model(), world.parts());
+    let palm_link = model.link_name(parts.palm()).to_owned();
     let palm = TracedLink {
+        // A palm link in no chain is named after itself.
         chain: parts
             .chain_of_link(parts.palm())
-            .map_or_else(|| "palm".to_owned(), |c| parts.name(c).to_owned()),
-        link: model.link_name(parts.palm()).to_owned(),
+            .map_or_else(|| palm_link.clone(), |c| parts.name(c).to_owned()),
+        link: palm_link,
     };
     std::iter::once(palm)
         .chain(world.observed_robot().sensors().iter().map(|s| TracedLink {
