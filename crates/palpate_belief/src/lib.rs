@@ -37,14 +37,13 @@
 //!   (docs/belief.md#the-1---h-terms-and-eta).
 //! - Penetration is resolved to the voxel size (2.5 mm) and the object's
 //!   sample spacing (7 mm); mesh collision geometry of robot links is
-//!   approximated by its bounding box (Justin has primitives only).
+//!   approximated by its bounding box (the shipped robot has primitives only).
 //! - Readings and the sweep use subsampled configurations (by the motion of
 //!   the pads and links), not every traversed one.
 
 mod belief;
 mod error;
 pub mod fit;
-pub mod link_samples;
 mod mode;
 mod occupancy;
 mod params;

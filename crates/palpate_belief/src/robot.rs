@@ -4,11 +4,10 @@
 
 use std::sync::Arc;
 
-use palpate_kinematics::{ChainId, CollisionShape, LinkId, Model, RobotParts};
+use palpate_kinematics::{ChainId, CollisionShape, LinkId, LinkSamples, Model, RobotParts};
 use palpate_observation::Sensor;
 
 use crate::error::BeliefError;
-use crate::link_samples::LinkSamples;
 
 /// One link with collision geometry: its samples and its contact group.
 #[derive(Debug, Clone)]

@@ -246,6 +246,42 @@ impl TriangleMesh {
             .sum()
     }
 
+    /// The centre of the enclosed volume by the divergence theorem
+    /// (tetrahedra from the vertex mean, which keeps the sum well
+    /// conditioned far from the origin); the vertex mean for a mesh that
+    /// encloses no volume (open or flat). The one mesh centroid of the
+    /// workspace: the object model's, and the testbed's grasp torques'.
+    #[must_use]
+    pub fn volume_centroid(&self) -> Point3<Real> {
+        let reference = self
+            .vertices
+            .iter()
+            .fold(Vector3::zeros(), |acc, v| acc + v.coords)
+            / self.vertices.len().max(1) as Real;
+        let mut volume = 0.0;
+        let mut moment = Vector3::zeros();
+        for t in &self.triangles {
+            let [a, b, c] = t.map(|i| self.vertices[i as usize].coords - reference);
+            let v = a.dot(&b.cross(&c)) / 6.0;
+            volume += v;
+            moment += (a + b + c) * (v / 4.0);
+        }
+        if volume.abs() > 1e-15 {
+            Point3::from(reference + moment / volume)
+        } else {
+            Point3::from(reference)
+        }
+    }
+
+    /// The largest distance from `centre` to a vertex (m).
+    #[must_use]
+    pub fn radius_about(&self, centre: &Point3<Real>) -> Real {
+        self.vertices
+            .iter()
+            .map(|v| (v - centre).norm())
+            .fold(0.0, Real::max)
+    }
+
     /// Axis-aligned bounds `(min, max)`.
     #[must_use]
     pub fn bounds(&self) -> (Point3<Real>, Point3<Real>) {

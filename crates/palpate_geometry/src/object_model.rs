@@ -159,12 +159,8 @@ impl ObjectModel {
                     .map_or(Real::NAN, |(d, _)| d)
             },
         );
-        let centroid = volume_centroid(&mesh);
-        let bounding_radius = mesh
-            .vertices
-            .iter()
-            .map(|v| (v - centroid).norm())
-            .fold(0.0, Real::max);
+        let centroid = mesh.volume_centroid();
+        let bounding_radius = mesh.radius_about(&centroid);
         let mut total = 0.0;
         let cumulative_area = (0..mesh.triangles.len())
             .map(|t| {
@@ -420,25 +416,6 @@ fn exact_query(
             .try_normalize(0.0)
             .unwrap_or_else(Vector3::zeros),
     ))
-}
-
-/// Centre of the enclosed volume by the divergence theorem (tetrahedra from
-/// the vertex mean, which keeps the sum well conditioned far from the origin).
-fn volume_centroid(mesh: &TriangleMesh) -> Point3<Real> {
-    let reference = mesh
-        .vertices
-        .iter()
-        .fold(Vector3::zeros(), |acc, v| acc + v.coords)
-        / mesh.vertices.len() as Real;
-    let mut volume = 0.0;
-    let mut moment = Vector3::zeros();
-    for t in &mesh.triangles {
-        let [a, b, c] = t.map(|i| mesh.vertices[i as usize].coords - reference);
-        let v = a.dot(&b.cross(&c)) / 6.0;
-        volume += v;
-        moment += (a + b + c) * (v / 4.0);
-    }
-    Point3::from(reference + moment / volume)
 }
 
 #[cfg(test)]

@@ -71,6 +71,7 @@ mod fk;
 pub mod ik;
 mod jacobian;
 mod limits;
+mod link_samples;
 mod model;
 mod parts;
 mod scan;
@@ -81,6 +82,7 @@ pub use collision::{CollisionGeometry, CollisionShape, ParryShape};
 pub use error::KinematicsError;
 pub use fk::FkScratch;
 pub use ik::{IkOptions, IkOutcome, IkProblem, solve_ik};
+pub use link_samples::LinkSamples;
 pub use model::{
     Inertial, Joint, JointKind, JointLimits, JointMotion, Link, LinkId, LoadWarning, Model,
 };

@@ -13,7 +13,7 @@ use common::Justin;
 use palpate_geometry::math::{Point3, Pose, Vector3, pose_from_xyz_rpy};
 use palpate_geometry::metrics::{rotation_angle, translation_distance};
 use palpate_geometry::rng::seeded_rng;
-use palpate_kinematics::{CollisionGeometry, FkScratch, IkOptions, IkProblem, LinkId, solve_ik};
+use palpate_kinematics::{FkScratch, IkOptions, IkProblem, LinkId, LinkSamples, solve_ik};
 use palpate_planner::reach::{
     PlannerParams, ReachError, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery,
 };
@@ -54,72 +54,17 @@ fn nominal_query(information_gain: bool) -> ReachQuery {
     )
 }
 
-/// Points on the surface of every collision primitive, at most 5 mm apart,
-/// in link frames: the oracle's model of the robot.
+/// Points on the surface of every collision primitive, about 5 mm apart,
+/// in link frames (the workspace's surface sampler, which the planner does
+/// not use: it checks parry shapes): the oracle's model of the robot.
 fn surface_points() -> Vec<(LinkId, Point3<f64>)> {
     let model = &scenario().model;
-    let step = 0.005;
     let mut out = Vec::new();
     for l in 0..model.link_count() {
         let link = LinkId(l);
-        for shape in model.link_collision(link).unwrap() {
-            let mut local = Vec::new();
-            let grid = |extent: f64| {
-                let n = ((2.0 * extent / step).ceil() as usize).max(1);
-                (0..=n).map(move |i| -extent + 2.0 * extent * i as f64 / n as f64)
-            };
-            match &shape.geometry {
-                CollisionGeometry::Box { half_extents: h } => {
-                    for axis in 0..3 {
-                        let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
-                        for a in grid(h[u]) {
-                            for b in grid(h[v]) {
-                                for sign in [-1.0, 1.0] {
-                                    let mut p = Vector3::zeros();
-                                    p[axis] = sign * h[axis];
-                                    p[u] = a;
-                                    p[v] = b;
-                                    local.push(Point3::from(p));
-                                }
-                            }
-                        }
-                    }
-                }
-                CollisionGeometry::Cylinder { radius, length } => {
-                    let ring = ((std::f64::consts::TAU * radius / step).ceil() as usize).max(8);
-                    for z in grid(length / 2.0) {
-                        for k in 0..ring {
-                            let a = std::f64::consts::TAU * k as f64 / ring as f64;
-                            local.push(Point3::new(radius * a.cos(), radius * a.sin(), z));
-                        }
-                    }
-                    for r in grid(*radius).filter(|r| *r >= 0.0) {
-                        let ring = ((std::f64::consts::TAU * r / step).ceil() as usize).max(1);
-                        for k in 0..ring {
-                            let a = std::f64::consts::TAU * k as f64 / ring as f64;
-                            for z in [-length / 2.0, length / 2.0] {
-                                local.push(Point3::new(r * a.cos(), r * a.sin(), z));
-                            }
-                        }
-                    }
-                }
-                CollisionGeometry::Sphere { radius } => {
-                    let rings = ((std::f64::consts::PI * radius / step).ceil() as usize).max(4);
-                    for i in 0..=rings {
-                        let polar = std::f64::consts::PI * i as f64 / rings as f64;
-                        let r = radius * polar.sin();
-                        let ring = ((std::f64::consts::TAU * r / step).ceil() as usize).max(1);
-                        for k in 0..ring {
-                            let a = std::f64::consts::TAU * k as f64 / ring as f64;
-                            local.push(Point3::new(r * a.cos(), r * a.sin(), radius * polar.cos()));
-                        }
-                    }
-                }
-                other => {
-                    panic!("the Justin URDF has only boxes, cylinders and spheres, not {other:?}")
-                }
-            }
-            out.extend(local.into_iter().map(|p| (link, shape.link_from_shape * p)));
+        let shapes = model.link_collision(link).unwrap();
+        if let Some(samples) = LinkSamples::from_shapes(shapes, 0.005) {
+            out.extend(samples.points.into_iter().map(|p| (link, p)));
         }
     }
     out

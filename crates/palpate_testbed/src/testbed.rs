@@ -225,7 +225,8 @@ impl Testbed {
                 .map_err(|e| TestbedError::ObjectMesh {
                     reason: e.to_string(),
                 })?;
-        let (object_centroid, object_radius) = centroid_and_radius(&object_mesh);
+        let object_centroid = object_mesh.volume_centroid();
+        let object_radius = object_mesh.radius_about(&object_centroid);
         let object_builder = match params.object {
             ObjectMode::Glued => RigidBodyBuilder::fixed(),
             ObjectMode::Dynamic { mass_kg } => {
@@ -667,34 +668,6 @@ fn link_sources(robot: &RobotBodies) -> Vec<usize> {
                 .map_or(n_chains, |ChainId(c)| c)
         })
         .collect()
-}
-
-/// The volume centroid of a closed mesh and the largest distance from it to
-/// a vertex (the torque scale GraspIt! uses).
-pub(crate) fn centroid_and_radius(mesh: &TriangleMesh) -> (Point3<Real>, Real) {
-    let mut volume = 0.0;
-    let mut moment = Vector3::zeros();
-    for t in &mesh.triangles {
-        let [a, b, c] = t.map(|i| mesh.vertices[i as usize].coords);
-        let v = a.dot(&b.cross(&c)) / 6.0;
-        volume += v;
-        moment += (a + b + c) * (v / 4.0);
-    }
-    let centroid = if volume.abs() > 1e-15 {
-        Point3::from(moment / volume)
-    } else {
-        let sum = mesh
-            .vertices
-            .iter()
-            .fold(Vector3::zeros(), |s, p| s + p.coords);
-        Point3::from(sum / mesh.vertices.len().max(1) as Real)
-    };
-    let radius = mesh
-        .vertices
-        .iter()
-        .map(|p| (p - centroid).norm())
-        .fold(0.0, Real::max);
-    (centroid, radius)
 }
 
 #[cfg(test)]

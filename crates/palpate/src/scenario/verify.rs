@@ -12,23 +12,22 @@
 //! at most the sagitta of the sample spacing; 2 mm spacing bounds that well
 //! below a millimetre on our link sizes.
 
-use std::f64::consts::PI;
-
 use palpate_geometry::math::{Point3, Pose, Real, Vector3};
 use palpate_geometry::object_model::ObjectModel;
 use palpate_geometry::rng::seeded_rng;
 use palpate_kinematics::{
-    ChainRole, CollisionGeometry, FkScratch, IkOptions, IkOutcome, IkProblem, KinematicsError,
-    LinkId, Model, RobotParts, solve_ik,
+    ChainRole, FkScratch, IkOptions, IkOutcome, IkProblem, KinematicsError, LinkId, LinkSamples,
+    Model, RobotParts, solve_ik,
 };
 
 use palpate_grasp::{Contact, GraspError, GraspQuality, QualityParams, evaluate};
 
 use super::{JointTable, Scenario, apply_joints};
 
-/// Points on the collision surfaces of some links, in each link's frame.
+/// Points on the collision surfaces of some links, in each link's frame
+/// (the workspace's one sampler, [`LinkSamples`]).
 #[derive(Debug, Clone)]
-pub struct LinkSamples {
+pub struct SampledLinks {
     links: Vec<(LinkId, Vec<Point3<Real>>)>,
 }
 
@@ -41,18 +40,16 @@ pub struct Clearance {
     pub distance_m: Real,
 }
 
-impl LinkSamples {
+impl SampledLinks {
     /// Samples the collision surfaces of `links` about every `spacing_m`.
     /// Links without collision geometry contribute no points.
     pub fn new(model: &Model, links: &[LinkId], spacing_m: Real) -> Result<Self, KinematicsError> {
         let links = links
             .iter()
             .map(|&link| {
-                let mut points = Vec::new();
-                for shape in model.link_collision(link)? {
-                    let local = shape_surface_points(&shape.geometry, spacing_m);
-                    points.extend(local.into_iter().map(|p| shape.link_from_shape * p));
-                }
+                let points = LinkSamples::from_shapes(model.link_collision(link)?, spacing_m)
+                    .map(|samples| samples.points)
+                    .unwrap_or_default();
                 Ok((link, points))
             })
             .collect::<Result<Vec<_>, KinematicsError>>()?;
@@ -107,101 +104,6 @@ impl LinkSamples {
             .into_iter()
             .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
     }
-}
-
-/// Points on the surface of one collision shape, in the shape's frame,
-/// about `spacing` apart.
-fn shape_surface_points(geometry: &CollisionGeometry, spacing: Real) -> Vec<Point3<Real>> {
-    let steps = |length: Real| ((length / spacing).ceil() as usize).max(1);
-    let mut out = Vec::new();
-    match geometry {
-        CollisionGeometry::Box { half_extents: h } => {
-            for axis in 0..3 {
-                let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
-                let (nu, nv) = (steps(2.0 * h[u]), steps(2.0 * h[v]));
-                for side in [-1.0, 1.0] {
-                    for i in 0..=nu {
-                        for j in 0..=nv {
-                            let mut p = Vector3::zeros();
-                            p[axis] = side * h[axis];
-                            p[u] = -h[u] + 2.0 * h[u] * i as Real / nu as Real;
-                            p[v] = -h[v] + 2.0 * h[v] * j as Real / nv as Real;
-                            out.push(Point3::from(p));
-                        }
-                    }
-                }
-            }
-        }
-        CollisionGeometry::Cylinder { radius, length } => {
-            cylinder_side(*radius, *length, spacing, &mut out);
-            for z in [-length / 2.0, length / 2.0] {
-                disc(*radius, z, spacing, &mut out);
-            }
-        }
-        CollisionGeometry::Capsule { radius, length } => {
-            cylinder_side(*radius, *length, spacing, &mut out);
-            for p in sphere(*radius, spacing) {
-                let shift = if p.z >= 0.0 {
-                    length / 2.0
-                } else {
-                    -length / 2.0
-                };
-                out.push(p + Vector3::z() * shift);
-            }
-        }
-        CollisionGeometry::Sphere { radius } => out.extend(sphere(*radius, spacing)),
-        CollisionGeometry::Mesh { mesh, .. } => {
-            out.extend(mesh.vertices.iter().copied());
-            for t in &mesh.triangles {
-                let c = t
-                    .iter()
-                    .map(|&i| mesh.vertices[i as usize].coords)
-                    .sum::<Vector3<Real>>()
-                    / 3.0;
-                out.push(Point3::from(c));
-            }
-        }
-    }
-    out
-}
-
-fn cylinder_side(radius: Real, length: Real, spacing: Real, out: &mut Vec<Point3<Real>>) {
-    let around = ((2.0 * PI * radius / spacing).ceil() as usize).max(8);
-    let along = ((length / spacing).ceil() as usize).max(1);
-    for i in 0..around {
-        let a = 2.0 * PI * i as Real / around as Real;
-        for j in 0..=along {
-            let z = -length / 2.0 + length * j as Real / along as Real;
-            out.push(Point3::new(radius * a.cos(), radius * a.sin(), z));
-        }
-    }
-}
-
-fn disc(radius: Real, z: Real, spacing: Real, out: &mut Vec<Point3<Real>>) {
-    out.push(Point3::new(0.0, 0.0, z));
-    let rings = ((radius / spacing).ceil() as usize).max(1);
-    for k in 1..=rings {
-        let r = radius * k as Real / rings as Real;
-        let around = ((2.0 * PI * r / spacing).ceil() as usize).max(6);
-        for i in 0..around {
-            let a = 2.0 * PI * i as Real / around as Real;
-            out.push(Point3::new(r * a.cos(), r * a.sin(), z));
-        }
-    }
-}
-
-/// A Fibonacci lattice on the sphere.
-fn sphere(radius: Real, spacing: Real) -> Vec<Point3<Real>> {
-    let n = ((4.0 * PI * radius * radius / (spacing * spacing)).ceil() as usize).max(12);
-    let golden = PI * (3.0 - 5.0_f64.sqrt());
-    (0..n)
-        .map(|i| {
-            let z = 1.0 - 2.0 * (i as Real + 0.5) / n as Real;
-            let r = (1.0 - z * z).sqrt();
-            let a = golden * i as Real;
-            Point3::new(radius * r * a.cos(), radius * r * a.sin(), radius * z)
-        })
-        .collect()
 }
 
 /// Signed distance (m) from `p` to an axis-aligned box, negative inside.
@@ -475,8 +377,8 @@ pub fn check_grasp(
     let q_pregrasp = with_joints(model, &arm_q, &scenario.grasp.pregrasp);
     let q_grasp = with_joints(model, &arm_q, &scenario.grasp.grasp);
 
-    let hand = LinkSamples::new(model, &hand_links(&parts), options.hand_spacing_m)?;
-    let robot = LinkSamples::new(model, &all_links(model), options.robot_spacing_m)?;
+    let hand = SampledLinks::new(model, &hand_links(&parts), options.hand_spacing_m)?;
+    let robot = SampledLinks::new(model, &all_links(model), options.robot_spacing_m)?;
     let object_from_world = world_from_object.inverse();
     let object_distance = |p: &Point3<Real>| object.exact_signed_distance(&(object_from_world * p));
     let table = scenario.table;
@@ -541,47 +443,5 @@ mod tests {
         assert!((box_signed_distance(&c, &h, &Point3::new(3.0, 0.0, 0.0)) - 2.0).abs() < 1e-12);
         let corner = box_signed_distance(&c, &h, &Point3::new(2.0, 3.0, 3.0));
         assert!((corner - 2.0_f64.sqrt()).abs() < 1e-12);
-    }
-
-    #[test]
-    fn samples_lie_on_the_shapes() {
-        let spacing = 0.005;
-        let shapes = [
-            CollisionGeometry::Box {
-                half_extents: Vector3::new(0.01, 0.02, 0.03),
-            },
-            CollisionGeometry::Cylinder {
-                radius: 0.02,
-                length: 0.05,
-            },
-            CollisionGeometry::Sphere { radius: 0.015 },
-            CollisionGeometry::Capsule {
-                radius: 0.01,
-                length: 0.04,
-            },
-        ];
-        for shape in &shapes {
-            let points = shape_surface_points(shape, spacing);
-            assert!(points.len() > 20, "{shape:?}");
-            for p in points {
-                let d = match shape {
-                    CollisionGeometry::Box { half_extents: h } => {
-                        box_signed_distance(&[0.0; 3], &[h.x, h.y, h.z], &p)
-                    }
-                    CollisionGeometry::Cylinder { radius, length } => {
-                        let radial = p.x.hypot(p.y) - radius;
-                        let axial = p.z.abs() - length / 2.0;
-                        radial.max(axial)
-                    }
-                    CollisionGeometry::Sphere { radius } => p.coords.norm() - radius,
-                    CollisionGeometry::Capsule { radius, length } => {
-                        let z = p.z.clamp(-length / 2.0, length / 2.0);
-                        (p - Point3::new(0.0, 0.0, z)).norm() - radius
-                    }
-                    CollisionGeometry::Mesh { .. } => unreachable!(),
-                };
-                assert!(d.abs() < 1e-9, "{shape:?}: {p} off by {d}");
-            }
-        }
     }
 }

@@ -1,9 +1,11 @@
-//! Sample points on the surface of every robot link's collision geometry, in
-//! the link frame: what the penetration test of the update checks against
-//! each particle's object.
+//! Sample points on the surface of a link's collision geometry, in the link
+//! frame: the one surface sampler of the workspace (the belief update's
+//! penetration test, `palpate check`'s clearances and the planner tests'
+//! oracle all use it).
 
 use palpate_geometry::math::{Point3, Vector3};
-use palpate_kinematics::{CollisionGeometry, CollisionShape};
+
+use crate::collision::{CollisionGeometry, CollisionShape};
 
 /// The surface samples of one link and their bounding sphere (link frame).
 #[derive(Debug, Clone, PartialEq)]
