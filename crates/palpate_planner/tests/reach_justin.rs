@@ -10,7 +10,7 @@
 mod common;
 
 use common::Justin;
-use palpate_geometry::math::{Point3, Pose, Vector3, pose_from_xyz_rpy};
+use palpate_geometry::math::{Point3, Pose, pose_from_xyz_rpy};
 use palpate_geometry::metrics::{rotation_angle, translation_distance};
 use palpate_geometry::rng::seeded_rng;
 use palpate_kinematics::{FkScratch, IkOptions, IkProblem, LinkId, LinkSamples, solve_ik};
