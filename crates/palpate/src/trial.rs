@@ -1016,7 +1016,9 @@ fn path_length(path: &[Vec<Real>]) -> Real {
 fn refusal(outcome: ReachOutcome) -> PlanRefusal {
     match outcome {
         ReachOutcome::Planned(_) => unreachable!("a planned reach is not a refusal"),
-        ReachOutcome::InvalidStart { reason } => PlanRefusal::StartInCollision { detail: reason },
+        ReachOutcome::InvalidStart { collision } => PlanRefusal::StartInCollision {
+            detail: collision.to_string(),
+        },
         ReachOutcome::GoalUnreachable {
             position_error_m,
             angle_error_rad,
@@ -1024,7 +1026,9 @@ fn refusal(outcome: ReachOutcome) -> PlanRefusal {
             position_error_m,
             angle_error_rad,
         },
-        ReachOutcome::GoalInCollision { reason } => PlanRefusal::GoalInCollision { detail: reason },
+        ReachOutcome::GoalInCollision { collision } => PlanRefusal::GoalInCollision {
+            detail: collision.to_string(),
+        },
         ReachOutcome::NoPath => PlanRefusal::NoPath,
         ReachOutcome::BudgetExhausted { which } => PlanRefusal::BudgetExhausted {
             budget: match which {

@@ -26,14 +26,15 @@ pub enum WorldError {
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
     /// A part could not be built from the scenario's values.
-    #[error("{path}: {part}: {reason}")]
+    #[error("{path}: {part}: {source}")]
     Part {
         /// The scenario file.
         path: std::path::PathBuf,
         /// Which part (section) failed.
         part: &'static str,
-        /// What went wrong.
-        reason: String,
+        /// The crate's own error.
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
     },
 }
 
@@ -63,10 +64,10 @@ impl World {
     pub fn from_scenario(scenario: Scenario) -> Result<Self, WorldError> {
         let part = |part: &'static str| {
             let path = scenario.source.clone();
-            move |reason: String| WorldError::Part {
+            move |source: Box<dyn std::error::Error + Send + Sync>| WorldError::Part {
                 path: path.clone(),
                 part,
-                reason,
+                source,
             }
         };
         let model = Arc::new(scenario.robot_model()?);
@@ -81,18 +82,18 @@ impl World {
                 &scenario.object.mesh,
                 &palpate_geometry::object_model::SdfOptions::default(),
             )
-            .map_err(|e| part("object")(e.to_string()))?,
+            .map_err(|e| part("object")(e.into()))?,
         );
         let contact_model = ContactModel::new(object.clone(), scenario.observation.clone())
-            .map_err(|e| part("observation")(e.to_string()))?;
+            .map_err(|e| part("observation")(e.into()))?;
         let sensors = SensorLinks::resolve(&model, &Sensor::pads(&model, &parts))
-            .map_err(|e| part("robot.chains")(e.to_string()))?;
+            .map_err(|e| part("robot.chains")(e.into()))?;
         let robot = ObservedRobot::new(
             model.clone(),
             parts.clone(),
             scenario.belief.link_sample_spacing_m,
         )
-        .map_err(|e| part("belief")(e.to_string()))?;
+        .map_err(|e| part("belief")(e.into()))?;
         let start = scenario.start_configuration(&model);
         let joints = |table: &crate::scenario::JointTable| -> Vec<(usize, Real)> {
             table
@@ -209,14 +210,14 @@ impl World {
         .map_err(|e| WorldError::Part {
             path: self.scenario.source.clone(),
             part: "testbed",
-            reason: e.to_string(),
+            source: e.into(),
         })?;
         testbed
             .set_configuration(&self.start)
             .map_err(|e| WorldError::Part {
                 path: self.scenario.source.clone(),
                 part: "robot.start",
-                reason: e.to_string(),
+                source: e.into(),
             })?;
         Ok(testbed)
     }

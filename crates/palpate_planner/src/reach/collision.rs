@@ -123,15 +123,19 @@ impl RobotChecker {
         .map_or(true, |hit| hit.intersecting)
     }
 
-    /// What, if anything, `q` collides with (for diagnostics and tests).
-    pub fn first_collision(&self, q: &[f64], scratch: &mut RobotScratch) -> Option<String> {
+    /// What, if anything, `q` collides with (for outcomes, diagnostics and
+    /// tests).
+    pub fn first_collision(&self, q: &[f64], scratch: &mut RobotScratch) -> Option<Collision> {
         let model = &self.geometry.model;
         let name = |i: usize| model.link_name(self.geometry.shapes[i].link).to_owned();
         self.collision(q, scratch).map(|hit| match hit {
-            Hit::Limits => "outside the joint limits or not finite".to_owned(),
-            Hit::Table(i) => format!("{} hits the table", name(i)),
-            Hit::Object(i) => format!("{} hits the object", name(i)),
-            Hit::SelfCollision(a, b) => format!("{} hits {}", name(a), name(b)),
+            Hit::Limits => Collision::Limits,
+            Hit::Table(i) => Collision::Table { link: name(i) },
+            Hit::Object(i) => Collision::Object { link: name(i) },
+            Hit::SelfCollision(a, b) => Collision::SelfCollision {
+                link: name(a),
+                other: name(b),
+            },
         })
     }
 
@@ -159,6 +163,41 @@ impl RobotChecker {
             .iter()
             .find(|&&(a, b)| self.hits_self(&scratch.shape_poses, a, b))
             .map(|&(a, b)| Hit::SelfCollision(a, b))
+    }
+}
+
+/// What a configuration collides with, by link name.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Collision {
+    /// The configuration leaves the joint limits or is not finite.
+    Limits,
+    /// `link` hits the table.
+    Table {
+        /// The robot link.
+        link: String,
+    },
+    /// `link` hits the object (at `p1`).
+    Object {
+        /// The robot link.
+        link: String,
+    },
+    /// `link` hits `other`, a link of the robot itself.
+    SelfCollision {
+        /// One robot link.
+        link: String,
+        /// The other.
+        other: String,
+    },
+}
+
+impl std::fmt::Display for Collision {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Limits => write!(f, "outside the joint limits or not finite"),
+            Self::Table { link } => write!(f, "{link} hits the table"),
+            Self::Object { link } => write!(f, "{link} hits the object"),
+            Self::SelfCollision { link, other } => write!(f, "{link} hits {other}"),
+        }
     }
 }
 

@@ -50,7 +50,7 @@ mod robot;
 mod smoothing;
 mod timing;
 
-pub use collision::{RobotChecker, RobotScratch, SDF_MARGIN_M};
+pub use collision::{Collision, RobotChecker, RobotScratch, SDF_MARGIN_M};
 pub use costs::{CostScratch, GoalTerm, InformationGain, MIN_VARIANCE, ReachObjective};
 pub use environment::Environment;
 pub use lift::{HandInterpolation, Lifted};
@@ -79,9 +79,9 @@ pub enum ReachError {
     /// A parameter is out of range; the message names the field.
     #[error("invalid planner parameter {0}")]
     Params(String),
-    /// The robot model lacks something the planner needs.
+    /// The robot model's collision geometry cannot be loaded.
     #[error("robot model: {0}")]
-    Robot(String),
+    Robot(#[from] palpate_kinematics::KinematicsError),
     /// The query is malformed; the message names the field.
     #[error("invalid reach query: {0}")]
     Query(String),
@@ -166,7 +166,7 @@ pub enum ReachOutcome {
     /// The start configuration collides or leaves the joint limits.
     InvalidStart {
         /// What collides.
-        reason: String,
+        collision: Collision,
     },
     /// IK found no configuration reaching the palm pose.
     GoalUnreachable {
@@ -178,7 +178,7 @@ pub enum ReachOutcome {
     /// Every IK solution collides.
     GoalInCollision {
         /// What collides in the last solution tried.
-        reason: String,
+        collision: Collision,
     },
     /// The global roadmap at full size holds no path.
     NoPath,
@@ -322,8 +322,8 @@ impl ReachPlanner {
         let goal_hand = self.validate(query, environment)?;
         let checker = self.checker(environment);
         let mut check_scratch = checker.new_scratch();
-        if let Some(reason) = checker.first_collision(&query.start, &mut check_scratch) {
-            return Ok(ReachOutcome::InvalidStart { reason });
+        if let Some(collision) = checker.first_collision(&query.start, &mut check_scratch) {
+            return Ok(ReachOutcome::InvalidStart { collision });
         }
         let mut stats = ReachStats::default();
 
@@ -556,7 +556,7 @@ impl ReachPlanner {
             match outcome {
                 IkOutcome::Converged { q, .. } => match checker.first_collision(&q, &mut scratch) {
                     None => return Ok(Ok(q)),
-                    Some(reason) => collision = Some(reason),
+                    Some(hit) => collision = Some(hit),
                 },
                 IkOutcome::Unreachable {
                     position_error_m,
@@ -570,7 +570,7 @@ impl ReachPlanner {
             }
         }
         Ok(Err(match collision {
-            Some(reason) => ReachOutcome::GoalInCollision { reason },
+            Some(collision) => ReachOutcome::GoalInCollision { collision },
             None => ReachOutcome::GoalUnreachable {
                 position_error_m: best.0,
                 angle_error_rad: best.1,

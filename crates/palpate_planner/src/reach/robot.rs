@@ -73,9 +73,7 @@ impl RobotGeometry {
         let mut shapes = Vec::new();
         for link in 0..model.link_count() {
             let link = LinkId(link);
-            let link_shapes = model
-                .link_parry_shapes(link)
-                .map_err(|e| ReachError::Robot(e.to_string()))?;
+            let link_shapes = model.link_parry_shapes(link)?;
             for s in link_shapes {
                 shapes.push(RobotShape {
                     link,
