@@ -55,7 +55,7 @@ fn main() -> anyhow::Result<()> {
         let mut rng = seeded_rng(derive_seed(trial_seed, 0));
         let centre = scenario.world_from_object() * centroid;
         let error = calibration::error_transform(spec.linear_m, spec.angular, &centre, &mut rng);
-        let camera = scenario.camera.testbed_params(rng.random::<u64>());
+        let camera = scenario.camera_with_seed(rng.random::<u64>());
         let capture = testbed.capture(&camera, &error)?;
         let cloud = capture
             .cloud_in_camera

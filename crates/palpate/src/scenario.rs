@@ -28,12 +28,14 @@ pub mod verify;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use palpate_geometry::math::{Point3, Pose, Real, pose_from_xyz_rpy};
+use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_kinematics::{ChainSpec, Model, RobotParts};
+use palpate_testbed::CameraParams;
 use serde::{Deserialize, Serialize};
 
 pub use error::ScenarioError;
 pub use overrides::{OverrideSyntaxError, ScenarioOverride};
+pub use palpate_geometry::pose_spec::PoseSpec;
 pub use study::{ErrorDistribution, StudySpec};
 
 use compose::Layers;
@@ -58,33 +60,6 @@ pub const MAX_LINEAR_ERROR_M: Real = 1.0;
 /// nominal pose: contact compliance and mesh rounding, not a pose inside
 /// the table.
 pub const TABLE_CONTACT_TOLERANCE_M: Real = 0.001;
-
-/// Largest image width and height of the camera (pixels): every pixel is a
-/// ray cast each time the camera is read.
-pub const MAX_IMAGE_SIDE: u32 = 16_384;
-
-/// A pose written as a translation (m) and roll-pitch-yaw angles (rad, URDF
-/// convention `R = Rz(yaw) Ry(pitch) Rx(roll)`).
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct PoseSpec {
-    /// Translation (m).
-    pub xyz: [Real; 3],
-    /// Roll, pitch, yaw (rad).
-    pub rpy: [Real; 3],
-}
-
-impl PoseSpec {
-    /// The pose.
-    #[must_use]
-    pub fn pose(&self) -> Pose {
-        pose_from_xyz_rpy(self.xyz, self.rpy)
-    }
-
-    fn is_finite(&self) -> bool {
-        self.xyz.iter().chain(&self.rpy).all(|v| v.is_finite())
-    }
-}
 
 /// Joint values by joint name (rad or m). Joints not named keep the value
 /// of the configuration they are applied to.
@@ -146,54 +121,6 @@ impl TableSpec {
         palpate_testbed::TableBox {
             world_from_table: Pose::translation(self.centre[0], self.centre[1], self.centre[2]),
             half_extents: self.half_extents.into(),
-        }
-    }
-}
-
-/// A pinhole depth camera. Optical frame: `z` along the optical axis,
-/// `x` to the right of the image, `y` down.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct CameraSpec {
-    /// Pose of the optical frame in the world.
-    pub world_from_camera: PoseSpec,
-    /// Focal length along x (pixels).
-    pub fx: Real,
-    /// Focal length along y (pixels).
-    pub fy: Real,
-    /// Principal point x (pixels).
-    pub cx: Real,
-    /// Principal point y (pixels).
-    pub cy: Real,
-    /// Image width (pixels), 1 ..= [`MAX_IMAGE_SIDE`].
-    pub width: u32,
-    /// Image height (pixels), 1 ..= [`MAX_IMAGE_SIDE`].
-    pub height: u32,
-    /// Only every `subsample`-th pixel along each image axis is cast (1:
-    /// every pixel).
-    pub subsample: u32,
-    /// The sensor model: depth noise `a * z^2`, grazing dropout and range
-    /// (`palpate_testbed::DepthNoise`; missing fields take its defaults).
-    #[serde(default)]
-    pub noise: palpate_testbed::DepthNoise,
-}
-
-impl CameraSpec {
-    /// The testbed's camera with this pose, intrinsics and sensor model;
-    /// `seed` seeds the depth noise.
-    #[must_use]
-    pub fn testbed_params(&self, seed: u64) -> palpate_testbed::CameraParams {
-        palpate_testbed::CameraParams {
-            world_from_camera: self.world_from_camera.pose(),
-            fx: self.fx,
-            fy: self.fy,
-            cx: self.cx,
-            cy: self.cy,
-            width: self.width,
-            height: self.height,
-            subsample: self.subsample,
-            noise: self.noise.clone(),
-            seed,
         }
     }
 }
@@ -294,8 +221,9 @@ pub struct Scenario {
     pub object: ObjectSpec,
     /// The table.
     pub table: TableSpec,
-    /// The depth camera.
-    pub camera: CameraSpec,
+    /// The depth camera (the testbed's own params; its seed is each
+    /// trial's).
+    pub camera: CameraParams,
     /// The grasp.
     pub grasp: GraspSpec,
     /// The trials: the `[[trials]]` rows (Table I's initial errors), then,
@@ -503,7 +431,6 @@ impl Scenario {
         );
         let poses = [
             ("object.world_from_object", &self.object.world_from_object),
-            ("camera.world_from_camera", &self.camera.world_from_camera),
             ("grasp.object_from_palm", &self.grasp.object_from_palm),
         ];
         for (field, pose) in poses {
@@ -522,52 +449,9 @@ impl Scenario {
                 "finite and > 0",
             );
         }
-        let c = &self.camera;
-        for (field, v) in [("camera.fx", c.fx), ("camera.fy", c.fy)] {
-            p.check(field, v, positive(v), "finite and > 0");
+        for (field, reason) in self.camera.problems() {
+            p.invalid(field, reason);
         }
-        for (field, v) in [("camera.cx", c.cx), ("camera.cy", c.cy)] {
-            p.check(field, v, non_negative(v), "finite and >= 0");
-        }
-        for (field, v) in [("camera.width", c.width), ("camera.height", c.height)] {
-            p.check(
-                field,
-                f64::from(v),
-                (1..=MAX_IMAGE_SIDE).contains(&v),
-                "in [1, 16384] (MAX_IMAGE_SIDE)",
-            );
-        }
-        p.check(
-            "camera.subsample",
-            f64::from(c.subsample),
-            c.subsample >= 1,
-            "at least 1",
-        );
-        let n = &c.noise;
-        p.check(
-            "camera.noise.depth_noise_per_m",
-            n.depth_noise_per_m,
-            non_negative(n.depth_noise_per_m),
-            "finite and >= 0",
-        );
-        p.check(
-            "camera.noise.max_incidence_rad",
-            n.max_incidence_rad,
-            n.max_incidence_rad > 0.0 && n.max_incidence_rad <= std::f64::consts::FRAC_PI_2,
-            "in (0, pi/2]",
-        );
-        p.check(
-            "camera.noise.min_range_m",
-            n.min_range_m,
-            non_negative(n.min_range_m),
-            "finite and >= 0",
-        );
-        p.check(
-            "camera.noise.max_range_m",
-            n.max_range_m,
-            n.max_range_m.is_finite() && n.max_range_m > n.min_range_m,
-            "finite and > min_range_m",
-        );
         for (i, t) in self.trials.iter().enumerate() {
             p.check(
                 &format!("trials[{i}].linear_m"),
@@ -625,6 +509,15 @@ impl Scenario {
             }
         }
         p.found
+    }
+
+    /// The camera with its depth noise seeded by `seed` (each trial's own).
+    #[must_use]
+    pub fn camera_with_seed(&self, seed: u64) -> CameraParams {
+        CameraParams {
+            seed,
+            ..self.camera.clone()
+        }
     }
 
     /// The robot's parts (`robot.palm`, `[[robot.chains]]`) resolved in
@@ -733,7 +626,7 @@ impl Scenario {
             );
         }
         let c = &self.camera;
-        let camera_from_world = c.world_from_camera.pose().inverse();
+        let camera_from_world = c.world_from_camera.inverse();
         let (width, height) = (Real::from(c.width), Real::from(c.height));
         let seen = world.iter().any(|v| {
             let x = camera_from_world * v;

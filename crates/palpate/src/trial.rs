@@ -206,7 +206,7 @@ fn fitted_belief(
     let spec = &scenario.trials[index];
     let centre = scenario.world_from_object() * world.object().centroid();
     let error = calibration::error_transform(spec.linear_m, spec.angular, &centre, rng);
-    let camera = scenario.camera.testbed_params(rng.random::<u64>());
+    let camera = scenario.camera_with_seed(rng.random::<u64>());
     let (cloud_world, viewpoint) = capture_believed(testbed, &camera, &error)
         .map_err(|e| failure(TrialStep::Capture)(e.to_string()))?;
     let fit = fit_particles(

@@ -125,11 +125,22 @@ fn the_withdraw_policy_defaults_to_teleport_and_a_bad_one_is_named() {
 
 #[test]
 fn a_missing_field_names_its_table() {
-    let text = reference_text().replace("subsample = 2\n", "");
+    let text = reference_text().replace("mass_kg = 0.35\n", "");
     let message = parse(&text).unwrap_err().to_string();
     assert!(
-        message.contains("mutated.toml") && message.contains("subsample"),
+        message.contains("mutated.toml") && message.contains("mass_kg"),
         "{message}"
+    );
+}
+
+#[test]
+fn a_camera_field_left_out_takes_the_testbeds_default() {
+    let text = reference_text().replace("subsample = 2\n", "subsample = 3\n");
+    assert_eq!(parse(&text).unwrap().camera.subsample, 3);
+    let text = reference_text().replace("subsample = 2\n", "");
+    assert_eq!(
+        parse(&text).unwrap().camera.subsample,
+        palpate_testbed::CameraParams::default().subsample
     );
 }
 
@@ -260,19 +271,23 @@ fn the_parameter_sections_hold_the_authors_values() {
 }
 
 #[test]
-fn the_camera_sees_the_mug_and_converts_for_the_testbed() {
+fn the_camera_sees_the_mug_and_is_seeded_per_trial() {
     let scenario = Scenario::load(&scenarios_dir().join("justin_mug.toml")).unwrap();
     let camera = &scenario.camera;
-    let params = camera.testbed_params(7);
-    assert_eq!(params.world_from_camera, camera.world_from_camera.pose());
+    let params = scenario.camera_with_seed(7);
+    assert_eq!(params.world_from_camera, camera.world_from_camera);
     assert_eq!(
         (params.fx, params.width, params.subsample, params.seed),
         (camera.fx, 640, 2, 7)
     );
+    // The written pose, read as the URDF convention does.
+    let written =
+        palpate_geometry::math::pose_from_xyz_rpy([0.9, -1.0, 1.2], [-2.008653, 0.0, 0.358771]);
+    assert_eq!(camera.world_from_camera, written);
     // The mug's centre projects inside the image, in front of the camera
     // and within the sensor's range.
     let centre = scenario.world_from_object() * palpate_geometry::math::Point3::new(0.0, 0.0, 0.05);
-    let in_camera = camera.world_from_camera.pose().inverse() * centre;
+    let in_camera = camera.world_from_camera.inverse() * centre;
     assert!(in_camera.z > camera.noise.min_range_m && in_camera.z < camera.noise.max_range_m);
     let u = camera.fx * in_camera.x / in_camera.z + camera.cx;
     let v = camera.fy * in_camera.y / in_camera.z + camera.cy;

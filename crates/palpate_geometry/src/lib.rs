@@ -6,6 +6,7 @@
 //! - [`metrics`]: SE(3) distances, including Table I's angular metric.
 //! - [`mesh`]: triangle meshes loaded from OBJ and STL.
 //! - [`point_cloud`]: point clouds, read and written as PLY.
+//! - [`pose_spec`]: poses as scenario files write them (`{ xyz, rpy }`).
 //! - [`object_model`]: a known rigid object with fast signed-distance and
 //!   surface-normal queries.
 //! - [`rng`]: the seeded random-number generator every random choice uses.
@@ -21,6 +22,7 @@ pub mod mesh;
 pub mod metrics;
 pub mod object_model;
 pub mod point_cloud;
+pub mod pose_spec;
 pub mod rng;
 pub mod topology;
 

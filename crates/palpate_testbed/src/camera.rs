@@ -52,13 +52,20 @@ impl Default for DepthNoise {
     }
 }
 
-/// A pinhole depth camera: pose, intrinsics, sampling and sensor noise.
+/// Largest image width and height of the camera (pixels): every pixel is a
+/// ray cast each time the camera is read.
+pub const MAX_IMAGE_SIDE: u32 = 16_384;
+
+/// A pinhole depth camera: pose, intrinsics, sampling and sensor noise. A
+/// scenario's `[camera]` section is this struct (the pose written as
+/// `{ xyz, rpy }`).
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CameraParams {
     /// True pose of the camera in the world: optical axis +z, x right, y down.
     /// Default: at (0, 0, 1.6) m looking at (0.7, 0, 0.7) m, above and behind
     /// a table in front of the robot (set it in the scenario).
+    #[serde(with = "palpate_geometry::pose_spec::as_xyz_rpy")]
     pub world_from_camera: Pose,
     /// Focal length along x (pixels). Default 570.3 (Asus Xtion / Kinect at 640x480).
     pub fx: Real,
@@ -76,7 +83,9 @@ pub struct CameraParams {
     pub subsample: u32,
     /// Sensor noise, dropout and range.
     pub noise: DepthNoise,
-    /// Seed of the depth noise. Default 0.
+    /// Seed of the depth noise. Default 0. Not read from a file: a trial
+    /// sets it from its own seed.
+    #[serde(skip)]
     pub seed: u64,
 }
 
@@ -119,55 +128,80 @@ impl CameraParams {
         )
     }
 
-    /// Checks every value is in its domain; the error names the field.
+    /// Every value out of its domain, as `(field, what it must be)`, in
+    /// field order: the one set of rules for a camera (the scenario lists
+    /// them all, [`CameraParams::validate`] stops at the first).
+    #[must_use]
+    pub fn problems(&self) -> Vec<(&'static str, String)> {
+        let mut out = Vec::new();
+        let mut check = |field: &'static str, ok: bool, value: String, rule: &str| {
+            if !ok {
+                out.push((field, format!("{value} must be {rule}")));
+            }
+        };
+        let positive = |v: Real| v.is_finite() && v > 0.0;
+        let non_negative = |v: Real| v.is_finite() && v >= 0.0;
+        check(
+            "camera.world_from_camera",
+            palpate_geometry::math::pose_is_finite(&self.world_from_camera),
+            "the pose".into(),
+            "finite",
+        );
+        for (field, v) in [("camera.fx", self.fx), ("camera.fy", self.fy)] {
+            check(field, positive(v), v.to_string(), "finite and > 0");
+        }
+        for (field, v) in [("camera.cx", self.cx), ("camera.cy", self.cy)] {
+            check(field, non_negative(v), v.to_string(), "finite and >= 0");
+        }
+        for (field, v) in [("camera.width", self.width), ("camera.height", self.height)] {
+            check(
+                field,
+                (1..=MAX_IMAGE_SIDE).contains(&v),
+                v.to_string(),
+                "in [1, 16384] (MAX_IMAGE_SIDE)",
+            );
+        }
+        check(
+            "camera.subsample",
+            self.subsample >= 1,
+            self.subsample.to_string(),
+            "at least 1",
+        );
+        let n = &self.noise;
+        check(
+            "camera.noise.depth_noise_per_m",
+            non_negative(n.depth_noise_per_m),
+            n.depth_noise_per_m.to_string(),
+            "finite and >= 0",
+        );
+        check(
+            "camera.noise.max_incidence_rad",
+            n.max_incidence_rad > 0.0 && n.max_incidence_rad <= std::f64::consts::FRAC_PI_2,
+            n.max_incidence_rad.to_string(),
+            "in (0, pi/2]",
+        );
+        check(
+            "camera.noise.min_range_m",
+            non_negative(n.min_range_m),
+            n.min_range_m.to_string(),
+            "finite and >= 0",
+        );
+        check(
+            "camera.noise.max_range_m",
+            n.max_range_m.is_finite() && n.max_range_m > n.min_range_m,
+            n.max_range_m.to_string(),
+            "finite and > min_range_m",
+        );
+        out
+    }
+
+    /// Checks every value is in its domain ([`CameraParams::problems`]);
+    /// the error names the first field out of it.
     pub fn validate(&self) -> Result<(), TestbedError> {
-        let positive = [
-            ("camera.fx", self.fx),
-            ("camera.fy", self.fy),
-            ("camera.noise.max_range_m", self.noise.max_range_m),
-        ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(TestbedError::invalid(name, format!("{v} is not > 0")));
-            }
+        match self.problems().into_iter().next() {
+            None => Ok(()),
+            Some((field, reason)) => Err(TestbedError::invalid(field, reason)),
         }
-        let finite = [
-            ("camera.cx", self.cx),
-            ("camera.cy", self.cy),
-            (
-                "camera.noise.depth_noise_per_m",
-                self.noise.depth_noise_per_m,
-            ),
-            (
-                "camera.noise.max_incidence_rad",
-                self.noise.max_incidence_rad,
-            ),
-            ("camera.noise.min_range_m", self.noise.min_range_m),
-        ];
-        for (name, v) in finite {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(TestbedError::invalid(name, format!("{v} is not >= 0")));
-            }
-        }
-        if self.noise.min_range_m >= self.noise.max_range_m {
-            return Err(TestbedError::invalid(
-                "camera.noise.min_range_m",
-                "must be below max_range_m",
-            ));
-        }
-        if self.width == 0 || self.height == 0 || self.subsample == 0 {
-            return Err(TestbedError::invalid(
-                "camera.width/height/subsample",
-                "must be >= 1",
-            ));
-        }
-        if !palpate_geometry::math::pose_is_finite(&self.world_from_camera) {
-            return Err(TestbedError::invalid(
-                "camera.world_from_camera",
-                "pose is not finite",
-            ));
-        }
-        Ok(())
     }
 }
 

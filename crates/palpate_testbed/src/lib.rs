@@ -74,7 +74,7 @@ mod robot;
 mod sensing;
 mod testbed;
 
-pub use camera::{CameraParams, Capture, DepthNoise};
+pub use camera::{CameraParams, Capture, DepthNoise, MAX_IMAGE_SIDE};
 pub use error::TestbedError;
 pub use faults::SensingFaults;
 pub use grasp::{GraspContact, GraspOutcome, GraspReport};
