@@ -2,6 +2,7 @@
 //! strategies, studies of many trials (typed records, statistics, journal,
 //! shards), traces of trials and their figures, and the palpate binary.
 
+pub mod attempt;
 pub mod calibration;
 pub mod cli;
 pub mod expected_success;

@@ -35,9 +35,10 @@ use palpate_planner::Budget;
 use palpate_planner::reach::{
     HandGoal, InformationGain, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery, time_parameterise,
 };
-use palpate_testbed::{ExecutionReport, Testbed};
+use palpate_testbed::{ExecutionReport, GraspReport, Testbed};
 use rand::RngExt;
 
+use crate::attempt::{Attempt, AttemptError, attempt};
 use crate::calibration;
 use crate::expected_success::{SuccessModel, draw_particles};
 use crate::report::{
@@ -562,65 +563,98 @@ impl<'a> StrategyRun<'a> {
             return Ok(Next::End(StrategyEnd::NoPlan));
         };
         let duration_secs = plan.trajectory.duration_secs();
-        let report = self
-            .testbed
-            .execute(&plan.trajectory)
-            .map_err(|e| failure(TrialStep::Execute)(e.to_string()))?;
-        if let Some(tracer) = &mut self.tracer {
-            tracer.executed(world, &plan.trajectory, &report.traversed);
-        }
-        rec.plan = Some(PlanRecord {
-            path_length_rad: path_length(&plan.path),
-            duration_secs,
-            executed_secs: report.stopped_at_secs,
-            deadline_fired: plan.stats.deadline_fired,
-        });
-        rec.scoring.false_contact = report.false_contact;
-        rec.scoring.missed_chains = chain_names(world.parts(), &report.missed_chains);
-        let traversed: Vec<Vec<Real>> = report.traversed.iter().map(|(_, q)| q.clone()).collect();
-        if !report.completed {
-            rec.contacts = report
-                .touches
-                .iter()
-                .map(|t| ContactRecord {
-                    phase: ContactPhase::Approach,
-                    chain: t
-                        .chain
-                        .map_or_else(|| "base".to_owned(), |c| world.parts().name(c).to_owned()),
-                    link: t.link.clone(),
-                    point: t.point.coords.into(),
-                    normal: t.normal.into(),
-                    normal_force_n: t.normal_force_n,
-                    with_object: t.with_object,
-                })
-                .collect();
-            let object_chains = chains_with_object(
-                world.parts(),
-                report.contacts.iter().map(|c| (c.chain, c.with_object)),
-            );
-            rec.outcome = IterationOutcome::ContactOnApproach {
-                environment: report.contacts.iter().any(|c| !c.with_object),
-                object_chains: chain_names(world.parts(), &object_chains),
-            };
-            // A touch of the environment alone says nothing about the
-            // object: no update (Section IV-D).
-            if !object_chains.is_empty() {
-                self.update(rec, traversed, object_chains)?;
+        let record_plan = |rec: &mut IterationRecord, approach: &ExecutionReport| {
+            rec.plan = Some(PlanRecord {
+                path_length_rad: path_length(&plan.path),
+                duration_secs,
+                executed_secs: approach.stopped_at_secs,
+                deadline_fired: plan.stats.deadline_fired,
+            });
+            rec.scoring.false_contact = approach.false_contact;
+            rec.scoring.missed_chains = chain_names(world.parts(), &approach.missed_chains);
+        };
+        let attempted = match attempt(&mut self.testbed, &plan.trajectory, world.grasp()) {
+            Ok(attempted) => attempted,
+            Err(AttemptError::Execute(e)) => {
+                return Err(failure(TrialStep::Execute)(e.to_string()));
             }
-            self.withdraw(rec, &report, false)?;
-            self.track(rec);
-            return Ok(Next::Replan);
+            Err(AttemptError::Grasp { approach, source }) => {
+                // The approach happened: keep it in the record and the trace.
+                if let Some(tracer) = &mut self.tracer {
+                    tracer.executed(world, &plan.trajectory, &approach.traversed);
+                }
+                record_plan(rec, &approach);
+                return Err(failure(TrialStep::Grasp)(source.to_string()));
+            }
+        };
+        let approach = attempted.approach();
+        if let Some(tracer) = &mut self.tracer {
+            tracer.executed(world, &plan.trajectory, &approach.traversed);
         }
-        let grasp = self
-            .testbed
-            .close_hand(world.grasp())
-            .map_err(|e| failure(TrialStep::Grasp)(e.to_string()))?;
+        record_plan(rec, approach);
+        match attempted {
+            Attempt::Stopped(approach) => self.after_touch(rec, &approach),
+            Attempt::Closed { approach, grasp } => self.after_grasp(rec, &approach, grasp),
+        }
+    }
+
+    /// A guard stopped the approach: record the touch, update the belief
+    /// when the object was touched, withdraw.
+    fn after_touch(
+        &mut self,
+        rec: &mut IterationRecord,
+        report: &ExecutionReport,
+    ) -> Result<Next, Failure> {
+        let parts = self.world.parts();
+        rec.contacts = report
+            .touches
+            .iter()
+            .map(|t| ContactRecord {
+                phase: ContactPhase::Approach,
+                chain: t
+                    .chain
+                    .map_or_else(|| "base".to_owned(), |c| parts.name(c).to_owned()),
+                link: t.link.clone(),
+                point: t.point.coords.into(),
+                normal: t.normal.into(),
+                normal_force_n: t.normal_force_n,
+                with_object: t.with_object,
+            })
+            .collect();
+        let object_chains = chains_with_object(
+            parts,
+            report.contacts.iter().map(|c| (c.chain, c.with_object)),
+        );
+        rec.outcome = IterationOutcome::ContactOnApproach {
+            environment: report.contacts.iter().any(|c| !c.with_object),
+            object_chains: chain_names(parts, &object_chains),
+        };
+        // A touch of the environment alone says nothing about the object:
+        // no update (Section IV-D).
+        if !object_chains.is_empty() {
+            self.update(rec, traversed_configurations(report), object_chains)?;
+        }
+        self.withdraw(rec, report, false)?;
+        self.track(rec);
+        Ok(Next::Replan)
+    }
+
+    /// The approach arrived and the hand closed: record the grasp; end on
+    /// success, otherwise update the belief with the closure's contacts
+    /// and withdraw.
+    fn after_grasp(
+        &mut self,
+        rec: &mut IterationRecord,
+        report: &ExecutionReport,
+        grasp: GraspReport,
+    ) -> Result<Next, Failure> {
+        let parts = self.world.parts();
         rec.contacts = grasp
             .contacts
             .iter()
             .map(|c| ContactRecord {
                 phase: ContactPhase::Grasp,
-                chain: world.parts().name(c.chain).to_owned(),
+                chain: parts.name(c.chain).to_owned(),
                 link: c.link.clone(),
                 point: c.point.coords.into(),
                 normal: c.normal.into(),
@@ -631,24 +665,22 @@ impl<'a> StrategyRun<'a> {
         let quality = grasp.quality.map_or(0.0, |q| q.epsilon);
         self.quality = quality;
         let force_closure = grasp.quality.is_some_and(|q| q.force_closure);
-        let success = force_closure && quality >= scenario.min_grasp_quality;
-        let object_chains = chains_with_object(
-            world.parts(),
-            grasp.contacts.iter().map(|c| (c.chain, true)),
-        );
+        let success = force_closure && quality >= self.world.scenario().min_grasp_quality;
+        let object_chains =
+            chains_with_object(parts, grasp.contacts.iter().map(|c| (c.chain, true)));
         rec.outcome = IterationOutcome::Grasped {
             force_closure,
             quality,
             success,
-            object_chains: chain_names(world.parts(), &object_chains),
+            object_chains: chain_names(parts, &object_chains),
         };
         if success {
             return Ok(Next::End(StrategyEnd::Grasped));
         }
-        let mut traversed = traversed;
-        traversed.push(grasp.final_configuration.clone());
+        let mut traversed = traversed_configurations(report);
+        traversed.push(grasp.final_configuration);
         self.update(rec, traversed, object_chains)?;
-        self.withdraw(rec, &report, true)?;
+        self.withdraw(rec, report, true)?;
         self.track(rec);
         Ok(Next::Replan)
     }
@@ -998,6 +1030,11 @@ fn chains_with_object(
 /// The names of `chains`, for a record.
 fn chain_names(parts: &RobotParts, chains: &[ChainId]) -> Vec<String> {
     chains.iter().map(|&c| parts.name(c).to_owned()).collect()
+}
+
+/// The configurations an execution reached, in order.
+fn traversed_configurations(report: &ExecutionReport) -> Vec<Vec<Real>> {
+    report.traversed.iter().map(|(_, q)| q.clone()).collect()
 }
 
 /// Joint-space length of a piecewise-straight path.

@@ -13,6 +13,7 @@ use palpate_geometry::rng::{derive_seed, seeded_rng};
 use palpate_planner::reach::{HandGoal, ReachOutcome, ReachPlanner, ReachQuery};
 use rayon::prelude::*;
 
+use crate::attempt::{Attempt, attempt};
 use crate::report::{
     NominalQuality, SCHEMA_VERSION, Shard, Summary, Timing, TrialRecord, TrialsReport,
 };
@@ -57,16 +58,13 @@ fn nominal_run(world: &World, planner_seed: u64) -> f64 {
     let Ok(ReachOutcome::Planned(plan)) = outcome else {
         return 0.0;
     };
-    match testbed.execute(&plan.trajectory) {
-        Ok(report) if report.completed => {}
-        _ => return 0.0,
+    match attempt(&mut testbed, &plan.trajectory, world.grasp()) {
+        Ok(Attempt::Closed { grasp, .. }) => grasp
+            .quality
+            .filter(|q| q.force_closure)
+            .map_or(0.0, |q| q.epsilon),
+        Ok(Attempt::Stopped(_)) | Err(_) => 0.0,
     }
-    testbed
-        .close_hand(world.grasp())
-        .ok()
-        .and_then(|g| g.quality)
-        .filter(|q| q.force_closure)
-        .map_or(0.0, |q| q.epsilon)
 }
 
 /// The nominal quality over [`NOMINAL_RUNS`] planner seeds derived from the
