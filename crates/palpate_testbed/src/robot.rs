@@ -111,176 +111,20 @@ impl RobotBodies {
         world_from_base: &Pose,
         params: &TestbedParams,
     ) -> Result<Self, TestbedError> {
-        let n_links = model.link_count();
-        let joints = model.joints();
-        let gravity_scale = match params.gravity {
-            RobotGravity::Compensated => 0.0,
-            RobotGravity::Uncompensated => 1.0,
-        };
         let order = links_depth_first(&model);
-
-        // Bodies: one per link that is the root or the child of a moving joint.
-        let mut body_of_link: Vec<Option<(usize, Pose)>> = vec![None; n_links];
-        let mut body_links: Vec<usize> = Vec::new(); // the link defining each body
-        for &l in &order {
-            match model.link(LinkId(l)).parent_joint {
-                Some(j) if joints[j].kind == JointKind::Fixed => {
-                    let joint = &joints[j];
-                    let (b, body_from_parent) =
-                        body_of_link[joint.parent.0].expect("parents precede children");
-                    body_of_link[l] = Some((b, body_from_parent * joint.parent_from_joint));
-                }
-                _ => {
-                    body_of_link[l] = Some((body_links.len(), Pose::identity()));
-                    body_links.push(l);
-                }
-            }
-        }
-        let body_of_link: Vec<(usize, Pose)> = body_of_link
-            .into_iter()
-            .map(|b| b.expect("every link is reachable from the root"))
-            .collect();
-
-        // Mass properties per body, summed over its merged links.
-        let mut mprops = vec![MassProperties::default(); body_links.len()];
-        for (l, (b, body_from_link)) in body_of_link.iter().enumerate() {
-            if let Some(inertial) = &model.link(LinkId(l)).inertial {
-                let body_from_inertial = body_from_link * inertial.link_from_inertial;
-                mprops[*b] +=
-                    mass_properties(inertial.mass_kg, &body_from_inertial, &inertial.inertia);
-            }
-        }
-
-        let world_from_link = forward_kinematics(&model, world_from_base, &vec![0.0; joints.len()]);
-        let mut handles = Vec::with_capacity(body_links.len());
-        for (b, &l) in body_links.iter().enumerate() {
-            let builder = if b == 0 {
-                RigidBodyBuilder::fixed()
-            } else {
-                let mut mp = mprops[b];
-                if mp.mass() < MIN_MASS_KG {
-                    mp = MassProperties::new(
-                        vec_to_glam(&Vector3::zeros()),
-                        MIN_MASS_KG,
-                        vec_to_glam(&Vector3::repeat(MIN_INERTIA)),
-                    );
-                }
-                RigidBodyBuilder::dynamic()
-                    .additional_mass_properties(mp)
-                    .gravity_scale(gravity_scale)
-                    .can_sleep(false)
-            };
-            handles
-                .push(world.insert_body(builder.pose(pose_to_glam(&world_from_link[l])).build()));
-        }
-
-        // Colliders, massless (the inertials above carry the mass), in a
-        // group that does not collide with itself: the planner keeps the robot
-        // free of self-collision, and contacts between its own links would
-        // only add internal forces.
-        let groups = InteractionGroups::new(ROBOT_GROUP, !ROBOT_GROUP, InteractionTestMode::And);
-        let mut colliders = Vec::new();
-        for (l, (b, body_from_link)) in body_of_link.iter().enumerate() {
-            let shapes = model.link_parry_shapes(LinkId(l))?;
-            for c in shapes {
-                let body_from_shape = body_from_link * c.link_from_shape * c.shape_from_parry;
-                let collider = ColliderBuilder::new(c.shape)
-                    .position(pose_to_glam(&body_from_shape))
-                    .density(0.0)
-                    .friction(params.friction)
-                    .collision_groups(groups)
-                    .build();
-                colliders.push((world.insert_collider(collider, Some(handles[*b])), l));
-            }
-        }
-
-        // Impulse joints, parents first (the solver order follows insertion).
-        let mut joint_bodies = vec![None; joints.len()];
-        for &l in order.iter().rev() {
-            let Some(j) = model.link(LinkId(l)).parent_joint else {
-                continue;
-            };
-            let joint = &joints[j];
-            if joint.kind == JointKind::Fixed {
-                continue;
-            }
-            let (pb, body_from_parent) = &body_of_link[joint.parent.0];
-            let frame = Pose::from_parts(Vector3::zeros().into(), x_onto(&joint.axis));
-            let parent_from_frame = body_from_parent * joint.parent_from_joint * frame;
-            let axis = motor_axis(joint.kind);
-            let locked = match joint.kind {
-                JointKind::Prismatic => JointAxesMask::LOCKED_PRISMATIC_AXES,
-                _ => JointAxesMask::LOCKED_REVOLUTE_AXES,
-            };
-            let mut data: GenericJoint = GenericJointBuilder::new(locked)
-                .local_frame1(pose_to_glam(&parent_from_frame))
-                .local_frame2(pose_to_glam(&frame))
-                .contacts_enabled(false)
-                .build();
-            if matches!(joint.kind, JointKind::Revolute | JointKind::Prismatic) {
-                data.set_limits(axis, [joint.limits.lower, joint.limits.upper]);
-            }
-            data.set_motor_model(axis, MotorModel::ForceBased);
-            let (parent, child) = (handles[*pb], handles[body_of_link[l].0]);
-            let handle = world.impulse_joints.insert(parent, child, data, true);
-            joint_bodies[j] = Some(JointBodies {
-                handle,
-                parent,
-                child,
-                parent_from_frame,
-                child_from_frame: frame,
-            });
-        }
-
-        // Actuated joints: motors with their chain's gains and guard.
-        let mut actuated = Vec::with_capacity(model.dof());
-        let mut actuated_index = vec![None; joints.len()];
-        for (j, joint) in joints.iter().enumerate() {
-            let JointMotion::Actuated { index } = joint.motion else {
-                continue;
-            };
-            let chain = parts.chain_of_joint(index);
-            let part = parts.part(chain);
-            let (mut gains, guard_nm) = match part.role {
-                ChainRole::Torso => (params.torso_gains, params.torso_torque_guard_nm),
-                ChainRole::Arm => (params.arm_gains, params.arm_torque_guard_nm),
-                // A palm chain has no actuated joint (RobotParts checks it).
-                ChainRole::Finger | ChainRole::Palm => {
-                    (params.finger_gains, params.finger_torque_guard_nm)
-                }
-            };
-            let guard_nm = if part.guarded {
-                guard_nm
-            } else {
-                Real::INFINITY
-            };
-            // A joint without a URDF effort (0 or none) keeps its group's limit.
-            let effort = joint.limits.effort;
-            if effort > 0.0 {
-                gains.max_torque_nm = gains.max_torque_nm.min(effort);
-            }
-            debug_assert_eq!(index, actuated.len(), "q follows document order");
-            actuated_index[j] = Some(index);
-            actuated.push(Actuated {
-                joint: j,
-                chain,
-                group: part.role,
-                gains,
-                guard_nm,
-            });
-        }
-
-        let mut ancestors = vec![Vec::new(); n_links];
-        for (l, list) in ancestors.iter_mut().enumerate() {
-            let mut link = LinkId(l);
-            while let Some(j) = model.link(link).parent_joint {
-                if joints[j].kind != JointKind::Fixed {
-                    list.push(j);
-                }
-                link = joints[j].parent;
-            }
-        }
-
+        let (body_of_link, body_links) = body_layout(&model, &order);
+        let handles = insert_bodies(
+            world,
+            &model,
+            world_from_base,
+            &body_of_link,
+            &body_links,
+            params,
+        );
+        let colliders = insert_colliders(world, &model, &body_of_link, &handles, params.friction)?;
+        let joint_bodies = insert_joints(world, &model, &order, &body_of_link, &handles);
+        let (actuated, actuated_index) = actuated_joints(&model, &parts, params);
+        let ancestors = moving_ancestors(&model);
         let link_body = body_of_link
             .iter()
             .map(|(b, body_from_link)| (handles[*b], *body_from_link))
@@ -451,6 +295,225 @@ fn motor_axis(kind: JointKind) -> JointAxis {
     } else {
         JointAxis::AngX
     }
+}
+
+/// One rigid body per link that is the root or the child of a moving joint;
+/// links behind fixed joints are merged into their parent's body. Returns,
+/// per link, its body and the link's pose in the body, and per body the link
+/// defining it (bodies in `order`, parents first).
+fn body_layout(model: &Model, order: &[usize]) -> (Vec<(usize, Pose)>, Vec<usize>) {
+    let joints = model.joints();
+    let mut body_of_link: Vec<Option<(usize, Pose)>> = vec![None; model.link_count()];
+    let mut body_links: Vec<usize> = Vec::new();
+    for &l in order {
+        match model.link(LinkId(l)).parent_joint {
+            Some(j) if joints[j].kind == JointKind::Fixed => {
+                let joint = &joints[j];
+                let (b, body_from_parent) =
+                    body_of_link[joint.parent.0].expect("parents precede children");
+                body_of_link[l] = Some((b, body_from_parent * joint.parent_from_joint));
+            }
+            _ => {
+                body_of_link[l] = Some((body_links.len(), Pose::identity()));
+                body_links.push(l);
+            }
+        }
+    }
+    let body_of_link = body_of_link
+        .into_iter()
+        .map(|b| b.expect("every link is reachable from the root"))
+        .collect();
+    (body_of_link, body_links)
+}
+
+/// Inserts the bodies at q = 0, each with the mass properties of its merged
+/// links (the root fixed, the others dynamic and never asleep).
+fn insert_bodies(
+    world: &mut PhysicsWorld,
+    model: &Model,
+    world_from_base: &Pose,
+    body_of_link: &[(usize, Pose)],
+    body_links: &[usize],
+    params: &TestbedParams,
+) -> Vec<RigidBodyHandle> {
+    let gravity_scale = match params.gravity {
+        RobotGravity::Compensated => 0.0,
+        RobotGravity::Uncompensated => 1.0,
+    };
+    let mut mprops = vec![MassProperties::default(); body_links.len()];
+    for (l, (b, body_from_link)) in body_of_link.iter().enumerate() {
+        if let Some(inertial) = &model.link(LinkId(l)).inertial {
+            let body_from_inertial = body_from_link * inertial.link_from_inertial;
+            mprops[*b] += mass_properties(inertial.mass_kg, &body_from_inertial, &inertial.inertia);
+        }
+    }
+    let world_from_link =
+        forward_kinematics(model, world_from_base, &vec![0.0; model.joints().len()]);
+    let mut handles = Vec::with_capacity(body_links.len());
+    for (b, &l) in body_links.iter().enumerate() {
+        let builder = if b == 0 {
+            RigidBodyBuilder::fixed()
+        } else {
+            let mut mp = mprops[b];
+            if mp.mass() < MIN_MASS_KG {
+                mp = MassProperties::new(
+                    vec_to_glam(&Vector3::zeros()),
+                    MIN_MASS_KG,
+                    vec_to_glam(&Vector3::repeat(MIN_INERTIA)),
+                );
+            }
+            RigidBodyBuilder::dynamic()
+                .additional_mass_properties(mp)
+                .gravity_scale(gravity_scale)
+                .can_sleep(false)
+        };
+        handles.push(world.insert_body(builder.pose(pose_to_glam(&world_from_link[l])).build()));
+    }
+    handles
+}
+
+/// Inserts every link's collision shapes, massless (the inertials carry the
+/// mass), in a group that does not collide with itself: the planner keeps
+/// the robot free of self-collision, and contacts between its own links
+/// would only add internal forces. Returns each collider with its link.
+fn insert_colliders(
+    world: &mut PhysicsWorld,
+    model: &Model,
+    body_of_link: &[(usize, Pose)],
+    handles: &[RigidBodyHandle],
+    friction: Real,
+) -> Result<Vec<(ColliderHandle, usize)>, TestbedError> {
+    let groups = InteractionGroups::new(ROBOT_GROUP, !ROBOT_GROUP, InteractionTestMode::And);
+    let mut colliders = Vec::new();
+    for (l, (b, body_from_link)) in body_of_link.iter().enumerate() {
+        for c in model.link_parry_shapes(LinkId(l))? {
+            let body_from_shape = body_from_link * c.link_from_shape * c.shape_from_parry;
+            let collider = ColliderBuilder::new(c.shape)
+                .position(pose_to_glam(&body_from_shape))
+                .density(0.0)
+                .friction(friction)
+                .collision_groups(groups)
+                .build();
+            colliders.push((world.insert_collider(collider, Some(handles[*b])), l));
+        }
+    }
+    Ok(colliders)
+}
+
+/// Inserts an impulse joint (with a force-based motor and the URDF's limits)
+/// for every moving joint, parents first: the solver order follows
+/// insertion. Returns, per joint, its bodies and frames.
+fn insert_joints(
+    world: &mut PhysicsWorld,
+    model: &Model,
+    order: &[usize],
+    body_of_link: &[(usize, Pose)],
+    handles: &[RigidBodyHandle],
+) -> Vec<Option<JointBodies>> {
+    let joints = model.joints();
+    let mut joint_bodies = vec![None; joints.len()];
+    for &l in order.iter().rev() {
+        let Some(j) = model.link(LinkId(l)).parent_joint else {
+            continue;
+        };
+        let joint = &joints[j];
+        if joint.kind == JointKind::Fixed {
+            continue;
+        }
+        let (pb, body_from_parent) = &body_of_link[joint.parent.0];
+        let frame = Pose::from_parts(Vector3::zeros().into(), x_onto(&joint.axis));
+        let parent_from_frame = body_from_parent * joint.parent_from_joint * frame;
+        let axis = motor_axis(joint.kind);
+        let locked = match joint.kind {
+            JointKind::Prismatic => JointAxesMask::LOCKED_PRISMATIC_AXES,
+            _ => JointAxesMask::LOCKED_REVOLUTE_AXES,
+        };
+        let mut data: GenericJoint = GenericJointBuilder::new(locked)
+            .local_frame1(pose_to_glam(&parent_from_frame))
+            .local_frame2(pose_to_glam(&frame))
+            .contacts_enabled(false)
+            .build();
+        if matches!(joint.kind, JointKind::Revolute | JointKind::Prismatic) {
+            data.set_limits(axis, [joint.limits.lower, joint.limits.upper]);
+        }
+        data.set_motor_model(axis, MotorModel::ForceBased);
+        let (parent, child) = (handles[*pb], handles[body_of_link[l].0]);
+        let handle = world.impulse_joints.insert(parent, child, data, true);
+        joint_bodies[j] = Some(JointBodies {
+            handle,
+            parent,
+            child,
+            parent_from_frame,
+            child_from_frame: frame,
+        });
+    }
+    joint_bodies
+}
+
+/// The actuated joints in configuration order, each with its chain's gains
+/// and guard (the torque limit clipped to the URDF effort), and per joint
+/// its index among them.
+fn actuated_joints(
+    model: &Model,
+    parts: &RobotParts,
+    params: &TestbedParams,
+) -> (Vec<Actuated>, Vec<Option<usize>>) {
+    let joints = model.joints();
+    let mut actuated = Vec::with_capacity(model.dof());
+    let mut actuated_index = vec![None; joints.len()];
+    for (j, joint) in joints.iter().enumerate() {
+        let JointMotion::Actuated { index } = joint.motion else {
+            continue;
+        };
+        let chain = parts.chain_of_joint(index);
+        let part = parts.part(chain);
+        let (mut gains, guard_nm) = match part.role {
+            ChainRole::Torso => (params.torso_gains, params.torso_torque_guard_nm),
+            ChainRole::Arm => (params.arm_gains, params.arm_torque_guard_nm),
+            // A palm chain has no actuated joint (RobotParts checks it).
+            ChainRole::Finger | ChainRole::Palm => {
+                (params.finger_gains, params.finger_torque_guard_nm)
+            }
+        };
+        let guard_nm = if part.guarded {
+            guard_nm
+        } else {
+            Real::INFINITY
+        };
+        // A joint without a URDF effort (0 or none) keeps its group's limit.
+        let effort = joint.limits.effort;
+        if effort > 0.0 {
+            gains.max_torque_nm = gains.max_torque_nm.min(effort);
+        }
+        debug_assert_eq!(index, actuated.len(), "q follows document order");
+        actuated_index[j] = Some(index);
+        actuated.push(Actuated {
+            joint: j,
+            chain,
+            group: part.role,
+            gains,
+            guard_nm,
+        });
+    }
+    (actuated, actuated_index)
+}
+
+/// For each link: the moving joints between it and the root, nearest first.
+fn moving_ancestors(model: &Model) -> Vec<Vec<usize>> {
+    let joints = model.joints();
+    (0..model.link_count())
+        .map(|l| {
+            let mut list = Vec::new();
+            let mut link = LinkId(l);
+            while let Some(j) = model.link(link).parent_joint {
+                if joints[j].kind != JointKind::Fixed {
+                    list.push(j);
+                }
+                link = joints[j].parent;
+            }
+            list
+        })
+        .collect()
 }
 
 /// Link indices ordered so that every parent precedes its children: depth
