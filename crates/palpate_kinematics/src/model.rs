@@ -215,129 +215,15 @@ impl Model {
         let mut warnings = Vec::new();
         let scan = check_elements(&file, &elements, &mut warnings)?;
 
-        let mut links = Vec::with_capacity(robot.links.len());
-        let mut link_by_name = HashMap::new();
-        let mut raw = Vec::with_capacity(robot.links.len());
-        for (i, l) in robot.links.iter().enumerate() {
-            if link_by_name.insert(l.name.clone(), LinkId(i)).is_some() {
-                return Err(KinematicsError::Link {
-                    file,
-                    link: l.name.clone(),
-                    reason: "defined twice".into(),
-                });
-            }
-            links.push(Link {
-                name: l.name.clone(),
-                parent_joint: None,
-                inertial: read_inertial(&file, &l.name, &l.inertial)?,
-            });
-            let shapes = l
-                .collision
-                .iter()
-                .map(|c| raw_collision(&file, &l.name, c))
-                .collect::<Result<Vec<_>, _>>()?;
-            raw.push(shapes);
-        }
-        if links.is_empty() {
-            return Err(parse_err("the robot has no links".into()));
-        }
-
-        let mut joints = Vec::with_capacity(robot.joints.len());
-        let mut joint_by_name = HashMap::new();
-        let mut mimics = Vec::new();
-        for (ji, j) in robot.joints.iter().enumerate() {
-            let jerr = |reason: String| KinematicsError::Joint {
-                file: file.clone(),
-                joint: j.name.clone(),
-                reason,
-            };
-            if joint_by_name.insert(j.name.clone(), ji).is_some() {
-                return Err(jerr("defined twice".into()));
-            }
-            let kind = match j.joint_type {
-                urdf_rs::JointType::Revolute => JointKind::Revolute,
-                urdf_rs::JointType::Continuous => JointKind::Continuous,
-                urdf_rs::JointType::Prismatic => JointKind::Prismatic,
-                urdf_rs::JointType::Fixed => JointKind::Fixed,
-                ref other => {
-                    return Err(KinematicsError::Unsupported {
-                        file,
-                        element: format!("joint name=\"{}\"", j.name),
-                        reason: format!(
-                            "joint type {other:?} is not supported (only revolute, continuous, \
-                             prismatic and fixed)"
-                        ),
-                    });
-                }
-            };
-            let find = |role: &str, name: &str| {
-                link_by_name
-                    .get(name)
-                    .copied()
-                    .ok_or_else(|| jerr(format!("unknown {role} link `{name}`")))
-            };
-            let parent = find("parent", &j.parent.link)?;
-            let child = find("child", &j.child.link)?;
-            if parent == child {
-                return Err(jerr("parent and child are the same link".into()));
-            }
-            if let Some(other) = links[child.0].parent_joint {
-                return Err(KinematicsError::Link {
-                    file,
-                    link: links[child.0].name.clone(),
-                    reason: format!(
-                        "has two parent joints, `{}` and `{}`",
-                        robot.joints[other].name, j.name
-                    ),
-                });
-            }
-            links[child.0].parent_joint = Some(ji);
-
-            let (xyz, rpy) = (j.origin.xyz.0, j.origin.rpy.0);
-            if xyz.iter().chain(rpy.iter()).any(|v| !v.is_finite()) {
-                return Err(jerr("<origin> has a non-finite value".into()));
-            }
-            let parent_from_joint = pose_from_xyz_rpy(xyz, rpy);
-            let axis = if kind == JointKind::Fixed {
-                Vector3::x()
-            } else {
-                let a = Vector3::from(j.axis.xyz.0);
-                let norm = a.norm();
-                if !norm.is_finite() || norm < 1e-12 {
-                    return Err(jerr(format!(
-                        "<axis xyz> must be a non-zero finite vector, got {:?}",
-                        j.axis.xyz.0
-                    )));
-                }
-                a / norm
-            };
-            let limits =
-                joint_limits(kind, j, scan.joints_with_limit.contains(&j.name)).map_err(jerr)?;
-            if kind != JointKind::Fixed && limits.lower == limits.upper {
-                warnings.push(LoadWarning {
-                    element: format!("joint \"{}\" <limit>", j.name),
-                    message: "lower equals upper: the joint cannot move".into(),
-                });
-            }
-            match (&j.mimic, kind) {
-                (Some(m), JointKind::Fixed) => warnings.push(LoadWarning {
-                    element: format!("joint \"{}\" <mimic>", j.name),
-                    message: format!("ignored on a fixed joint (leader `{}`)", m.joint),
-                }),
-                (Some(m), _) => mimics.push((ji, m.clone())),
-                (None, _) => {}
-            }
-            joints.push(Joint {
-                name: j.name.clone(),
-                kind,
-                parent,
-                child,
-                parent_from_joint,
-                axis,
-                motion: JointMotion::Fixed,
-                limits,
-            });
-        }
+        let (mut links, link_by_name, raw) = read_links(&file, &robot)?;
+        let (mut joints, joint_by_name, mimics) = read_joints(
+            &file,
+            &robot,
+            &mut links,
+            &link_by_name,
+            &scan,
+            &mut warnings,
+        )?;
 
         let root = find_root(&file, &links)?;
         let fk_order = topological_order(&file, &links, &joints, root)?;
@@ -556,6 +442,163 @@ impl Model {
             .map(|shape| shape.to_parry(&self.source, name))
             .collect()
     }
+}
+
+/// The links in document order, with their names and raw collisions.
+type ReadLinks = (Vec<Link>, HashMap<String, LinkId>, Vec<Vec<RawCollision>>);
+
+/// Reads the `<link>`s: names unique, inertials and collision numbers
+/// checked, at least one link.
+fn read_links(file: &str, robot: &urdf_rs::Robot) -> Result<ReadLinks, KinematicsError> {
+    let parse_err = |reason: String| KinematicsError::Parse {
+        file: file.to_owned(),
+        reason,
+    };
+    let mut links = Vec::with_capacity(robot.links.len());
+    let mut link_by_name = HashMap::new();
+    let mut raw = Vec::with_capacity(robot.links.len());
+    for (i, l) in robot.links.iter().enumerate() {
+        if link_by_name.insert(l.name.clone(), LinkId(i)).is_some() {
+            return Err(KinematicsError::Link {
+                file: file.to_owned(),
+                link: l.name.clone(),
+                reason: "defined twice".into(),
+            });
+        }
+        links.push(Link {
+            name: l.name.clone(),
+            parent_joint: None,
+            inertial: read_inertial(file, &l.name, &l.inertial)?,
+        });
+        let shapes = l
+            .collision
+            .iter()
+            .map(|c| raw_collision(file, &l.name, c))
+            .collect::<Result<Vec<_>, _>>()?;
+        raw.push(shapes);
+    }
+    if links.is_empty() {
+        return Err(parse_err("the robot has no links".into()));
+    }
+    Ok((links, link_by_name, raw))
+}
+
+/// The joints in document order (all [`JointMotion::Fixed`] until the
+/// configuration is laid out), with their names and mimic tags.
+type ReadJoints = (
+    Vec<Joint>,
+    HashMap<String, usize>,
+    Vec<(usize, urdf_rs::Mimic)>,
+);
+
+/// Reads the `<joint>`s: kinds, known and distinct parent and child links (a
+/// link's parent joint recorded in `links`), finite origins, non-zero axes,
+/// limits; warnings for what is ignored.
+fn read_joints(
+    file: &str,
+    robot: &urdf_rs::Robot,
+    links: &mut [Link],
+    link_by_name: &HashMap<String, LinkId>,
+    scan: &ScanFacts,
+    warnings: &mut Vec<LoadWarning>,
+) -> Result<ReadJoints, KinematicsError> {
+    let mut joints = Vec::with_capacity(robot.joints.len());
+    let mut joint_by_name = HashMap::new();
+    let mut mimics = Vec::new();
+    for (ji, j) in robot.joints.iter().enumerate() {
+        let jerr = |reason: String| KinematicsError::Joint {
+            file: file.to_owned(),
+            joint: j.name.clone(),
+            reason,
+        };
+        if joint_by_name.insert(j.name.clone(), ji).is_some() {
+            return Err(jerr("defined twice".into()));
+        }
+        let kind = match j.joint_type {
+            urdf_rs::JointType::Revolute => JointKind::Revolute,
+            urdf_rs::JointType::Continuous => JointKind::Continuous,
+            urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+            urdf_rs::JointType::Fixed => JointKind::Fixed,
+            ref other => {
+                return Err(KinematicsError::Unsupported {
+                    file: file.to_owned(),
+                    element: format!("joint name=\"{}\"", j.name),
+                    reason: format!(
+                        "joint type {other:?} is not supported (only revolute, continuous, \
+                         prismatic and fixed)"
+                    ),
+                });
+            }
+        };
+        let find = |role: &str, name: &str| {
+            link_by_name
+                .get(name)
+                .copied()
+                .ok_or_else(|| jerr(format!("unknown {role} link `{name}`")))
+        };
+        let parent = find("parent", &j.parent.link)?;
+        let child = find("child", &j.child.link)?;
+        if parent == child {
+            return Err(jerr("parent and child are the same link".into()));
+        }
+        if let Some(other) = links[child.0].parent_joint {
+            return Err(KinematicsError::Link {
+                file: file.to_owned(),
+                link: links[child.0].name.clone(),
+                reason: format!(
+                    "has two parent joints, `{}` and `{}`",
+                    robot.joints[other].name, j.name
+                ),
+            });
+        }
+        links[child.0].parent_joint = Some(ji);
+
+        let (xyz, rpy) = (j.origin.xyz.0, j.origin.rpy.0);
+        if xyz.iter().chain(rpy.iter()).any(|v| !v.is_finite()) {
+            return Err(jerr("<origin> has a non-finite value".into()));
+        }
+        let parent_from_joint = pose_from_xyz_rpy(xyz, rpy);
+        let axis = if kind == JointKind::Fixed {
+            Vector3::x()
+        } else {
+            let a = Vector3::from(j.axis.xyz.0);
+            let norm = a.norm();
+            if !norm.is_finite() || norm < 1e-12 {
+                return Err(jerr(format!(
+                    "<axis xyz> must be a non-zero finite vector, got {:?}",
+                    j.axis.xyz.0
+                )));
+            }
+            a / norm
+        };
+        let limits =
+            joint_limits(kind, j, scan.joints_with_limit.contains(&j.name)).map_err(jerr)?;
+        if kind != JointKind::Fixed && limits.lower == limits.upper {
+            warnings.push(LoadWarning {
+                element: format!("joint \"{}\" <limit>", j.name),
+                message: "lower equals upper: the joint cannot move".into(),
+            });
+        }
+        match (&j.mimic, kind) {
+            (Some(m), JointKind::Fixed) => warnings.push(LoadWarning {
+                element: format!("joint \"{}\" <mimic>", j.name),
+                message: format!("ignored on a fixed joint (leader `{}`)", m.joint),
+            }),
+            (Some(m), _) => mimics.push((ji, m.clone())),
+            (None, _) => {}
+        }
+        joints.push(Joint {
+            name: j.name.clone(),
+            kind,
+            parent,
+            child,
+            parent_from_joint,
+            axis,
+            motion: JointMotion::Fixed,
+            limits,
+        });
+    }
+    Ok((joints, joint_by_name, mimics))
 }
 
 /// What the pre-scan learnt that urdf-rs does not tell.
