@@ -217,147 +217,42 @@ fn prepare<'a>(
     if evidence.traversed.is_empty() {
         return Err(BeliefError::NoConfigurations);
     }
-    let mut contacted_groups = Vec::new();
-    for &group in &evidence.contacts {
-        let parts = robot.parts.parts();
-        if !parts.get(group.0).is_some_and(|p| p.contact) {
-            return Err(BeliefError::UnknownChain {
-                chain: group.0,
-                known: parts
-                    .iter()
-                    .filter(|p| p.contact)
-                    .map(|p| p.name.clone())
-                    .collect(),
-            });
-        }
-        if !contacted_groups.contains(&group) {
-            contacted_groups.push(group);
-        }
-    }
-
-    // Forward kinematics of every traversed configuration: the world poses
-    // of the sensor pads and of the links with collision geometry.
-    let model = &robot.model;
-    let mut fk = model.new_scratch();
-    let mut pads = Vec::with_capacity(evidence.traversed.len());
-    let mut link_poses = Vec::with_capacity(evidence.traversed.len());
-    let mut markers = Vec::with_capacity(evidence.traversed.len());
-    for (index, q) in evidence.traversed.iter().enumerate() {
-        model
-            .forward_kinematics(q, &mut fk)
-            .map_err(|source| BeliefError::Configuration { index, source })?;
-        let p: Vec<Pose> = robot
-            .robot_sensors
-            .iter()
-            .map(|s| *fk.world_from_link(s.link))
-            .collect();
-        let l: Vec<Pose> = robot
-            .links
-            .iter()
-            .map(|l| *fk.world_from_link(l.link))
-            .collect();
-        let mut m: Vec<Point3<f64>> = p.iter().map(|t| t.translation.vector.into()).collect();
-        m.extend(
-            l.iter()
-                .zip(&robot.links)
-                .map(|(t, link)| t * link.samples.centre),
-        );
-        pads.push(p);
-        link_poses.push(l);
-        markers.push(m);
-    }
+    let contacted_groups = contacted_chains(evidence, robot)?;
+    let poses = TraversedPoses::new(evidence, robot)?;
     let stop = evidence.traversed.len() - 1;
     let reading_configs = select_configurations(
-        &markers,
+        &poses.markers,
         params.update_spacing_m,
         params.update_max_configurations,
     );
-    let sweep_configs = select_configurations(&markers, params.sweep_spacing_m, usize::MAX);
+    let sweep_configs = select_configurations(&poses.markers, params.sweep_spacing_m, usize::MAX);
 
     // The sphere holding every particle's object: readings and links outside
     // it (inflated by their reach) cannot matter to any particle.
     let object = contact_model.object().as_ref();
-    let centroids: Vec<Point3<f64>> = belief
-        .poses()
-        .iter()
-        .map(|p| p * object.centroid())
-        .collect();
-    let centre = Point3::from(
-        centroids.iter().map(|c| c.coords).sum::<Vector3<f64>>() / centroids.len() as f64,
-    );
-    let spread = centroids
-        .iter()
-        .map(|c| (c - centre).norm())
-        .fold(0.0, f64::max);
-    let reach = spread + object.bounding_radius();
+    let (centre, reach) = particle_reach(belief, object);
     let d_max = contact_model.params().d_max_m;
-    let touching = |k: usize| {
-        robot.links[k]
-            .group
-            .is_some_and(|g| contacted_groups.contains(&g))
-    };
-
-    let mut readings = Vec::new();
-    let mut shared = ParticleScore::default();
-    for &c in &reading_configs {
-        for (s, sensor) in robot.robot_sensors.iter().enumerate() {
-            let contacted = c == stop && contacted_groups.contains(&sensor.group);
-            let pad = pads[c][s];
-            let near = (pad.translation.vector - centre.coords).norm() <= reach + d_max;
-            if near {
-                readings.push(Reading {
-                    world_from_pad: pad,
-                    contacted,
-                });
-            } else if contacted {
-                // h = 0 for every particle: the floor, for all alike.
-                shared.log_likelihood += params.likelihood_floor.ln();
-                shared.contradictions += 1;
-            }
-            // A far non-contacted sensor has 1 - h = 1: nothing to add.
-        }
-    }
-
-    let mut occupancy =
-        SweptOccupancy::new(centre, reach + params.sweep_voxel_m, params.sweep_voxel_m);
-    for &c in &sweep_configs {
-        let mut shapes = Vec::new();
-        for (k, link) in robot.links.iter().enumerate() {
-            let world_from_link = &link_poses[c][k];
-            let world_centre = world_from_link * link.samples.centre;
-            if (world_centre - centre).norm() > reach + link.samples.radius {
-                continue;
-            }
-            let tolerance = if c == stop && touching(k) {
-                params.contact_penetration_tolerance_m
-            } else {
-                params.penetration_tolerance_m
-            };
-            shapes.extend(
-                link.shapes
-                    .iter()
-                    .map(|shape| PlacedShape::new(world_from_link, shape, tolerance)),
-            );
-        }
-        occupancy.add_configuration(c, &shapes);
-    }
-
-    occupancy.finish();
-
+    let near_pad = |pad: &Pose| (pad.translation.vector - centre.coords).norm() <= reach + d_max;
+    let (readings, shared) = readings_at(
+        &reading_configs,
+        stop,
+        &contacted_groups,
+        robot,
+        &poses.pads,
+        near_pad,
+        params,
+    );
+    let occupancy = swept_occupancy(
+        &sweep_configs,
+        stop,
+        &contacted_groups,
+        robot,
+        &poses.links,
+        (centre, reach),
+        params,
+    );
     let touch = if params.touch_tolerance_m >= 0.0 {
-        contacted_groups
-            .iter()
-            .map(|&g| {
-                let points = (0..robot.links.len())
-                    .filter(|&k| robot.links[k].group == Some(g))
-                    .flat_map(|k| {
-                        let pose = link_poses[stop][k];
-                        robot.links[k].samples.points.iter().map(move |p| pose * p)
-                    })
-                    .collect();
-                Clusters::new(points, TOUCH_CLUSTER_M)
-            })
-            .collect()
+        touch_clusters(&contacted_groups, robot, &poses.links[stop])
     } else {
         Vec::new()
     };
@@ -392,6 +287,204 @@ fn prepare<'a>(
             },
         },
     })
+}
+
+/// The chains the evidence reports, each once, in report order; an error
+/// for a chain that is not one of the robot's contact chains.
+fn contacted_chains(
+    evidence: &Evidence,
+    robot: &ObservedRobot,
+) -> Result<Vec<ChainId>, BeliefError> {
+    let parts = robot.parts.parts();
+    let mut contacted = Vec::new();
+    for &group in &evidence.contacts {
+        if !parts.get(group.0).is_some_and(|p| p.contact) {
+            return Err(BeliefError::UnknownChain {
+                chain: group.0,
+                known: parts
+                    .iter()
+                    .filter(|p| p.contact)
+                    .map(|p| p.name.clone())
+                    .collect(),
+            });
+        }
+        if !contacted.contains(&group) {
+            contacted.push(group);
+        }
+    }
+    Ok(contacted)
+}
+
+/// Forward kinematics of every traversed configuration: the world poses of
+/// the sensor pads and of the links with collision geometry, and the points
+/// whose motion picks the configurations used.
+struct TraversedPoses {
+    /// Per configuration, per sensor: `world_from_pad`.
+    pads: Vec<Vec<Pose>>,
+    /// Per configuration, per sampled link: `world_from_link`.
+    links: Vec<Vec<Pose>>,
+    /// Per configuration: the pads' origins and the links' sample centres.
+    markers: Vec<Vec<Point3<f64>>>,
+}
+
+impl TraversedPoses {
+    fn new(evidence: &Evidence, robot: &ObservedRobot) -> Result<Self, BeliefError> {
+        let model = &robot.model;
+        let mut fk = model.new_scratch();
+        let n = evidence.traversed.len();
+        let (mut pads, mut links, mut markers) = (
+            Vec::with_capacity(n),
+            Vec::with_capacity(n),
+            Vec::with_capacity(n),
+        );
+        for (index, q) in evidence.traversed.iter().enumerate() {
+            model
+                .forward_kinematics(q, &mut fk)
+                .map_err(|source| BeliefError::Configuration { index, source })?;
+            let p: Vec<Pose> = robot
+                .robot_sensors
+                .iter()
+                .map(|s| *fk.world_from_link(s.link))
+                .collect();
+            let l: Vec<Pose> = robot
+                .links
+                .iter()
+                .map(|l| *fk.world_from_link(l.link))
+                .collect();
+            let mut m: Vec<Point3<f64>> = p.iter().map(|t| t.translation.vector.into()).collect();
+            m.extend(
+                l.iter()
+                    .zip(&robot.links)
+                    .map(|(t, link)| t * link.samples.centre),
+            );
+            pads.push(p);
+            links.push(l);
+            markers.push(m);
+        }
+        Ok(Self {
+            pads,
+            links,
+            markers,
+        })
+    }
+}
+
+/// The centre of the particles' object centroids and the radius of a ball
+/// about it holding every particle's object.
+fn particle_reach(belief: &Belief, object: &ObjectModel) -> (Point3<f64>, f64) {
+    let centroids: Vec<Point3<f64>> = belief
+        .poses()
+        .iter()
+        .map(|p| p * object.centroid())
+        .collect();
+    let centre = Point3::from(
+        centroids.iter().map(|c| c.coords).sum::<Vector3<f64>>() / centroids.len() as f64,
+    );
+    let spread = centroids
+        .iter()
+        .map(|c| (c - centre).norm())
+        .fold(0.0, f64::max);
+    (centre, spread + object.bounding_radius())
+}
+
+/// The sensor readings that can matter for some particle (`near_pad`), and
+/// the score every particle shares: a contacted sensor out of every
+/// particle's reach reads the floor for all alike.
+fn readings_at(
+    configs: &[usize],
+    stop: usize,
+    contacted_groups: &[ChainId],
+    robot: &ObservedRobot,
+    pads: &[Vec<Pose>],
+    near_pad: impl Fn(&Pose) -> bool,
+    params: &BeliefParams,
+) -> (Vec<Reading>, ParticleScore) {
+    let mut readings = Vec::new();
+    let mut shared = ParticleScore::default();
+    for &c in configs {
+        for (s, sensor) in robot.robot_sensors.iter().enumerate() {
+            let contacted = c == stop && contacted_groups.contains(&sensor.group);
+            let pad = pads[c][s];
+            if near_pad(&pad) {
+                readings.push(Reading {
+                    world_from_pad: pad,
+                    contacted,
+                });
+            } else if contacted {
+                // h = 0 for every particle: the floor, for all alike.
+                shared.log_likelihood += params.likelihood_floor.ln();
+                shared.contradictions += 1;
+            }
+            // A far non-contacted sensor has 1 - h = 1: nothing to add.
+        }
+    }
+    (readings, shared)
+}
+
+/// The volume the links swept through over `configs`, within the ball
+/// `(centre, reach)`; the links of a contacted chain at the stop get the
+/// contact's penetration tolerance.
+fn swept_occupancy(
+    configs: &[usize],
+    stop: usize,
+    contacted_groups: &[ChainId],
+    robot: &ObservedRobot,
+    link_poses: &[Vec<Pose>],
+    (centre, reach): (Point3<f64>, f64),
+    params: &BeliefParams,
+) -> SweptOccupancy {
+    let touching = |k: usize| {
+        robot.links[k]
+            .group
+            .is_some_and(|g| contacted_groups.contains(&g))
+    };
+    let mut occupancy =
+        SweptOccupancy::new(centre, reach + params.sweep_voxel_m, params.sweep_voxel_m);
+    for &c in configs {
+        let mut shapes = Vec::new();
+        for (k, link) in robot.links.iter().enumerate() {
+            let world_from_link = &link_poses[c][k];
+            let world_centre = world_from_link * link.samples.centre;
+            if (world_centre - centre).norm() > reach + link.samples.radius {
+                continue;
+            }
+            let tolerance = if c == stop && touching(k) {
+                params.contact_penetration_tolerance_m
+            } else {
+                params.penetration_tolerance_m
+            };
+            shapes.extend(
+                link.shapes
+                    .iter()
+                    .map(|shape| PlacedShape::new(world_from_link, shape, tolerance)),
+            );
+        }
+        occupancy.add_configuration(c, &shapes);
+    }
+    occupancy.finish();
+    occupancy
+}
+
+/// Per contacted chain: the samples of its links at the stop (world), for
+/// the touch test.
+fn touch_clusters(
+    contacted_groups: &[ChainId],
+    robot: &ObservedRobot,
+    link_poses_at_stop: &[Pose],
+) -> Vec<Clusters> {
+    contacted_groups
+        .iter()
+        .map(|&g| {
+            let points = (0..robot.links.len())
+                .filter(|&k| robot.links[k].group == Some(g))
+                .flat_map(|k| {
+                    let pose = link_poses_at_stop[k];
+                    robot.links[k].samples.points.iter().map(move |p| pose * p)
+                })
+                .collect();
+            Clusters::new(points, TOUCH_CLUSTER_M)
+        })
+        .collect()
 }
 
 fn score(
