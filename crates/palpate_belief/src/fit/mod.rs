@@ -260,35 +260,7 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
             fit.full_fit(scratch, &mut rng)
         })
         .collect();
-    // Whether the cloud is explained at all is asked of the fits on their
-    // own (`full_fit` returns only fits that pass the absolute thresholds):
-    // the fraction of fits that also reach the best pose is no measure of
-    // it, since on a mug whose handle is in view that fraction ranges from
-    // 10 % to 90 % with the discretisation of model and scene (docs/fit.md).
-    let explained = fits.iter().flatten().count();
-    if (explained as Real) < params.min_success_fraction * full_fits as Real || explained == 0 {
-        return Err(FitError::TooFewFits {
-            explained,
-            tried: full_fits,
-            required_fraction: params.min_success_fraction,
-        });
-    }
-    // A fit is kept when it explains the cloud nearly as well as the best
-    // fit of the call: the absolute thresholds only weed out nonsense, the
-    // margin separates the right pose from a mug slid along its axis or
-    // turned to hide a handle that was seen.
-    let best_score = fits
-        .iter()
-        .flatten()
-        .map(score)
-        .fold(Real::NEG_INFINITY, Real::max);
-    let good_enough = |r: &IcpResult| score(r) >= best_score - params.score_margin;
-    let accepted: Vec<Pose> = fits
-        .iter()
-        .flatten()
-        .filter(|r| good_enough(r))
-        .map(|r| r.pose)
-        .collect();
+    let (accepted, explained) = accepted_fits(&fits, params)?;
 
     // A refit starts a few millimetres from a fit that passed the free-space
     // check and returns near it: the march, most of a refit's cost, is not
@@ -298,41 +270,16 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
         check_free_space: false,
         ..icp_full
     };
-    let icp_evaluate = IcpSettings {
-        iterations: 0,
-        ..icp_refit
-    };
-    let refit_seed = derive_seed(base, 3);
-    let refits: Vec<(Pose, bool)> = (0..n_particles - accepted.len())
-        .into_par_iter()
-        .map(|j| {
-            let mut rng = seeded_rng(derive_seed(refit_seed, j as u64));
-            let source = accepted[rng.random_range(0..accepted.len())];
-            let start = perturb(
-                &source,
-                params.refit_translation_sigma_m,
-                params.refit_rotation_sigma_rad,
-                &mut rng,
-            );
-            let points = random_subset(scene_points, params.refit_points, &mut rng);
-            // Kept when it explains its points about as well as its source
-            // explains the same points (the same points, so the comparison
-            // is free of the subset's sampling noise).
-            let source_fit = refine(model, &points, &[], viewpoint, &source, &icp_evaluate);
-            match (
-                refine(model, &points, &[], viewpoint, &start, &icp_refit),
-                source_fit,
-            ) {
-                (Some(r), Some(s))
-                    if acceptable(&r, params)
-                        && r.inlier_fraction >= s.inlier_fraction - params.score_margin =>
-                {
-                    (r.pose, true)
-                }
-                _ => (source, false),
-            }
-        })
-        .collect();
+    let refits = refit_from_accepted(
+        model,
+        scene_points,
+        viewpoint,
+        &accepted,
+        n_particles - accepted.len(),
+        &icp_refit,
+        params,
+        derive_seed(base, 3),
+    );
 
     let refits_accepted = refits.iter().filter(|(_, ok)| *ok).count();
     let refits_tried = refits.len();
@@ -365,6 +312,98 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
         table: scene.table,
         spread_before_jitter,
     })
+}
+
+/// The full fits that explain the cloud nearly as well as the best one, and
+/// how many explain it at all; an error when too few do.
+fn accepted_fits(
+    fits: &[Option<IcpResult>],
+    params: &FitParams,
+) -> Result<(Vec<Pose>, usize), FitError> {
+    let full_fits = fits.len();
+    // Whether the cloud is explained at all is asked of the fits on their
+    // own (`full_fit` returns only fits that pass the absolute thresholds):
+    // the fraction of fits that also reach the best pose is no measure of
+    // it, since on a mug whose handle is in view that fraction ranges from
+    // 10 % to 90 % with the discretisation of model and scene (docs/fit.md).
+    let explained = fits.iter().flatten().count();
+    if (explained as Real) < params.min_success_fraction * full_fits as Real || explained == 0 {
+        return Err(FitError::TooFewFits {
+            explained,
+            tried: full_fits,
+            required_fraction: params.min_success_fraction,
+        });
+    }
+    // A fit is kept when it explains the cloud nearly as well as the best
+    // fit of the call: the absolute thresholds only weed out nonsense, the
+    // margin separates the right pose from a mug slid along its axis or
+    // turned to hide a handle that was seen.
+    let best_score = fits
+        .iter()
+        .flatten()
+        .map(score)
+        .fold(Real::NEG_INFINITY, Real::max);
+    let good_enough = |r: &IcpResult| score(r) >= best_score - params.score_margin;
+    let accepted = fits
+        .iter()
+        .flatten()
+        .filter(|r| good_enough(r))
+        .map(|r| r.pose)
+        .collect();
+    Ok((accepted, explained))
+}
+
+/// `count` refits, each from a random accepted fit perturbed a little and
+/// refined on a random subset of the scene; a refit that explains its
+/// points worse than its source does falls back to the source (`false`).
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the refit's inputs, each distinct"
+)]
+fn refit_from_accepted<M: SurfaceModel + ?Sized>(
+    model: &M,
+    scene_points: &[Oriented],
+    viewpoint: &Point3<Real>,
+    accepted: &[Pose],
+    count: usize,
+    icp_refit: &IcpSettings,
+    params: &FitParams,
+    seed: u64,
+) -> Vec<(Pose, bool)> {
+    let icp_evaluate = IcpSettings {
+        iterations: 0,
+        ..*icp_refit
+    };
+    (0..count)
+        .into_par_iter()
+        .map(|j| {
+            let mut rng = seeded_rng(derive_seed(seed, j as u64));
+            let source = accepted[rng.random_range(0..accepted.len())];
+            let start = perturb(
+                &source,
+                params.refit_translation_sigma_m,
+                params.refit_rotation_sigma_rad,
+                &mut rng,
+            );
+            let points = random_subset(scene_points, params.refit_points, &mut rng);
+            // Kept when it explains its points about as well as its source
+            // explains the same points (the same points, so the comparison
+            // is free of the subset's sampling noise).
+            let source_fit = refine(model, &points, &[], viewpoint, &source, &icp_evaluate);
+            match (
+                refine(model, &points, &[], viewpoint, &start, icp_refit),
+                source_fit,
+            ) {
+                (Some(r), Some(s))
+                    if acceptable(&r, params)
+                        && r.inlier_fraction >= s.inlier_fraction - params.score_margin =>
+                {
+                    (r.pose, true)
+                }
+                _ => (source, false),
+            }
+        })
+        .collect()
 }
 
 /// The model side of a fit call.
