@@ -196,6 +196,10 @@ pub enum ReachOutcome {
     DeadlineExceeded,
 }
 
+/// The smoother over all joints, as the local passes and smoothing use it.
+type FullSmoother<'a> =
+    Smoother<'a, RobotChecker, DiscreteMotionValidator<WorkspaceBound>, ReachObjective>;
+
 type GlobalPrm = Prm<
     RealVectorSpace,
     Lifted<RobotChecker>,
@@ -339,20 +343,10 @@ impl ReachPlanner {
             .information_gain
             .clone()
             .map(|gain| (gain, Arc::<[Pose]>::from(query.hypotheses.as_slice())));
-        let goal_term = match information {
-            None => GoalTerm::Se3,
-            Some(_) => {
-                let variances = query.covariance_diagonal.map(|v| v.max(MIN_VARIANCE));
-                let scale = if self.params.mahalanobis_in_metres {
-                    (variances[..3].iter().sum::<Real>() / 3.0).sqrt()
-                } else {
-                    1.0
-                };
-                GoalTerm::Mahalanobis {
-                    inverse_variances: variances.map(|v| 1.0 / v),
-                    scale,
-                }
-            }
+        let goal_term = if information.is_some() {
+            self.mahalanobis_goal(&query.covariance_diagonal)
+        } else {
+            GoalTerm::Se3
         };
         let objective = ReachObjective::new(
             self.geometry.clone(),
@@ -385,38 +379,7 @@ impl ReachPlanner {
             objective: &objective,
             piece_rad: self.params.cost_piece_rad.min(self.params.joint_radius_rad),
         };
-        let mut cost_scratch = objective.new_scratch();
-        let mut path = global_path;
-        let mut cost = smoother.path_cost(&path, &mut cost_scratch);
-        stats.costs[0] = cost;
-        let mut radius = self.params.local_radius_rad;
-        for _ in 0..self.params.local_passes {
-            if termination.deadline_passed() {
-                stats.deadline_fired = true;
-                break;
-            }
-            let refined = self.local_pass(
-                &path,
-                radius,
-                &checker,
-                &motion,
-                &objective,
-                &termination,
-                rng,
-                &mut stats,
-            );
-            // Compare both paths under the same (piecewise) cost: A*'s edge
-            // costs read J only at each edge's end.
-            if let Some(refined) = refined {
-                let refined_cost = smoother.path_cost(&refined, &mut cost_scratch);
-                if refined_cost < cost {
-                    path = refined;
-                    cost = refined_cost;
-                    stats.local_improvements += 1;
-                }
-            }
-            radius *= self.params.local_shrink;
-        }
+        let (path, cost) = self.local_passes(global_path, &smoother, &termination, rng, &mut stats);
         stats.costs[1] = cost;
         stats.phase_secs[2] = phase.elapsed().as_secs_f64();
 
@@ -449,6 +412,66 @@ impl ReachPlanner {
             cost,
             stats,
         })))
+    }
+
+    /// The Mahalanobis goal term of ReGrasp+IG for the hypotheses'
+    /// covariance diagonal (variances floored at [`MIN_VARIANCE`]).
+    fn mahalanobis_goal(&self, covariance_diagonal: &[Real; 6]) -> GoalTerm {
+        let variances = covariance_diagonal.map(|v| v.max(MIN_VARIANCE));
+        let scale = if self.params.mahalanobis_in_metres {
+            (variances[..3].iter().sum::<Real>() / 3.0).sqrt()
+        } else {
+            1.0
+        };
+        GoalTerm::Mahalanobis {
+            inverse_variances: variances.map(|v| 1.0 / v),
+            scale,
+        }
+    }
+
+    /// The local PRM passes over all joints around `path`, each in a tube
+    /// shrunk by `local_shrink`; a pass's path is kept when it costs less
+    /// (both under the same piecewise cost: A*'s edge costs read J only at
+    /// each edge's end). Returns the path and its cost.
+    fn local_passes(
+        &mut self,
+        path: Vec<Vec<Real>>,
+        smoother: &FullSmoother<'_>,
+        termination: &Termination,
+        rng: &mut SeededRng,
+        stats: &mut ReachStats,
+    ) -> (Vec<Vec<Real>>, Real) {
+        let mut cost_scratch = smoother.objective.new_scratch();
+        let mut path = path;
+        let mut cost = smoother.path_cost(&path, &mut cost_scratch);
+        stats.costs[0] = cost;
+        let mut radius = self.params.local_radius_rad;
+        for _ in 0..self.params.local_passes {
+            if termination.deadline_passed() {
+                stats.deadline_fired = true;
+                break;
+            }
+            let refined = self.local_pass(
+                &path,
+                radius,
+                smoother.checker,
+                smoother.motion,
+                smoother.objective,
+                termination,
+                rng,
+                stats,
+            );
+            if let Some(refined) = refined {
+                let refined_cost = smoother.path_cost(&refined, &mut cost_scratch);
+                if refined_cost < cost {
+                    path = refined;
+                    cost = refined_cost;
+                    stats.local_improvements += 1;
+                }
+            }
+            radius *= self.params.local_shrink;
+        }
+        (path, cost)
     }
 
     /// Checks the query; returns the full hand goal (start configuration
