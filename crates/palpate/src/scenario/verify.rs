@@ -106,15 +106,6 @@ impl SampledLinks {
     }
 }
 
-/// Signed distance (m) from `p` to an axis-aligned box, negative inside.
-#[must_use]
-pub fn box_signed_distance(centre: &[Real; 3], half_extents: &[Real; 3], p: &Point3<Real>) -> Real {
-    let q = Vector3::from_fn(|i, _| (p[i] - centre[i]).abs() - half_extents[i]);
-    let outside = q.map(|v| v.max(0.0)).norm();
-    let inside = q.max().min(0.0);
-    outside + inside
-}
-
 /// The hand's links: the palm link, then every link of the palm and finger
 /// chains, in chain order.
 #[must_use]
@@ -382,8 +373,13 @@ pub fn check_grasp(
     let object_from_world = world_from_object.inverse();
     let object_distance = |p: &Point3<Real>| object.exact_signed_distance(&(object_from_world * p));
     let table = scenario.table;
-    let table_distance =
-        |p: &Point3<Real>| box_signed_distance(&table.centre, &table.half_extents, p);
+    let table_distance = |p: &Point3<Real>| {
+        palpate_geometry::object_model::primitives::box_signed_distance(
+            &table.centre,
+            &table.half_extents,
+            p,
+        )
+    };
 
     let mut fk = model.new_scratch();
     model.forward_kinematics(&start, &mut fk)?;
@@ -430,18 +426,4 @@ fn cages(parts: &RobotParts, fk: &FkScratch, centre: &Point3<Real>) -> bool {
         let t = (centre - thumb).dot(&d) / d.norm_squared();
         t > 0.0 && t < 1.0
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn box_distance_inside_outside_and_corner() {
-        let (c, h) = ([0.0, 0.0, 0.0], [1.0, 2.0, 3.0]);
-        assert!((box_signed_distance(&c, &h, &Point3::new(0.0, 0.0, 0.0)) + 1.0).abs() < 1e-12);
-        assert!((box_signed_distance(&c, &h, &Point3::new(3.0, 0.0, 0.0)) - 2.0).abs() < 1e-12);
-        let corner = box_signed_distance(&c, &h, &Point3::new(2.0, 3.0, 3.0));
-        assert!((corner - 2.0_f64.sqrt()).abs() < 1e-12);
-    }
 }

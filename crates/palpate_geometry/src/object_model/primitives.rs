@@ -1,8 +1,20 @@
 //! Closed, outward-oriented primitive meshes built in code: test objects for
-//! every crate that needs an `ObjectModel` without a mesh file.
+//! every crate that needs an `ObjectModel` without a mesh file; and the
+//! analytic signed distance of a box, for obstacles kept as boxes (the
+//! table).
 
-use crate::math::{Point3, Real};
+use crate::math::{Point3, Real, Vector3};
 use crate::mesh::TriangleMesh;
+
+/// Signed distance (m) from `p` to the axis-aligned box at `centre` with
+/// `half_extents`, negative inside.
+#[must_use]
+pub fn box_signed_distance(centre: &[Real; 3], half_extents: &[Real; 3], p: &Point3<Real>) -> Real {
+    let q = Vector3::from_fn(|i, _| (p[i] - centre[i]).abs() - half_extents[i]);
+    let outside = q.map(|v| v.max(0.0)).norm();
+    let inside = q.max().min(0.0);
+    outside + inside
+}
 
 /// An axis-aligned box centred on the origin with the given half extents
 /// (m), 12 triangles facing outwards.
@@ -70,6 +82,15 @@ pub fn cylinder(radius: Real, height: Real, segments: usize) -> TriangleMesh {
 mod tests {
     use super::*;
     use std::path::Path;
+
+    #[test]
+    fn box_distance_inside_outside_and_corner() {
+        let (c, h) = ([0.0, 0.0, 0.0], [1.0, 2.0, 3.0]);
+        assert!((box_signed_distance(&c, &h, &Point3::new(0.0, 0.0, 0.0)) + 1.0).abs() < 1e-12);
+        assert!((box_signed_distance(&c, &h, &Point3::new(3.0, 0.0, 0.0)) - 2.0).abs() < 1e-12);
+        let corner = box_signed_distance(&c, &h, &Point3::new(2.0, 3.0, 3.0));
+        assert!((corner - 2.0_f64.sqrt()).abs() < 1e-12);
+    }
 
     #[test]
     fn primitives_are_closed_with_the_right_volume() {
