@@ -1,8 +1,9 @@
 //! `cargo xtask <task>`: repository tasks for palpate that produce committed
-//! artefacts (the mug mesh, the scenario's grasp), run the trials, and check
+//! artefacts (the mug and bottle meshes, a scenario's grasp), run the trials, and check
 //! the architecture (`tidy`). One module per task; each task is a plain
 //! function over a small argument struct.
 
+mod bottle;
 mod grasp;
 mod mesh_topology;
 mod mug;
@@ -25,6 +26,8 @@ struct Cli {
 enum Task {
     /// Generate the mug mesh from its documented parameters (docs/mug.md).
     Mug(mug::MugArgs),
+    /// Generate the bottle mesh from its documented parameters (docs/bottle.md).
+    Bottle(bottle::BottleArgs),
     /// Compute the scenario's grasp and write it into the scenario file.
     Grasp(grasp::GraspArgs),
     /// Build palpate in release and run the scenario's trials (Table I).
@@ -37,6 +40,7 @@ enum Task {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
         Task::Mug(args) => mug::run(&args),
+        Task::Bottle(args) => bottle::run(&args),
         Task::Grasp(args) => grasp::run(&args),
         Task::Trials(args) => trials::run(&args),
         Task::Tidy(args) => tidy::run(&args),

@@ -1,10 +1,14 @@
 //! The mug task's topology rule: the shared closed-and-oriented check of
 //! `palpate_geometry::topology`, plus no unused vertices (harmless for a
 //! signed distance, but a generated mesh should not carry strays). The mug
-//! task refuses to write a mesh that fails it; its tests use it too.
+//! task refuses to write a mesh that fails it; its tests use it too. The
+//! generated meshes' tests (mug, bottle) also share the self-intersection
+//! check here.
 
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_geometry::topology::{Topology, TopologyError as EdgeError, edge_topology};
+#[cfg(test)]
+use palpate_geometry::math::Vector3;
 
 /// What is wrong with a generated mesh's topology, if anything.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -28,6 +32,62 @@ pub fn check_closed_oriented(mesh: &TriangleMesh) -> Result<Topology, TopologyEr
         Some(vertex) => Err(TopologyError::UnusedVertex { vertex }),
         None => Ok(topology),
     }
+}
+
+#[cfg(test)]
+/// Pairs of triangles that share no vertex and whose interiors cross
+/// (an edge of one passes through the other).
+pub fn self_intersections(mesh: &TriangleMesh) -> Vec<(usize, usize)> {
+    let tri = |t: usize| mesh.triangles[t].map(|i| mesh.vertices[i as usize].coords);
+    let aabb = |t: usize| {
+        let [a, b, c] = tri(t);
+        (a.inf(&b).inf(&c), a.sup(&b).sup(&c))
+    };
+    let boxes: Vec<_> = (0..mesh.triangles.len()).map(aabb).collect();
+    let mut order: Vec<usize> = (0..boxes.len()).collect();
+    order.sort_by(|&a, &b| boxes[a].0.x.total_cmp(&boxes[b].0.x));
+    let mut hits = Vec::new();
+    for (ia, &a) in order.iter().enumerate() {
+        for &b in &order[ia + 1..] {
+            if boxes[b].0.x > boxes[a].1.x {
+                break;
+            }
+            let overlap = (0..3)
+                .all(|d| boxes[a].0[d] <= boxes[b].1[d] && boxes[b].0[d] <= boxes[a].1[d]);
+            let shares = mesh.triangles[a]
+                .iter()
+                .any(|i| mesh.triangles[b].contains(i));
+            if overlap && !shares && triangles_cross(tri(a), tri(b)) {
+                hits.push((a, b));
+            }
+        }
+    }
+    hits
+}
+
+#[cfg(test)]
+fn triangles_cross(a: [Vector3<f64>; 3], b: [Vector3<f64>; 3]) -> bool {
+    (0..3).any(|i| segment_hits(a[i], a[(i + 1) % 3], b))
+        || (0..3).any(|i| segment_hits(b[i], b[(i + 1) % 3], a))
+}
+
+#[cfg(test)]
+/// Moller-Trumbore on the segment `p -> q`, strictly inside both.
+fn segment_hits(p: Vector3<f64>, q: Vector3<f64>, t: [Vector3<f64>; 3]) -> bool {
+    let d = q - p;
+    let (e1, e2) = (t[1] - t[0], t[2] - t[0]);
+    let h = d.cross(&e2);
+    let det = e1.dot(&h);
+    if det.abs() < 1e-18 {
+        return false;
+    }
+    let s = p - t[0];
+    let u = s.dot(&h) / det;
+    let qv = s.cross(&e1);
+    let v = d.dot(&qv) / det;
+    let w = e2.dot(&qv) / det;
+    let eps = 1e-9;
+    u > eps && v > eps && u + v < 1.0 - eps && w > eps && w < 1.0 - eps
 }
 
 #[cfg(test)]

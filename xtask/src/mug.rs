@@ -367,7 +367,7 @@ fn compact(mesh: TriangleMesh) -> TriangleMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh_topology::check_closed_oriented;
+    use crate::mesh_topology::{check_closed_oriented, self_intersections};
     use palpate_geometry::math::Vector3;
 
     fn mug() -> TriangleMesh {
@@ -505,58 +505,5 @@ mod tests {
             ..MugParams::default()
         };
         assert!(build(&bad).is_err());
-    }
-
-    /// Pairs of triangles that share no vertex and whose interiors cross
-    /// (an edge of one passes through the other).
-    fn self_intersections(mesh: &TriangleMesh) -> Vec<(usize, usize)> {
-        let tri = |t: usize| mesh.triangles[t].map(|i| mesh.vertices[i as usize].coords);
-        let aabb = |t: usize| {
-            let [a, b, c] = tri(t);
-            (a.inf(&b).inf(&c), a.sup(&b).sup(&c))
-        };
-        let boxes: Vec<_> = (0..mesh.triangles.len()).map(aabb).collect();
-        let mut order: Vec<usize> = (0..boxes.len()).collect();
-        order.sort_by(|&a, &b| boxes[a].0.x.total_cmp(&boxes[b].0.x));
-        let mut hits = Vec::new();
-        for (ia, &a) in order.iter().enumerate() {
-            for &b in &order[ia + 1..] {
-                if boxes[b].0.x > boxes[a].1.x {
-                    break;
-                }
-                let overlap = (0..3)
-                    .all(|d| boxes[a].0[d] <= boxes[b].1[d] && boxes[b].0[d] <= boxes[a].1[d]);
-                let shares = mesh.triangles[a]
-                    .iter()
-                    .any(|i| mesh.triangles[b].contains(i));
-                if overlap && !shares && triangles_cross(tri(a), tri(b)) {
-                    hits.push((a, b));
-                }
-            }
-        }
-        hits
-    }
-
-    fn triangles_cross(a: [Vector3<f64>; 3], b: [Vector3<f64>; 3]) -> bool {
-        (0..3).any(|i| segment_hits(a[i], a[(i + 1) % 3], b))
-            || (0..3).any(|i| segment_hits(b[i], b[(i + 1) % 3], a))
-    }
-
-    /// Moller-Trumbore on the segment `p -> q`, strictly inside both.
-    fn segment_hits(p: Vector3<f64>, q: Vector3<f64>, t: [Vector3<f64>; 3]) -> bool {
-        let d = q - p;
-        let (e1, e2) = (t[1] - t[0], t[2] - t[0]);
-        let h = d.cross(&e2);
-        let det = e1.dot(&h);
-        if det.abs() < 1e-18 {
-            return false;
-        }
-        let s = p - t[0];
-        let u = s.dot(&h) / det;
-        let qv = s.cross(&e1);
-        let v = d.dot(&qv) / det;
-        let w = e2.dot(&qv) / det;
-        let eps = 1e-9;
-        u > eps && v > eps && u + v < 1.0 - eps && w > eps && w < 1.0 - eps
     }
 }
