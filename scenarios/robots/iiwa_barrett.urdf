@@ -228,11 +228,11 @@
   <!-- thumb fingertip frame: on the pad, +z = outward pad normal. -->
   <link name="thumb_tip">
   </link>
-  <!-- finger 1 (Barrett's F1, spread fixed at 0: parallel to finger 2, opposing the thumb). -->
+  <!-- finger 1 (Barrett's F1, spread fixed at 60 deg: the three fingers 120 deg apart, each closing towards the palm axis). -->
   <joint name="finger_1_joint_1" type="revolute">
     <parent link="palm"/>
     <child link="finger_1_link_1"/>
-    <origin xyz="0.05 0.025 0.012" rpy="0 0 0"/>
+    <origin xyz="0.025 0.04330127 0.012" rpy="0 0 1.047197551"/>
     <axis xyz="0 -1 0"/>
     <limit lower="0" upper="2.443460953" effort="2" velocity="2.4"/>
   </joint>
@@ -277,11 +277,11 @@
   <!-- finger_1 fingertip frame: on the pad, +z = outward pad normal. -->
   <link name="finger_1_tip">
   </link>
-  <!-- finger 2 (Barrett's F2, spread fixed at 0). -->
+  <!-- finger 2 (Barrett's F2, spread fixed at 60 deg). -->
   <joint name="finger_2_joint_1" type="revolute">
     <parent link="palm"/>
     <child link="finger_2_link_1"/>
-    <origin xyz="0.05 -0.025 0.012" rpy="0 0 0"/>
+    <origin xyz="0.025 -0.04330127 0.012" rpy="0 0 -1.047197551"/>
     <axis xyz="0 -1 0"/>
     <limit lower="0" upper="2.443460953" effort="2" velocity="2.4"/>
   </joint>

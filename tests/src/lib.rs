@@ -30,6 +30,14 @@ pub fn reference_scenario_path() -> PathBuf {
     workspace_root().join("scenarios/justin_mug.toml")
 }
 
+/// The second scenario, `scenarios/iiwa_barrett_bottle.toml`: another
+/// arm, a three-fingered hand and another object (docs/robot.md, "The
+/// iiwa-Barrett robot").
+#[must_use]
+pub fn second_scenario_path() -> PathBuf {
+    workspace_root().join("scenarios/iiwa_barrett_bottle.toml")
+}
+
 /// The reference scenario's TOML as a table, with the paths it names made
 /// absolute so that the table can be written anywhere.
 ///
@@ -38,15 +46,24 @@ pub fn reference_scenario_path() -> PathBuf {
 /// without it.
 #[must_use]
 pub fn reference_table() -> toml::Table {
-    let path = reference_scenario_path();
-    let text = std::fs::read_to_string(&path).expect("the reference scenario is readable");
-    let mut table: toml::Table = text.parse().expect("the reference scenario is TOML");
+    scenario_table(&reference_scenario_path())
+}
+
+/// A shipped scenario's TOML as a table, with the paths it names made
+/// absolute so that the table can be written anywhere.
+///
+/// # Panics
+/// If the file cannot be read, is not TOML or names no robot or object.
+#[must_use]
+pub fn scenario_table(path: &Path) -> toml::Table {
+    let text = std::fs::read_to_string(path).expect("the scenario is readable");
+    let mut table: toml::Table = text.parse().expect("the scenario is TOML");
     let dir = path.parent().expect("a file has a directory").to_path_buf();
     for (section, key) in [("robot", "urdf"), ("object", "mesh")] {
         let value = table
             .get_mut(section)
             .and_then(|s| s.get_mut(key))
-            .expect("the reference scenario names its robot and object");
+            .expect("the scenario names its robot and object");
         let relative = value.as_str().expect("a path is a string").to_owned();
         *value = toml::Value::String(dir.join(relative).to_string_lossy().into_owned());
     }
@@ -87,7 +104,16 @@ pub const REDUCED_LOCAL_NODES: i64 = 30;
 /// As [`reference_table`].
 #[must_use]
 pub fn reduced_table(trials: usize, max_iterations: usize) -> toml::Table {
-    let mut table = reference_table();
+    reduced_table_of(&reference_scenario_path(), trials, max_iterations)
+}
+
+/// [`reduced_table`] of the shipped scenario at `path`.
+///
+/// # Panics
+/// As [`scenario_table`].
+#[must_use]
+pub fn reduced_table_of(path: &Path, trials: usize, max_iterations: usize) -> toml::Table {
+    let mut table = scenario_table(path);
     table.insert(
         "max_iterations".into(),
         toml::Value::Integer(i64::try_from(max_iterations).expect("a small count")),

@@ -12,6 +12,10 @@ fn every_shipped_scenario_loads() {
         files.iter().any(|f| f.ends_with("justin_mug.toml")),
         "the reference scenario is among {files:?}"
     );
+    assert!(
+        files.contains(&palpate_tests::second_scenario_path()),
+        "the second scenario is among {files:?}"
+    );
     for file in &files {
         let scenario = Scenario::load(file).unwrap_or_else(|e| panic!("{e}"));
         assert!(!scenario.trials.is_empty(), "{}", file.display());

@@ -182,7 +182,8 @@ impl BottleParams {
         let (fb, fc) = (self.bottom_fillet_m, self.cap_fillet_m);
         // A quarter-circle fillet of radius f whose centre is at radius a:
         // pi * int_0^f (a + sqrt(f^2 - u^2))^2 du.
-        let fillet = |a: f64, f: f64| PI * (a * a * f + a * PI * f * f / 2.0 + 2.0 * f.powi(3) / 3.0);
+        let fillet =
+            |a: f64, f: f64| PI * (a * a * f + a * PI * f * f / 2.0 + 2.0 * f.powi(3) / 3.0);
         let body = PI * r * r * (self.body_height_m - fb);
         // r(t) = m + amp cos(pi t) over the shoulder: int_0^1 r^2 dt = m^2 + amp^2 / 2.
         let (m, amp) = ((r + rn) / 2.0, (r - rn) / 2.0);
@@ -229,8 +230,7 @@ pub fn run(args: &BottleArgs) -> anyhow::Result<()> {
 /// or its volume is not the polygonal solid's of the profile.
 pub fn obj_text(params: &BottleParams) -> anyhow::Result<(String, String)> {
     let mesh = build(params)?;
-    let topo =
-        check_closed_oriented(&mesh).context("generated bottle is not a closed manifold")?;
+    let topo = check_closed_oriented(&mesh).context("generated bottle is not a closed manifold")?;
     let volume = mesh.signed_volume();
     if (volume - params.polygonal_volume()).abs() > 1e-9 {
         bail!(
@@ -330,7 +330,10 @@ mod tests {
         // lose 0.29 % of each disc, the fillets' and shoulder's chords less.
         let design = p.design_volume();
         let ratio = volume / design;
-        assert!((0.994..0.9975).contains(&ratio), "{volume:.6e} / {design:.6e} = {ratio}");
+        assert!(
+            (0.994..0.9975).contains(&ratio),
+            "{volume:.6e} / {design:.6e} = {ratio}"
+        );
         // A 0.5 l bottle's size.
         assert!((5.0e-4..6.5e-4).contains(&design), "{design:.4e} m^3");
     }
@@ -340,7 +343,10 @@ mod tests {
         let p = BottleParams::default();
         let (lo, hi) = bottle().bounds();
         let eps = 1e-9;
-        assert!(lo.z.abs() < eps && (hi.z - p.height_m).abs() < eps, "{lo} {hi}");
+        assert!(
+            lo.z.abs() < eps && (hi.z - p.height_m).abs() < eps,
+            "{lo} {hi}"
+        );
         assert!((hi.x - p.radius_m).abs() < eps, "{hi}");
         assert!((lo.x + p.radius_m).abs() < eps, "{lo}");
         assert!(hi.y <= p.radius_m + eps && lo.y >= -p.radius_m - eps);

@@ -461,6 +461,34 @@ mod tests {
     }
 
     #[test]
+    fn the_second_scenario_holds_the_grasp_of_its_design() {
+        let root = crate::project_root();
+        let path = root.join("scenarios/iiwa_barrett_bottle.toml");
+        let (model, parts, object) = load_inputs(&path).unwrap();
+        let design_text =
+            std::fs::read_to_string(root.join("scenarios/iiwa_barrett_bottle.grasp.toml")).unwrap();
+        let design: GraspDesign = toml::from_str(&design_text).unwrap();
+        let grasp = compute(&model, &parts, &object, &design).unwrap();
+        // The thumb and the two fingers of the three-fingered hand.
+        let fingers: Vec<&str> = grasp
+            .tip_distances_m
+            .iter()
+            .map(|(f, _)| f.as_str())
+            .collect();
+        assert_eq!(fingers, ["thumb", "finger_1", "finger_2"]);
+        for (finger, d) in &grasp.tip_distances_m {
+            assert!((0.0..0.001).contains(d), "{finger}: {d}");
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            text.contains(&render_block(&grasp)),
+            "{} is stale: run `cargo xtask grasp --scenario scenarios/iiwa_barrett_bottle.toml \
+             --design scenarios/iiwa_barrett_bottle.grasp.toml`",
+            path.display()
+        );
+    }
+
+    #[test]
     fn a_block_is_replaced_in_place() {
         let text = "a = 1\n# BEGIN grasp old\nx = 2\n# END grasp\nb = 3\n";
         let out = replace_block(text, "# BEGIN grasp\nnew\n# END grasp\n", Path::new("t")).unwrap();

@@ -5,10 +5,10 @@
 //! generated meshes' tests (mug, bottle) also share the self-intersection
 //! check here.
 
-use palpate_geometry::mesh::TriangleMesh;
-use palpate_geometry::topology::{Topology, TopologyError as EdgeError, edge_topology};
 #[cfg(test)]
 use palpate_geometry::math::Vector3;
+use palpate_geometry::mesh::TriangleMesh;
+use palpate_geometry::topology::{Topology, TopologyError as EdgeError, edge_topology};
 
 /// What is wrong with a generated mesh's topology, if anything.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -52,8 +52,8 @@ pub fn self_intersections(mesh: &TriangleMesh) -> Vec<(usize, usize)> {
             if boxes[b].0.x > boxes[a].1.x {
                 break;
             }
-            let overlap = (0..3)
-                .all(|d| boxes[a].0[d] <= boxes[b].1[d] && boxes[b].0[d] <= boxes[a].1[d]);
+            let overlap =
+                (0..3).all(|d| boxes[a].0[d] <= boxes[b].1[d] && boxes[b].0[d] <= boxes[a].1[d]);
             let shares = mesh.triangles[a]
                 .iter()
                 .any(|i| mesh.triangles[b].contains(i));
