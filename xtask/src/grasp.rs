@@ -466,7 +466,8 @@ mod tests {
         let path = root.join("scenarios/iiwa_barrett_bottle.toml");
         let (model, parts, object) = load_inputs(&path).unwrap();
         let design_text =
-            std::fs::read_to_string(root.join("scenarios/iiwa_barrett_bottle.grasp.toml")).unwrap();
+            std::fs::read_to_string(root.join("scenarios/grasps/iiwa_barrett_bottle.toml"))
+                .unwrap();
         let design: GraspDesign = toml::from_str(&design_text).unwrap();
         let grasp = compute(&model, &parts, &object, &design).unwrap();
         // The thumb and the two fingers of the three-fingered hand.
@@ -483,7 +484,7 @@ mod tests {
         assert!(
             text.contains(&render_block(&grasp)),
             "{} is stale: run `cargo xtask grasp --scenario scenarios/iiwa_barrett_bottle.toml \
-             --design scenarios/iiwa_barrett_bottle.grasp.toml`",
+             --design scenarios/grasps/iiwa_barrett_bottle.toml`",
             path.display()
         );
     }
