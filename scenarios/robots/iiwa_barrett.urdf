@@ -2,7 +2,8 @@
 <!-- A KUKA LBR iiwa 7 R800-like 7-DoF arm on a fixed pedestal with a Barrett BH8-282-like three-fingered hand, for palpate.
      Arm: KUKA's published iiwa 7 R800 data (joint-axis offsets 0.34 / 0.40 / 0.40 / 0.126 m, limits +-170/120/170/120/170/120/175 deg,
      torques 176/176/110/110/110/40/40 Nm, speeds 98/98/100/130/140/180/180 deg/s, ~22 kg). Hand: Barrett's published BH8 kinematics
-     (knuckles 50 mm from the palm centre, the two fingers 25 mm either side, proximal link 70 mm, distal ~58 mm, flexion 0-140 deg, distal 0-48 deg).
+     (knuckles 50 mm from the palm centre, proximal link 70 mm, distal ~58 mm, flexion 0-140 deg, distal 0-48 deg), its spread fixed at 60 deg:
+     the three fingers 120 deg apart, each closing towards the palm axis.
      Layout, the choices made here and the sources: docs/robot.md, "The iiwa-Barrett robot". World = base_link (z up, x forward towards the table).
      Collision geometry is primitives only; every moving link has an inertial (of its collision primitive, uniform density). -->
 <robot name="iiwa_barrett">
