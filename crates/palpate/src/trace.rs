@@ -71,7 +71,7 @@ impl TracePose {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TracedLink {
-    /// The chain (`palm`, `thumb`, `index`, ...).
+    /// The chain's name (`[[robot.chains]]`).
     pub chain: String,
     /// The link's name in the URDF.
     pub link: String,

@@ -93,7 +93,8 @@ pub enum ContactPhase {
 pub struct ContactRecord {
     /// When it happened.
     pub phase: ContactPhase,
-    /// The chain that touched (`thumb`, `index`, ..., `palm`, `arm`).
+    /// The chain that touched: its name in the scenario's `[[robot.chains]]`,
+    /// or `base` for a link in no chain.
     pub chain: String,
     /// The robot link that touched.
     pub link: String,
