@@ -175,28 +175,7 @@ impl Testbed {
                 "must be finite and > 0",
             ));
         }
-        let mut world = PhysicsWorld::new();
-        world.gravity = vec_to_glam(&Vector3::new(0.0, 0.0, -GRAVITY));
-        world.integration_parameters = IntegrationParameters {
-            dt: params.time_step_secs,
-            num_solver_iterations: params.solver_iterations,
-            length_unit: LENGTH_UNIT_M,
-            contact_softness: SpringCoefficients::new(
-                params.contact_natural_frequency_hz,
-                params.contact_damping_ratio,
-            ),
-            static_contact_softness: SpringCoefficients::new(
-                params.contact_natural_frequency_hz,
-                params.contact_damping_ratio,
-            ),
-            // The simplified model writes no friction impulse back: the
-            // torque sensing needs every contact's friction force.
-            friction_model: FrictionModel::Coulomb,
-            warmstart_joints: true,
-            normalized_prediction_distance: PREDICTION_DISTANCE_M / LENGTH_UNIT_M,
-            ..IntegrationParameters::default()
-        };
-
+        let mut world = physics_world(&params);
         let robot = RobotBodies::build(
             Arc::clone(&model),
             parts,
@@ -205,61 +184,16 @@ impl Testbed {
             &params,
         )?;
 
-        let table_body = world.insert_body(
-            RigidBodyBuilder::fixed()
-                .pose(pose_to_glam(&table.world_from_table))
-                .build(),
-        );
-        let h = table.half_extents;
-        world.insert_collider(
-            ColliderBuilder::cuboid(h.x, h.y, h.z)
-                .friction(params.friction)
-                .build(),
-            Some(table_body),
-        );
-
-        let mesh_path = std::path::Path::new("<object mesh>");
-        let object_shape =
-            object_mesh
-                .to_parry(mesh_path)
-                .map_err(|e| TestbedError::ObjectMesh {
-                    reason: e.to_string(),
-                })?;
+        insert_table(&mut world, &table, params.friction);
+        let object_shape = object_mesh
+            .to_parry(std::path::Path::new("<object mesh>"))
+            .map_err(|e| TestbedError::ObjectMesh {
+                reason: e.to_string(),
+            })?;
         let object_centroid = object_mesh.volume_centroid();
         let object_radius = object_mesh.radius_about(&object_centroid);
-        let object_builder = match params.object {
-            ObjectMode::Glued => RigidBodyBuilder::fixed(),
-            ObjectMode::Dynamic { mass_kg } => {
-                let mut mp = MassProperties::from_trimesh(
-                    1.0,
-                    object_shape.vertices(),
-                    object_shape.indices(),
-                );
-                // A unit-density volume: zero or negative for an open or
-                // inside-out mesh, which cannot carry a dynamic object's inertia.
-                if !(mp.mass() > 0.0 && mp.mass().is_finite()) {
-                    return Err(TestbedError::ObjectMesh {
-                        reason: "a dynamic object needs a closed, outward-facing mesh".into(),
-                    });
-                }
-                mp.set_mass(mass_kg, true);
-                RigidBodyBuilder::dynamic()
-                    .additional_mass_properties(mp)
-                    .can_sleep(false)
-            }
-        };
-        let object_body = world.insert_body(
-            object_builder
-                .pose(pose_to_glam(&world_from_object_true))
-                .build(),
-        );
-        let object_collider = world.insert_collider(
-            ColliderBuilder::new(SharedShape::new(object_shape.clone()))
-                .density(0.0)
-                .friction(params.friction)
-                .build(),
-            Some(object_body),
-        );
+        let (object_body, object_collider) =
+            insert_object(&mut world, &object_shape, &world_from_object_true, &params)?;
 
         let link_source = link_sources(&robot);
         let n_sources = robot.parts.parts().len() + 1;
@@ -643,6 +577,85 @@ impl Testbed {
         }
         tripped.retain(|c| !missed.contains(&c.chain));
     }
+}
+
+/// An empty world with the testbed's gravity, time step, solver and
+/// contact settings.
+fn physics_world(params: &TestbedParams) -> PhysicsWorld {
+    let mut world = PhysicsWorld::new();
+    world.gravity = vec_to_glam(&Vector3::new(0.0, 0.0, -GRAVITY));
+    world.integration_parameters = IntegrationParameters {
+        dt: params.time_step_secs,
+        num_solver_iterations: params.solver_iterations,
+        length_unit: LENGTH_UNIT_M,
+        contact_softness: SpringCoefficients::new(
+            params.contact_natural_frequency_hz,
+            params.contact_damping_ratio,
+        ),
+        static_contact_softness: SpringCoefficients::new(
+            params.contact_natural_frequency_hz,
+            params.contact_damping_ratio,
+        ),
+        // The simplified model writes no friction impulse back: the
+        // torque sensing needs every contact's friction force.
+        friction_model: FrictionModel::Coulomb,
+        warmstart_joints: true,
+        normalized_prediction_distance: PREDICTION_DISTANCE_M / LENGTH_UNIT_M,
+        ..IntegrationParameters::default()
+    };
+    world
+}
+
+/// The table: a fixed box.
+fn insert_table(world: &mut PhysicsWorld, table: &TableBox, friction: Real) {
+    let table_body = world.insert_body(
+        RigidBodyBuilder::fixed()
+            .pose(pose_to_glam(&table.world_from_table))
+            .build(),
+    );
+    let h = table.half_extents;
+    world.insert_collider(
+        ColliderBuilder::cuboid(h.x, h.y, h.z)
+            .friction(friction)
+            .build(),
+        Some(table_body),
+    );
+}
+
+/// The object at its true pose: glued (a fixed body) or free with its mass
+/// spread over its closed mesh's volume.
+fn insert_object(
+    world: &mut PhysicsWorld,
+    shape: &TriMesh,
+    world_from_object: &Pose,
+    params: &TestbedParams,
+) -> Result<(RigidBodyHandle, ColliderHandle), TestbedError> {
+    let builder = match params.object {
+        ObjectMode::Glued => RigidBodyBuilder::fixed(),
+        ObjectMode::Dynamic { mass_kg } => {
+            let mut mp = MassProperties::from_trimesh(1.0, shape.vertices(), shape.indices());
+            // A unit-density volume: zero or negative for an open or
+            // inside-out mesh, which cannot carry a dynamic object's inertia.
+            if !(mp.mass() > 0.0 && mp.mass().is_finite()) {
+                return Err(TestbedError::ObjectMesh {
+                    reason: "a dynamic object needs a closed, outward-facing mesh".into(),
+                });
+            }
+            mp.set_mass(mass_kg, true);
+            RigidBodyBuilder::dynamic()
+                .additional_mass_properties(mp)
+                .can_sleep(false)
+        }
+    };
+    let body = world.insert_body(builder.pose(pose_to_glam(world_from_object)).build());
+    let collider = world.insert_collider(
+        ColliderBuilder::new(SharedShape::new(shape.clone()))
+            .density(0.0)
+            .friction(params.friction)
+            .build(),
+        Some(body),
+    );
+    Ok((body, collider))
 }
 
 /// The contact source of every link (an index into the sensed torques'
