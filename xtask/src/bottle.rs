@@ -101,11 +101,7 @@ impl BottleParams {
             ("bottom_fillet_m", self.bottom_fillet_m),
             ("cap_fillet_m", self.cap_fillet_m),
         ];
-        for (name, v) in lengths {
-            if !(v.is_finite() && v > 0.0) {
-                bail!("{name} must be positive and finite, got {v}");
-            }
-        }
+        crate::generated::require_positive(&lengths)?;
         if self.neck_radius_m >= self.radius_m {
             bail!("the neck must be narrower than the body");
         }
@@ -212,17 +208,7 @@ impl BottleParams {
 /// Writes the bottle with the default parameters to `args.out`.
 pub fn run(args: &BottleArgs) -> anyhow::Result<()> {
     let (text, summary) = obj_text(&BottleParams::default())?;
-    let path = if args.out.is_absolute() {
-        args.out.clone()
-    } else {
-        crate::project_root().join(&args.out)
-    };
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    }
-    std::fs::write(&path, text).with_context(|| format!("writing {}", path.display()))?;
-    println!("wrote {}: {summary}", path.display());
-    Ok(())
+    crate::generated::write(&args.out, &text, &summary)
 }
 
 /// The OBJ text of the bottle (header with the parameters and checks) and

@@ -40,7 +40,7 @@ use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 use palpate_geometry::convert::pose_to_glam;
 use palpate_geometry::math::{Point3, Pose, Real, Translation3, Vector3};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
-use palpate_kinematics::{ChainRole, ChainSpec, Model, RobotParts};
+use palpate_kinematics::{ChainSpec, Model, RobotParts};
 use serde::Deserialize;
 
 const BEGIN: &str = "# BEGIN grasp";
@@ -235,8 +235,7 @@ struct Finger<'a> {
 /// The finger chains with a pad, in chain order (the thumb first).
 fn fingers(parts: &RobotParts) -> anyhow::Result<Vec<Finger<'_>>> {
     let fingers: Vec<Finger<'_>> = parts
-        .pads()
-        .filter(|(part, _)| part.role == ChainRole::Finger)
+        .fingers()
         .map(|(part, pad)| {
             let joints = part.chain.joints.as_slice();
             let n = joints.len();

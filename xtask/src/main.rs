@@ -4,6 +4,7 @@
 //! function over a small argument struct.
 
 mod bottle;
+mod generated;
 mod grasp;
 mod mesh_topology;
 mod mug;

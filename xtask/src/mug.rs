@@ -101,11 +101,7 @@ impl MugParams {
             ("bottom_m", self.bottom_m),
             ("handle_reach_m", self.handle_reach_m),
         ];
-        for (name, v) in lengths {
-            if !(v.is_finite() && v > 0.0) {
-                bail!("{name} must be positive and finite, got {v}");
-            }
-        }
+        crate::generated::require_positive(&lengths)?;
         if self.wall_m >= self.outer_radius_m || self.bottom_m >= self.height_m {
             bail!("wall and bottom must be thinner than the body");
         }
@@ -161,17 +157,7 @@ impl MugParams {
 /// Writes the mug with the default parameters to `args.out`.
 pub fn run(args: &MugArgs) -> anyhow::Result<()> {
     let (text, summary) = obj_text(&MugParams::default())?;
-    let path = if args.out.is_absolute() {
-        args.out.clone()
-    } else {
-        crate::project_root().join(&args.out)
-    };
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    }
-    std::fs::write(&path, text).with_context(|| format!("writing {}", path.display()))?;
-    println!("wrote {}: {summary}", path.display());
-    Ok(())
+    crate::generated::write(&args.out, &text, &summary)
 }
 
 /// The OBJ text of the mug (header with the parameters and checks) and a

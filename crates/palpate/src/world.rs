@@ -12,7 +12,7 @@ use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_geometry::object_model::ObjectModel;
 use palpate_kinematics::{Model, RobotParts};
-use palpate_observation::{ContactModel, Sensor, SensorLinks};
+use palpate_observation::{ContactModel, SensorLinks};
 use palpate_planner::reach::Environment;
 use palpate_testbed::{TableBox, Testbed, TestbedSetup};
 
@@ -86,14 +86,15 @@ impl World {
         );
         let contact_model = ContactModel::new(object.clone(), scenario.observation.clone())
             .map_err(|e| part("observation")(e.into()))?;
-        let sensors = SensorLinks::resolve(&model, &Sensor::pads(&model, &parts))
-            .map_err(|e| part("robot.chains")(e.into()))?;
         let robot = ObservedRobot::new(
             model.clone(),
             parts.clone(),
             scenario.belief.link_sample_spacing_m,
         )
         .map_err(|e| part("belief")(e.into()))?;
+        // The observed robot's sensors are the parts' pads.
+        let sensors = SensorLinks::resolve(&model, robot.sensors())
+            .map_err(|e| part("robot.chains")(e.into()))?;
         let start = scenario.start_configuration(&model);
         let joints = |table: &crate::scenario::JointTable| -> Vec<(usize, Real)> {
             table

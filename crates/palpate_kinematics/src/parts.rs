@@ -8,8 +8,9 @@
 //! (included), as [`Model::chain_between`] forms it. Its role decides its
 //! gains, its torque guard and which roadmap plans it (torso and arm in the
 //! arm's roadmap, fingers in the hand's). Every actuated joint belongs to
-//! exactly one chain and every link to at most one; links in no chain (the
-//! base) cannot report a contact.
+//! exactly one chain and every link to at most one; a link in no chain
+//! counts as the chain of the nearest moving joint above it, and links fixed
+//! to the root (the base) cannot report a contact.
 
 use serde::{Deserialize, Serialize};
 
@@ -225,7 +226,8 @@ impl RobotParts {
                     )
                 })
             })
-            .collect::<Result<_, _>>()?;
+            .collect::<Result<Vec<ChainId>, _>>()?;
+        let chain_of_link = inherit_chains(model, chain_of_link, &chain_of_joint);
         Ok(Self {
             palm,
             parts,
@@ -270,7 +272,9 @@ impl RobotParts {
         self.parts.iter().find(|p| p.name == name).map(|p| p.id)
     }
 
-    /// The chain `link` belongs to; `None` for links in no chain.
+    /// The chain `link` belongs to: its own, or for a link in no chain the
+    /// chain of the nearest moving joint above it; `None` for links fixed to
+    /// the root (the base).
     #[must_use]
     pub fn chain_of_link(&self, link: LinkId) -> Option<ChainId> {
         self.chain_of_link[link.0]
@@ -316,6 +320,40 @@ impl RobotParts {
     pub fn pads(&self) -> impl Iterator<Item = (&Part, LinkId)> {
         self.parts.iter().filter_map(|p| p.pad.map(|pad| (p, pad)))
     }
+
+    /// The finger chains that carry a pad, with the pad link, in id order:
+    /// the first is the thumb, which opposes the others.
+    pub fn fingers(&self) -> impl Iterator<Item = (&Part, LinkId)> {
+        self.pads()
+            .filter(|(part, _)| part.role == ChainRole::Finger)
+    }
+}
+
+/// `chain_of_link` with every link in no chain given the chain of the
+/// nearest moving joint above it (a mimic joint's: its leader's), so that
+/// every crate attributes a touch on such a link alike. Links with no
+/// moving joint above them (fixed to the root) stay in none.
+fn inherit_chains(
+    model: &Model,
+    mut chain_of_link: Vec<Option<ChainId>>,
+    chain_of_joint: &[ChainId],
+) -> Vec<Option<ChainId>> {
+    for (l, chain) in chain_of_link.iter_mut().enumerate() {
+        if chain.is_some() {
+            continue;
+        }
+        let mut link = LinkId(l);
+        while let Some(joint) = model.parent_joint(link) {
+            match joint.motion {
+                JointMotion::Actuated { index } | JointMotion::Mimic { leader: index, .. } => {
+                    *chain = Some(chain_of_joint[index]);
+                    break;
+                }
+                JointMotion::Fixed => link = joint.parent,
+            }
+        }
+    }
+    chain_of_link
 }
 
 #[cfg(test)]
@@ -410,6 +448,19 @@ mod tests {
         let mut s = specs();
         s[3].name = "one".into();
         assert_eq!(field_of(&s, "palm"), "robot.chains[3].name");
+    }
+
+    #[test]
+    fn a_link_in_no_chain_takes_the_chain_of_the_joint_above_it() {
+        let model = Model::from_urdf_str(HAND, None).unwrap();
+        let mut s = specs();
+        // `one` ends at f1, leaving its fixed tip link in no chain.
+        s[2].tip = "f1".into();
+        s[2].pad = None;
+        let parts = RobotParts::resolve(&model, "palm", &s).unwrap();
+        let tip = model.link_index("f1_tip").unwrap();
+        assert_eq!(parts.chain_of_link(tip), Some(ChainId(2)));
+        assert_eq!(parts.chain_of_link(model.link_index("base").unwrap()), None);
     }
 
     #[test]

@@ -7,7 +7,7 @@ use palpate_geometry::convert::{pose_from_glam, pose_to_glam, vec_to_glam};
 use palpate_geometry::math::{Point3, Pose, Real, Vector3, pose_is_finite};
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_kinematics::trajectory::JointTrajectory;
-use palpate_kinematics::{ChainId, JointMotion, LinkId, Model, RobotParts};
+use palpate_kinematics::{ChainId, LinkId, Model, RobotParts};
 use rapier3d_f64::parry::mass_properties::MassProperties;
 use rapier3d_f64::parry::shape::TriMesh;
 use rapier3d_f64::prelude::{
@@ -659,9 +659,8 @@ fn insert_object(
 }
 
 /// The contact source of every link (an index into the sensed torques'
-/// sources): its chain's id; for a link in no chain, the chain of the
-/// nearest moving joint above it; `n_chains` ("base") for links fixed to the
-/// root, whose forces load no joint.
+/// sources): its chain's id ([`RobotParts::chain_of_link`]), or `n_chains`
+/// ("base") for links fixed to the root, whose forces load no joint.
 fn link_sources(robot: &RobotBodies) -> Vec<usize> {
     let n_chains = robot.parts.parts().len();
     (0..robot.model.link_count())
@@ -669,15 +668,6 @@ fn link_sources(robot: &RobotBodies) -> Vec<usize> {
             robot
                 .parts
                 .chain_of_link(LinkId(l))
-                .or_else(|| {
-                    let &j = robot.ancestors[l].first()?;
-                    let leader = match robot.model.joints()[j].motion {
-                        JointMotion::Actuated { index }
-                        | JointMotion::Mimic { leader: index, .. } => index,
-                        JointMotion::Fixed => return None,
-                    };
-                    Some(robot.parts.chain_of_joint(leader))
-                })
                 .map_or(n_chains, |ChainId(c)| c)
         })
         .collect()

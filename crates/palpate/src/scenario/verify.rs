@@ -150,14 +150,15 @@ pub fn fingertip_contacts(
     world_from_object: &Pose,
 ) -> Vec<TipContact> {
     let object_from_world = world_from_object.inverse();
-    finger_pads(parts)
+    parts
+        .fingers()
         .map(|(finger, tip)| {
             let object_from_tip = object_from_world * fk.world_from_link(tip);
             let tip_point = Point3::from(object_from_tip.translation.vector);
             let (distance_m, outward) = object.exact_distance_and_normal(&tip_point);
             let pad_normal = object_from_tip.rotation * Vector3::z();
             TipContact {
-                finger: finger.to_owned(),
+                finger: finger.name.clone(),
                 distance_m,
                 pad_alignment: -pad_normal.dot(&outward),
                 surface_point: tip_point - outward * distance_m,
@@ -165,15 +166,6 @@ pub fn fingertip_contacts(
             }
         })
         .collect()
-}
-
-/// The finger chains that carry a pad, with the pad link, in chain order:
-/// the first is the thumb, which opposes the others.
-pub fn finger_pads(parts: &RobotParts) -> impl Iterator<Item = (&str, LinkId)> {
-    parts
-        .pads()
-        .filter(|(part, _)| part.role == ChainRole::Finger)
-        .map(|(part, pad)| (part.name.as_str(), pad))
 }
 
 /// How [`check_grasp`] measures.
@@ -414,10 +406,10 @@ pub fn check_grasp(
 }
 
 /// True when `centre` projects strictly between the thumb's pad (the first
-/// finger pad) and each other finger's pad.
+/// of [`RobotParts::fingers`]) and each other finger's pad.
 fn cages(parts: &RobotParts, fk: &FkScratch, centre: &Point3<Real>) -> bool {
     let tip = |pad: LinkId| Point3::from(fk.world_from_link(pad).translation.vector);
-    let mut pads = finger_pads(parts).map(|(_, pad)| tip(pad));
+    let mut pads = parts.fingers().map(|(_, pad)| tip(pad));
     let Some(thumb) = pads.next() else {
         return false;
     };
