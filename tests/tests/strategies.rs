@@ -186,7 +186,7 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     );
 }
 
-/// An iteration with its plan time zeroed.
+/// An iteration with its wall-clock times zeroed.
 trait WithoutTiming {
     fn clone_without_timing(&self) -> Self;
 }
@@ -195,6 +195,7 @@ impl WithoutTiming for palpate::report::IterationRecord {
     fn clone_without_timing(&self) -> Self {
         let mut it = self.clone();
         it.plan_secs = 0.0;
+        it.timing = palpate::report::IterationTiming::default();
         it
     }
 }

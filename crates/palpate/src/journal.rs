@@ -285,6 +285,7 @@ mod tests {
                 step: TrialStep::Fit,
                 detail: "test".into(),
             }),
+            setup_secs: 0.0,
             strategies: Vec::new(),
         }
     }

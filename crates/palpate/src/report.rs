@@ -17,10 +17,11 @@ use serde::{Deserialize, Serialize};
 
 pub use record::{
     BeliefSpread, ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal,
-    IterationOutcome, IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup,
-    StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord, WithdrawalRecord,
+    IterationOutcome, IterationRecord, IterationScoring, IterationTiming, PlanRecord, PlanRefusal,
+    PoseError, Setup, StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
+    WithdrawalRecord,
 };
-pub use summary::{NominalQuality, Summary, Timing};
+pub use summary::{NominalQuality, PhaseSecs, Summary, Timing};
 
 /// The name serde writes for a unit variant (`fit`, `out_of_iterations`) or
 /// the `kind` tag of a tagged one (`no_path`): how tables and CSV name an

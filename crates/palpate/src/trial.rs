@@ -43,8 +43,8 @@ use crate::calibration;
 use crate::expected_success::{SuccessModel, draw_particles};
 use crate::report::{
     ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal, IterationOutcome,
-    IterationRecord, IterationScoring, PlanRecord, PlanRefusal, PoseError, Setup, StrategyEnd,
-    StrategyRecord, TrialRecord, TrialStep, UpdateRecord, WithdrawalRecord,
+    IterationRecord, IterationScoring, IterationTiming, PlanRecord, PlanRefusal, PoseError, Setup,
+    StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord, WithdrawalRecord,
 };
 use crate::scenario::WithdrawPolicy;
 use crate::scoring::{belief_spread, pose_error};
@@ -273,7 +273,7 @@ pub fn run_trial_traced(
         index,
         count: scenario.trials.len(),
     })?;
-    let record = |setup| TrialRecord {
+    let record = |setup, setup_secs| TrialRecord {
         index: index + 1,
         seed: spec.seed,
         injected_error: PoseError {
@@ -281,11 +281,14 @@ pub fn run_trial_traced(
             angular: spec.angular,
         },
         setup,
+        setup_secs,
         strategies: Vec::new(),
     };
     let trial_seed = derive_seed(seed, spec.seed);
+    let setup_started = Instant::now();
     let setup = catch_unwind(AssertUnwindSafe(|| setup(world, index, trial_seed)))
         .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))));
+    let setup_secs = setup_started.elapsed().as_secs_f64();
     let mut trace = traced.then(|| TrialTrace::new(world, index + 1, seed));
     let (mut record, belief, truth, tracker) = match setup {
         Ok((setup, belief, truth, cloud, tracker)) => {
@@ -295,13 +298,13 @@ pub fn run_trial_traced(
                     true_pose: TracePose::of(&truth),
                 });
             }
-            (record(setup), belief, truth, tracker)
+            (record(setup, setup_secs), belief, truth, tracker)
         }
         Err(f) => {
             for &strategy in &scenario.strategies {
                 on_strategy_done(strategy);
             }
-            return Ok((record(Setup::Failed(f)), trace));
+            return Ok((record(Setup::Failed(f), setup_secs), trace));
         }
     };
 
@@ -399,6 +402,7 @@ fn failed_iteration(failure: Failure) -> IterationRecord {
         refusals: Vec::new(),
         candidates: Vec::new(),
         plan_secs: 0.0,
+        timing: IterationTiming::default(),
         plan: None,
         outcome: IterationOutcome::Failed(failure),
         contacts: Vec::new(),
@@ -573,7 +577,10 @@ impl<'a> StrategyRun<'a> {
             rec.scoring.false_contact = approach.false_contact;
             rec.scoring.missed_chains = chain_names(world.parts(), &approach.missed_chains);
         };
-        let attempted = match attempt(&mut self.testbed, &plan.trajectory, world.grasp()) {
+        let executing = Instant::now();
+        let attempted = attempt(&mut self.testbed, &plan.trajectory, world.grasp());
+        rec.timing.execute_secs = executing.elapsed().as_secs_f64();
+        let attempted = match attempted {
             Ok(attempted) => attempted,
             Err(AttemptError::Execute(e)) => {
                 return Err(failure(TrialStep::Execute)(e.to_string()));
@@ -632,9 +639,9 @@ impl<'a> StrategyRun<'a> {
         // A touch of the environment alone says nothing about the object:
         // no update (Section IV-D).
         if !object_chains.is_empty() {
-            self.update(rec, traversed_configurations(report), object_chains)?;
+            self.timed_update(rec, traversed_configurations(report), object_chains)?;
         }
-        self.withdraw(rec, report, false)?;
+        self.timed_withdraw(rec, report, false)?;
         self.track(rec);
         Ok(Next::Replan)
     }
@@ -679,8 +686,8 @@ impl<'a> StrategyRun<'a> {
         }
         let mut traversed = traversed_configurations(report);
         traversed.push(grasp.final_configuration);
-        self.update(rec, traversed, object_chains)?;
-        self.withdraw(rec, report, true)?;
+        self.timed_update(rec, traversed, object_chains)?;
+        self.timed_withdraw(rec, report, true)?;
         self.track(rec);
         Ok(Next::Replan)
     }
@@ -691,12 +698,40 @@ impl<'a> StrategyRun<'a> {
         let Some(tracker) = &mut self.tracker else {
             return;
         };
+        let started = Instant::now();
         rec.tracking = Some(
             match tracker.observe(self.world, &self.testbed, &mut self.belief) {
                 Ok(motion) => Tracking::Seen(motion),
                 Err(detail) => Tracking::Lost { detail },
             },
         );
+        rec.timing.update_secs += started.elapsed().as_secs_f64();
+    }
+
+    /// [`Self::update`], its wall-clock time added to the record.
+    fn timed_update(
+        &mut self,
+        rec: &mut IterationRecord,
+        traversed: Vec<Vec<Real>>,
+        contacts: Vec<ChainId>,
+    ) -> Result<(), Failure> {
+        let started = Instant::now();
+        let updated = self.update(rec, traversed, contacts);
+        rec.timing.update_secs += started.elapsed().as_secs_f64();
+        updated
+    }
+
+    /// [`Self::withdraw`], its wall-clock time added to the record.
+    fn timed_withdraw(
+        &mut self,
+        rec: &mut IterationRecord,
+        approach: &ExecutionReport,
+        closed: bool,
+    ) -> Result<(), Failure> {
+        let started = Instant::now();
+        let withdrawn = self.withdraw(rec, approach, closed);
+        rec.timing.withdraw_secs += started.elapsed().as_secs_f64();
+        withdrawn
     }
 
     /// Plans to `goal`, the others of `hypotheses` after it (J compares

@@ -1,7 +1,12 @@
 //! Plan times on the Justin scenario: a plain (ReGrasp, eq. 5) and an
-//! information-gain (ReGrasp+IG, eq. 6) plan from the same belief, each from
-//! a fresh planner (no roadmap reuse), with the default parameters and the
+//! information-gain (ReGrasp+IG, eq. 6) plan from the same belief, with the
 //! object's default 2 mm signed-distance grid.
+//!
+//! - `justin_reach`: the default parameters, each plan from a fresh planner
+//!   (no roadmap reuse).
+//! - `justin_reach_authors_sizes`: the authors' 10,000 global and 1,000
+//!   local nodes, re-planning with a planner whose global roadmap was built
+//!   by a first plan (as a re-plan after a touch reuses it).
 //!
 //! `cargo bench -p palpate_planner --bench plan`
 
@@ -41,5 +46,42 @@ fn plans(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, plans);
+fn authors_sizes(c: &mut Criterion) {
+    let justin = common::justin(0.002);
+    let hypotheses = common::spread_hypotheses(&justin.environment.world_from_object);
+    let params = PlannerParams {
+        global_nodes: 10_000,
+        global_max_nodes: 40_000,
+        local_nodes: 1_000,
+        ..PlannerParams::default()
+    };
+    let mut group = c.benchmark_group("justin_reach_authors_sizes");
+    group.sample_size(10);
+    for (name, information_gain) in [("plain", false), ("information_gain", true)] {
+        let query = common::query(&justin, hypotheses.clone(), information_gain);
+        let mut planner =
+            ReachPlanner::new(justin.model.clone(), &justin.parts, params.clone()).unwrap();
+        let first = planner
+            .plan(&query, &justin.environment, &mut seeded_rng(0))
+            .unwrap();
+        assert!(matches!(first, ReachOutcome::Planned(_)), "{first:?}");
+        let mut seed = 0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                seed += 1;
+                let outcome = planner
+                    .plan(&query, &justin.environment, &mut seeded_rng(seed))
+                    .unwrap();
+                match &outcome {
+                    ReachOutcome::Planned(plan) => assert!(plan.stats.reused_roadmap),
+                    other => panic!("{other:?}"),
+                }
+                black_box(outcome)
+            });
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, plans, authors_sizes);
 criterion_main!(benches);

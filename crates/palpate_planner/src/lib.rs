@@ -53,6 +53,7 @@
 //!   h(x', p)`), not along it.
 
 pub mod astar;
+pub mod nearest;
 pub mod objective;
 pub mod prm;
 pub mod problem;

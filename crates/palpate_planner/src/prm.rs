@@ -22,6 +22,7 @@
 //! number of threads.
 
 use crate::astar::{Graph, SearchStatus, astar};
+use crate::nearest::KdTree;
 use crate::objective::Objective;
 use crate::problem::{PlanOutcome, Planner, Problem, Termination};
 use crate::space::StateSpace;
@@ -86,6 +87,9 @@ pub struct Prm<S, V, M, O> {
     params: PrmParams,
     samples: Vec<Vec<f64>>,
     valid: Vec<bool>,
+    /// The valid samples in a kd-tree, when the space is Euclidean (rebuilt
+    /// whenever the samples or their validity change).
+    index: Option<KdTree>,
     query: Option<[Vec<f64>; 2]>,
     /// k-nearest lists of expanded nodes (cleared when the roadmap grows).
     neighbours: HashMap<usize, Vec<usize>>,
@@ -115,6 +119,7 @@ where
             params,
             samples: Vec::new(),
             valid: Vec::new(),
+            index: None,
             query: None,
             neighbours: HashMap::new(),
             reverse: HashMap::new(),
@@ -195,6 +200,22 @@ where
         self.motions.clear();
         self.valid = self.check_states(&self.samples);
         self.stats.state_checks += self.samples.len();
+        self.rebuild_index();
+    }
+
+    /// Rebuilds the kd-tree of the valid samples (Euclidean spaces only).
+    fn rebuild_index(&mut self) {
+        self.index = self.space.is_euclidean().then(|| {
+            KdTree::new(
+                self.space.dimension(),
+                self.valid
+                    .iter()
+                    .zip(&self.samples)
+                    .enumerate()
+                    .filter(|&(_, (&v, _))| v)
+                    .map(|(i, (_, state))| (i + FIRST_SAMPLE, state.as_slice())),
+            )
+        });
     }
 
     /// Draws `count` more samples from the space and checks their validity in
@@ -213,6 +234,7 @@ where
         self.stats.state_checks += fresh.len();
         self.samples.extend(fresh);
         self.valid.extend(valid);
+        self.rebuild_index();
         self.neighbours.clear();
         self.link_query();
     }
@@ -224,6 +246,7 @@ where
         self.stats.state_checks += states.len();
         self.samples.extend(states);
         self.valid.extend(valid);
+        self.rebuild_index();
         self.neighbours.clear();
         self.link_query();
     }
@@ -258,26 +281,40 @@ where
     }
 
     /// The `k` nearest valid nodes to `state` (query nodes included), within
-    /// the maximum edge distance, ties broken by id.
+    /// the maximum edge distance, ties broken by id. The kd-tree, when the
+    /// space has one, gives the same nodes in the same order as the scan.
     fn nearest(&self, state: &[f64], exclude: usize) -> Vec<usize> {
         let query_ids = if self.query.is_some() {
             START..FIRST_SAMPLE
         } else {
             0..0
         };
-        let sample_ids = self
-            .valid
-            .iter()
-            .enumerate()
-            .filter(|&(_, &v)| v)
-            .map(|(i, _)| i + FIRST_SAMPLE);
+        let k = self.params.neighbours;
+        let max_distance = self.params.max_edge_distance;
         let mut candidates: Vec<(f64, usize)> = query_ids
-            .chain(sample_ids)
             .filter(|&id| id != exclude)
             .map(|id| (self.space.distance(state, self.state(id)), id))
-            .filter(|&(d, _)| d <= self.params.max_edge_distance)
+            .filter(|&(d, _)| d <= max_distance)
             .collect();
-        let k = self.params.neighbours.min(candidates.len());
+        if let Some(index) = &self.index {
+            let distance = |a: &[f64], b: &[f64]| self.space.distance(a, b);
+            index.nearest(state, k, max_distance, exclude, distance, &mut candidates);
+        } else {
+            candidates.extend(
+                self.valid
+                    .iter()
+                    .enumerate()
+                    .filter(|&(i, &v)| v && i + FIRST_SAMPLE != exclude)
+                    .map(|(i, _)| {
+                        (
+                            self.space.distance(state, &self.samples[i]),
+                            i + FIRST_SAMPLE,
+                        )
+                    })
+                    .filter(|&(d, _)| d <= max_distance),
+            );
+        }
+        let k = k.min(candidates.len());
         let order = |a: &(f64, usize), b: &(f64, usize)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
         if k < candidates.len() && k > 0 {
             candidates.select_nth_unstable_by(k - 1, order);

@@ -29,6 +29,13 @@ pub trait StateSpace: Sync {
     /// Distance between two states.
     fn distance(&self, a: &[f64], b: &[f64]) -> f64;
 
+    /// True when [`Self::distance`] is the Euclidean distance of the
+    /// coordinates: the PRM then finds neighbours with a kd-tree
+    /// ([`crate::nearest::KdTree`]) instead of a scan. Default false.
+    fn is_euclidean(&self) -> bool {
+        false
+    }
+
     /// Writes into `out` the state a fraction `t` in `[0, 1]` of the way from
     /// `a` to `b`.
     fn interpolate(&self, a: &[f64], b: &[f64], t: f64, out: &mut [f64]);
@@ -125,6 +132,10 @@ impl StateSpace for RealVectorSpace {
 
     fn distance(&self, a: &[f64], b: &[f64]) -> f64 {
         euclidean(a, b)
+    }
+
+    fn is_euclidean(&self) -> bool {
+        true
     }
 
     fn interpolate(&self, a: &[f64], b: &[f64], t: f64, out: &mut [f64]) {

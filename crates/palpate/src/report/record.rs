@@ -291,6 +291,20 @@ pub struct WithdrawalRecord {
     pub end_configuration: Vec<f64>,
 }
 
+/// Wall-clock seconds of an iteration's phases besides planning: where a
+/// study's time goes (the report's phase breakdown).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IterationTiming {
+    /// The physics testbed: the approach and the hand's closure.
+    pub execute_secs: f64,
+    /// The belief update from the touch or the grasp, and the re-fit of a
+    /// tracked object after the withdrawal.
+    pub update_secs: f64,
+    /// The withdrawal (executed in the testbed, or set for `teleport`).
+    pub withdraw_secs: f64,
+}
+
 /// One (re-)planning iteration of a strategy.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -306,6 +320,10 @@ pub struct IterationRecord {
     /// Wall-clock time of planning, all goals tried (s). Timing: the only
     /// field besides the report's wall time that varies between runs.
     pub plan_secs: f64,
+    /// Wall-clock time of the iteration's other phases (timing, like
+    /// `plan_secs`). Zero in records written before it existed.
+    #[serde(default)]
+    pub timing: IterationTiming,
     /// The executed plan, when one was found.
     pub plan: Option<PlanRecord>,
     /// How the iteration ended.
@@ -417,6 +435,10 @@ pub struct TrialRecord {
     pub injected_error: PoseError,
     /// The capture and fit.
     pub setup: Setup,
+    /// Wall-clock time of the capture and fit (s; timing). Zero in records
+    /// written before it existed.
+    #[serde(default)]
+    pub setup_secs: f64,
     /// One record per strategy, in the report's strategy order (empty when
     /// the setup failed).
     pub strategies: Vec<StrategyRecord>,
@@ -442,9 +464,11 @@ impl TrialRecord {
     /// the same seed must agree on bit for bit.
     #[must_use]
     pub fn without_timings(mut self) -> Self {
+        self.setup_secs = 0.0;
         for s in &mut self.strategies {
             for i in &mut s.iterations {
                 i.plan_secs = 0.0;
+                i.timing = IterationTiming::default();
             }
         }
         self
@@ -471,6 +495,7 @@ mod tests {
                 refusals: Vec::new(),
                 candidates: Vec::new(),
                 plan_secs: 0.0,
+                timing: IterationTiming::default(),
                 plan: None,
                 outcome: IterationOutcome::Failed(Failure {
                     step: TrialStep::Internal,

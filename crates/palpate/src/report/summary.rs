@@ -135,6 +135,59 @@ pub struct Timing {
     pub median_plan_secs: BTreeMap<String, f64>,
     /// Wall time of the run (s); for a merged report, the sum over shards.
     pub wall_secs: f64,
+    /// Where the trials' time went, summed over every trial and strategy.
+    /// Zero in reports written before it existed.
+    #[serde(default)]
+    pub phase_secs: PhaseSecs,
+}
+
+/// Wall-clock seconds by phase, summed over trials (each trial's thread
+/// counts its own time, so on several threads the sum exceeds the wall
+/// time).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PhaseSecs {
+    /// Capture and fit of each trial's initial belief (shared by its
+    /// strategies).
+    pub setup: f64,
+    /// Planning, every goal tried.
+    pub plan: f64,
+    /// The testbed's approaches and hand closures.
+    pub execute: f64,
+    /// Belief updates (and re-fits of a tracked object).
+    pub update: f64,
+    /// Withdrawals.
+    pub withdraw: f64,
+}
+
+impl PhaseSecs {
+    /// The totals of `trials`.
+    #[must_use]
+    pub fn of(trials: &[TrialRecord]) -> Self {
+        let mut total = Self::default();
+        for t in trials {
+            total.setup += t.setup_secs;
+            for i in t.strategies.iter().flat_map(|s| &s.iterations) {
+                total.plan += i.plan_secs;
+                total.execute += i.timing.execute_secs;
+                total.update += i.timing.update_secs;
+                total.withdraw += i.timing.withdraw_secs;
+            }
+        }
+        total
+    }
+
+    /// The phases, named, in the order the report prints them.
+    #[must_use]
+    pub fn named(&self) -> [(&'static str, f64); 5] {
+        [
+            ("setup", self.setup),
+            ("plan", self.plan),
+            ("execute", self.execute),
+            ("update", self.update),
+            ("withdraw", self.withdraw),
+        ]
+    }
 }
 
 fn median(mut values: Vec<f64>) -> f64 {
@@ -168,6 +221,7 @@ impl Timing {
         Self {
             median_plan_secs,
             wall_secs,
+            phase_secs: PhaseSecs::of(trials),
         }
     }
 }

@@ -222,6 +222,20 @@ impl TrialsReport {
             plans.join(", "),
             t.wall_secs
         );
+        let phases = t.phase_secs.named();
+        let total: f64 = phases.iter().map(|(_, secs)| secs).sum();
+        if total > 0.0 {
+            let shares: Vec<String> = phases
+                .iter()
+                .map(|(name, secs)| format!("{name} {secs:.1} s ({:.0}%)", 100.0 * secs / total))
+                .collect();
+            let _ = writeln!(
+                out,
+                "time by phase (summed over trials): {}; {:.1} trials/min",
+                shares.join(", "),
+                60.0 * self.trials.len() as f64 / t.wall_secs.max(f64::MIN_POSITIVE)
+            );
+        }
         out
     }
 

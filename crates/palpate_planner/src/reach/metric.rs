@@ -121,6 +121,10 @@ impl StateSpace for TubeSpace {
         euclidean(a, b)
     }
 
+    fn is_euclidean(&self) -> bool {
+        true
+    }
+
     fn interpolate(&self, a: &[f64], b: &[f64], t: f64, out: &mut [f64]) {
         lerp(a, b, t, out);
     }
