@@ -8,6 +8,11 @@
 //!   local nodes, re-planning with a planner whose global roadmap was built
 //!   by a first plan (as a re-plan after a touch reuses it).
 //!
+//! - `justin_state_check`: one validity check of a 21-DoF configuration
+//!   (FK, every primitive against table and mug, the self-collision pairs),
+//!   over 1,000 configurations spread around the reach; the unit every
+//!   roadmap sample and motion check is made of.
+//!
 //! `cargo bench -p palpate_planner --bench plan`
 
 #[path = "../tests/common/mod.rs"]
@@ -15,6 +20,7 @@ mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use palpate_geometry::rng::seeded_rng;
+use palpate_planner::ValidityChecker;
 use palpate_planner::reach::{PlannerParams, ReachOutcome, ReachPlanner};
 use std::hint::black_box;
 
@@ -83,5 +89,40 @@ fn authors_sizes(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, plans, authors_sizes);
+fn state_check(c: &mut Criterion) {
+    let justin = common::justin(0.002);
+    let planner = ReachPlanner::new(
+        justin.model.clone(),
+        &justin.parts,
+        PlannerParams::default(),
+    )
+    .unwrap();
+    let checker = planner.checker(&justin.environment);
+    let mut scratch = checker.new_scratch();
+    // Halfway between the start and a random configuration, per joint: near
+    // the reach, where most roadmap samples are, some of them colliding.
+    let model = planner.geometry().model();
+    let mut rng = seeded_rng(1);
+    let mut random = vec![0.0; model.dof()];
+    let states: Vec<Vec<f64>> = (0..1000)
+        .map(|_| {
+            model.random_configuration(&mut rng, &mut random);
+            justin
+                .start
+                .iter()
+                .zip(&random)
+                .map(|(s, r)| s + 0.5 * (r - s))
+                .collect()
+        })
+        .collect();
+    let mut next = 0;
+    c.bench_function("justin_state_check", |b| {
+        b.iter(|| {
+            next = (next + 1) % states.len();
+            black_box(checker.is_valid(&states[next], &mut scratch))
+        });
+    });
+}
+
+criterion_group!(benches, state_check, plans, authors_sizes);
 criterion_main!(benches);
