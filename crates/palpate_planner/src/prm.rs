@@ -9,6 +9,14 @@
 //!   the node it leads to (with a few speculative ones, in parallel);
 //!   validated motions are cached. This is the incremental connection of
 //!   Section IV-B.
+//! - **Path validation** ([`PrmParams::validate_paths_only`], Lazy PRM after
+//!   Bohlin and Kavraki, 2000): instead, A* assumes every unchecked motion
+//!   valid, only the found path's motions are checked, and the search runs
+//!   again without those found invalid until a path holds. The successors'
+//!   costs are kept between these searches, and the expansion budget counts
+//!   each node's first expansion in the query only (a search again re-reads
+//!   kept costs). A dense roadmap (the authors' 10,000 samples) then checks
+//!   tens of motions per search rather than one per expanded node.
 //! - **Reuse**: [`Prm::clear_query`] drops the start and goal but keeps the
 //!   samples and the validated motions, so the next query (re-planning after a
 //!   touch) starts from the same roadmap. [`Prm::set_validity_checker`]
@@ -45,6 +53,10 @@ pub struct PrmParams {
     pub neighbours: usize,
     /// Neighbours farther than this are not tried (default infinite).
     pub max_edge_distance: f64,
+    /// Check only the motions of found paths, searching again without the
+    /// invalid ones (see the module documentation), rather than each motion
+    /// when A* selects the node it leads to. Default false.
+    pub validate_paths_only: bool,
 }
 
 impl Default for PrmParams {
@@ -54,6 +66,7 @@ impl Default for PrmParams {
             max_nodes: 5000,
             neighbours: 10,
             max_edge_distance: f64::INFINITY,
+            validate_paths_only: false,
         }
     }
 }
@@ -417,6 +430,22 @@ where
         }
     }
 
+    /// Motions of `path` (node ids) not validated yet.
+    fn unchecked_motions(&self, path: &[usize]) -> usize {
+        path.windows(2)
+            .filter(|w| !self.motions.contains_key(&(w[0].min(w[1]), w[0].max(w[1]))))
+            .count()
+    }
+
+    /// Checks the motions of `path` (node ids) in parallel, caching them;
+    /// true when all are valid.
+    fn path_is_valid(&mut self, path: &[usize]) -> bool {
+        let edges: Vec<(usize, usize)> = path.windows(2).map(|w| (w[0], w[1])).collect();
+        let mut valid = Vec::with_capacity(edges.len());
+        self.validate(&edges, &mut valid);
+        valid.iter().all(|&v| v)
+    }
+
     fn valid_query_state(&self, state: &[f64]) -> bool {
         self.space.contains(state)
             && self
@@ -429,6 +458,10 @@ where
 struct QueryGraph<'a, S, V, M, O> {
     prm: &'a mut Prm<S, V, M, O>,
     heuristics: HashMap<usize, f64>,
+    /// Successors and their costs by expanded node, kept between the
+    /// searches of one query under path validation (cleared when the
+    /// roadmap grows).
+    successors: HashMap<usize, Vec<(usize, f64)>>,
     /// The PRM's motion-check count when the query started: the budget
     /// counts the query's checks, over every roadmap growth.
     motion_checks_before: usize,
@@ -442,10 +475,36 @@ where
     O: Objective,
 {
     fn successors(&mut self, node: usize, out: &mut Vec<(usize, f64)>) {
-        out.extend(self.prm.expand(node, &mut self.heuristics));
+        if !self.prm.params.validate_paths_only {
+            out.extend(self.prm.expand(node, &mut self.heuristics));
+            return;
+        }
+        if !self.successors.contains_key(&node) {
+            let list = self.prm.expand(node, &mut self.heuristics);
+            self.successors.insert(node, list);
+        }
+        // Motions found invalid since the list was made are left out.
+        let motions = &self.prm.motions;
+        out.extend(
+            self.successors[&node].iter().filter(|&&(next, _)| {
+                motions.get(&(node.min(next), node.max(next))) != Some(&false)
+            }),
+        );
     }
 
     fn validate_edges(&mut self, edges: &[(usize, usize)], valid: &mut Vec<bool>) {
+        if self.prm.params.validate_paths_only {
+            // Optimistic: what is not known to be invalid is taken as valid;
+            // the found path is checked afterwards (`Prm::solve`).
+            let motions = &self.prm.motions;
+            valid.clear();
+            valid.extend(
+                edges
+                    .iter()
+                    .map(|&(a, b)| motions.get(&(a.min(b), a.max(b))) != Some(&false)),
+            );
+            return;
+        }
         self.prm.validate(edges, valid);
     }
 
@@ -497,19 +556,56 @@ where
         }
         let mut iterations = 0;
         let motion_checks_before = self.stats.motion_checks;
+        let mut heuristics = HashMap::new();
+        let mut successors = HashMap::new();
+        let paths_only = self.params.validate_paths_only;
+        // Under path validation: nodes expanded before the last growth.
+        let mut expanded_before_growth = 0;
         loop {
             let mut graph = QueryGraph {
                 prm: self,
-                heuristics: HashMap::new(),
+                heuristics: std::mem::take(&mut heuristics),
+                successors: std::mem::take(&mut successors),
                 motion_checks_before,
             };
-            let result = astar(&mut graph, START, GOAL, termination, iterations);
-            iterations += result.expansions;
+            let spent = if paths_only {
+                expanded_before_growth + graph.successors.len()
+            } else {
+                iterations
+            };
+            let result = astar(&mut graph, START, GOAL, termination, spent);
+            heuristics = std::mem::take(&mut graph.heuristics);
+            successors = std::mem::take(&mut graph.successors);
+            iterations = if paths_only {
+                expanded_before_growth + successors.len()
+            } else {
+                iterations + result.expansions
+            };
             self.stats.expansions += result.expansions;
+            let checks = |prm: &Self| prm.stats.motion_checks - motion_checks_before;
             match result.status {
                 SearchStatus::Found { path, cost } => {
+                    if paths_only {
+                        // The budget holds the checks the path needs: a path
+                        // that would reach it is not checked.
+                        let unchecked = self.unchecked_motions(&path);
+                        if let Some(limit) =
+                            termination.reached(iterations, checks(self) + unchecked)
+                        {
+                            return PlanOutcome::Stopped { limit };
+                        }
+                        if !self.path_is_valid(&path) {
+                            // Its invalid motions are cached now: search again.
+                            continue;
+                        }
+                    }
                     let path = path.iter().map(|&id| self.state(id).to_vec()).collect();
                     return PlanOutcome::Found { path, cost };
+                }
+                // Under path validation the reached tree's motions are
+                // unchecked: no approximate path is offered from it.
+                SearchStatus::Stopped(limit) if paths_only => {
+                    return PlanOutcome::Stopped { limit };
                 }
                 SearchStatus::Stopped(limit) => {
                     let goal = self.state(GOAL);
@@ -537,11 +633,13 @@ where
                     if room == 0 {
                         return PlanOutcome::NoPath;
                     }
-                    let motion_checks = self.stats.motion_checks - motion_checks_before;
-                    if let Some(limit) = termination.reached(iterations, motion_checks) {
+                    if let Some(limit) = termination.reached(iterations, checks(self)) {
                         return PlanOutcome::Stopped { limit };
                     }
                     self.grow_roadmap(self.params.batch_nodes.clamp(1, room), rng);
+                    // New samples change the neighbour lists.
+                    expanded_before_growth += successors.len();
+                    successors.clear();
                 }
             }
         }

@@ -71,6 +71,19 @@ fn prm_k10(map: Map) -> Box<dyn Planner> {
         max_nodes: 1500,
         neighbours: 10,
         max_edge_distance: f64::INFINITY,
+        validate_paths_only: false,
+    };
+    let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
+    Box::new(Prm::new(unit_square(), map, motion, PathLength, params))
+}
+
+fn prm_k10_paths_only(map: Map) -> Box<dyn Planner> {
+    let params = PrmParams {
+        batch_nodes: 300,
+        max_nodes: 1500,
+        neighbours: 10,
+        max_edge_distance: f64::INFINITY,
+        validate_paths_only: true,
     };
     let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
     Box::new(Prm::new(unit_square(), map, motion, PathLength, params))
@@ -82,12 +95,17 @@ fn prm_short_edges(map: Map) -> Box<dyn Planner> {
         max_nodes: 2000,
         neighbours: 15,
         max_edge_distance: 0.2,
+        validate_paths_only: false,
     };
     let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
     Box::new(Prm::new(unit_square(), map, motion, PathLength, params))
 }
 
-const PLANNERS: [(&str, Factory); 2] = [("prm_k10", prm_k10), ("prm_short_edges", prm_short_edges)];
+const PLANNERS: [(&str, Factory); 3] = [
+    ("prm_k10", prm_k10),
+    ("prm_k10_paths_only", prm_k10_paths_only),
+    ("prm_short_edges", prm_short_edges),
+];
 
 fn problem(start: [f64; 2], goal: [f64; 2]) -> Problem {
     Problem {

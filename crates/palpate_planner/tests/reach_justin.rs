@@ -395,8 +395,18 @@ fn a_tiny_budget_is_exhausted_the_same_way_every_run() {
             Budget::Iterations,
         ),
         (
+            // Path validation checks only the found path's motions: 3 for
+            // this query's global path, so 2 cannot be enough.
+            PlannerParams {
+                max_motion_checks: 2,
+                ..PlannerParams::default()
+            },
+            Budget::MotionChecks,
+        ),
+        (
             PlannerParams {
                 max_motion_checks: 5,
+                validate_paths_only: false,
                 ..PlannerParams::default()
             },
             Budget::MotionChecks,

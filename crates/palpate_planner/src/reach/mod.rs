@@ -641,6 +641,7 @@ impl ReachPlanner {
                 max_nodes: self.params.global_max_nodes,
                 neighbours: self.params.neighbours,
                 max_edge_distance: self.params.joint_radius_rad,
+                validate_paths_only: self.params.validate_paths_only,
             };
             let motion = DiscreteMotionValidator::new(
                 WorkspaceBound::new(sampling.clone(), weights.clone(), None),
@@ -779,6 +780,7 @@ impl ReachPlanner {
             max_nodes: p.local_nodes + interior.len(),
             neighbours: p.neighbours,
             max_edge_distance: p.joint_radius_rad,
+            validate_paths_only: p.validate_paths_only,
         };
         let tube = TubeSpace::new(self.full_space(), path.to_vec(), radius);
         let mut prm = Prm::new(

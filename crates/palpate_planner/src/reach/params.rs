@@ -57,6 +57,13 @@ pub struct PlannerParams {
     /// Nearest neighbours tried per expanded node (global and local PRMs).
     /// Default 10.
     pub neighbours: usize,
+    /// Check only the motions of the paths A* finds, searching again
+    /// without the invalid ones (Lazy PRM), in the global and local PRMs,
+    /// rather than each motion when A* selects its node. Default true: the
+    /// same plans in every run compared (docs/planner.md#lazy-path-validation)
+    /// for about a twelfth of the motion checks; false is the search the
+    /// results before it were measured with.
+    pub validate_paths_only: bool,
     /// Samples of each local PRM pass. Default 60 (authors: 1000).
     pub local_nodes: usize,
     /// Local PRM passes. Default 3 (authors: 3).
@@ -146,6 +153,7 @@ impl Default for PlannerParams {
             global_max_nodes: 800,
             global_margin_rad: 0.5,
             neighbours: 10,
+            validate_paths_only: true,
             local_nodes: 60,
             local_passes: 3,
             local_radius_rad: 0.15,
