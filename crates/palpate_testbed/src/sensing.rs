@@ -115,8 +115,12 @@ pub(crate) struct JointTorques {
     /// External torque per actuated joint (Nm, N for prismatic joints).
     pub tau: Vec<Real>,
     /// Per actuated joint, per source `(label, with_object)`: the part of
-    /// `tau` that source contributed. Index `2 * label + with_object`.
-    pub by_source: Vec<Vec<Real>>,
+    /// `tau` that source contributed, joint-major in one buffer (two
+    /// allocations per step rather than one per joint): joint `i`'s entries
+    /// are [`JointTorques::sources`]`(i)`, index `2 * label + with_object`.
+    by_source: Vec<Real>,
+    /// Entries per joint in `by_source`: twice the number of sources.
+    stride: usize,
 }
 
 impl JointTorques {
@@ -124,8 +128,14 @@ impl JointTorques {
     pub fn zeros(n: usize, n_sources: usize) -> Self {
         Self {
             tau: vec![0.0; n],
-            by_source: vec![vec![0.0; 2 * n_sources]; n],
+            by_source: vec![0.0; n * 2 * n_sources],
+            stride: 2 * n_sources,
         }
+    }
+
+    /// Actuated joint `i`'s contribution of every source.
+    pub fn sources(&self, i: usize) -> &[Real] {
+        &self.by_source[i * self.stride..(i + 1) * self.stride]
     }
 
     /// One step of a first-order low-pass filter towards `raw` with gain
@@ -134,10 +144,8 @@ impl JointTorques {
         for (f, r) in self.tau.iter_mut().zip(&raw.tau) {
             *f += alpha * (r - *f);
         }
-        for (fs, rs) in self.by_source.iter_mut().zip(&raw.by_source) {
-            for (f, r) in fs.iter_mut().zip(rs) {
-                *f += alpha * (r - *f);
-            }
+        for (f, r) in self.by_source.iter_mut().zip(&raw.by_source) {
+            *f += alpha * (r - *f);
         }
     }
 }
@@ -151,15 +159,20 @@ pub(crate) fn external_torques(
     link_source: &[usize],
     n_sources: usize,
 ) -> JointTorques {
-    let JointTorques {
-        mut tau,
-        mut by_source,
-    } = JointTorques::zeros(robot.actuated.len(), n_sources);
+    let mut torques = JointTorques::zeros(robot.actuated.len(), n_sources);
+    if forces.is_empty() {
+        return torques;
+    }
+    let stride = torques.stride;
+    // Each joint's world axis once per step, not once per contact point
+    // below it: a grasp has tens of points on the same few chains.
+    let mut axes: Vec<Option<(Point3<Real>, Vector3<Real>)>> =
+        vec![None; robot.model.joints().len()];
     for f in forces {
         let source = 2 * link_source[f.link] + usize::from(f.with_object);
         for &j in &robot.ancestors[f.link] {
             let joint = &robot.model.joints()[j];
-            let (origin, axis) = robot.joint_axis_world(world, j);
+            let (origin, axis) = *axes[j].get_or_insert_with(|| robot.joint_axis_world(world, j));
             let t = match joint.kind {
                 JointKind::Prismatic => axis.dot(&f.force_on_robot),
                 _ => axis.dot(&(f.point - origin).cross(&f.force_on_robot)),
@@ -171,12 +184,12 @@ pub(crate) fn external_torques(
                 _ => (robot.actuated_index[j], 1.0),
             };
             if let Some(i) = i {
-                tau[i] += weight * t;
-                by_source[i][source] += weight * t;
+                torques.tau[i] += weight * t;
+                torques.by_source[i * stride + source] += weight * t;
             }
         }
     }
-    JointTorques { tau, by_source }
+    torques
 }
 
 /// A joint whose external torque exceeded its guard.
@@ -248,7 +261,7 @@ pub(crate) fn tripped_guards(robot: &RobotBodies, torques: &JointTorques) -> Vec
         if torques.tau[i].abs() <= a.guard_nm {
             continue;
         }
-        let sources = &torques.by_source[i];
+        let sources = torques.sources(i);
         let dominant = (0..sources.len())
             .max_by(|&x, &y| sources[x].abs().total_cmp(&sources[y].abs()))
             .unwrap_or(0);
