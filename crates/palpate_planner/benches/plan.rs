@@ -8,6 +8,10 @@
 //!   local nodes, re-planning with a planner whose global roadmap was built
 //!   by a first plan (as a re-plan after a touch reuses it).
 //!
+//! Each plan is timed with the default lazy path validation and, as
+//! `*_each_motion`, with every selected node's motion checked (the search
+//! before it): both in the same run, for a before/after.
+//!
 //! - `justin_state_check`: one validity check of a 21-DoF configuration
 //!   (FK, every primitive against table and mug, the self-collision pairs),
 //!   over 1,000 configurations spread around the reach; the unit every
@@ -24,23 +28,34 @@ use palpate_planner::ValidityChecker;
 use palpate_planner::reach::{PlannerParams, ReachOutcome, ReachPlanner};
 use std::hint::black_box;
 
+/// The plain and information-gain plans under `params`, with lazy path
+/// validation and with every selected motion checked.
+fn variants(params: PlannerParams) -> [(&'static str, bool, PlannerParams); 4] {
+    let each_motion = PlannerParams {
+        validate_paths_only: false,
+        ..params.clone()
+    };
+    [
+        ("plain", false, params.clone()),
+        ("information_gain", true, params),
+        ("plain_each_motion", false, each_motion.clone()),
+        ("information_gain_each_motion", true, each_motion),
+    ]
+}
+
 fn plans(c: &mut Criterion) {
     let justin = common::justin(0.002);
     let hypotheses = common::spread_hypotheses(&justin.environment.world_from_object);
     let mut group = c.benchmark_group("justin_reach");
     group.sample_size(20);
-    for (name, information_gain) in [("plain", false), ("information_gain", true)] {
+    for (name, information_gain, params) in variants(PlannerParams::default()) {
         let query = common::query(&justin, hypotheses.clone(), information_gain);
         let mut seed = 0;
         group.bench_function(name, |b| {
             b.iter(|| {
                 seed += 1;
-                let mut planner = ReachPlanner::new(
-                    justin.model.clone(),
-                    &justin.parts,
-                    PlannerParams::default(),
-                )
-                .unwrap();
+                let mut planner =
+                    ReachPlanner::new(justin.model.clone(), &justin.parts, params.clone()).unwrap();
                 let outcome = planner
                     .plan(&query, &justin.environment, &mut seeded_rng(seed))
                     .unwrap();
@@ -55,7 +70,7 @@ fn plans(c: &mut Criterion) {
 fn authors_sizes(c: &mut Criterion) {
     let justin = common::justin(0.002);
     let hypotheses = common::spread_hypotheses(&justin.environment.world_from_object);
-    let params = PlannerParams {
+    let authors = PlannerParams {
         global_nodes: 10_000,
         global_max_nodes: 40_000,
         local_nodes: 1_000,
@@ -63,10 +78,9 @@ fn authors_sizes(c: &mut Criterion) {
     };
     let mut group = c.benchmark_group("justin_reach_authors_sizes");
     group.sample_size(10);
-    for (name, information_gain) in [("plain", false), ("information_gain", true)] {
+    for (name, information_gain, params) in variants(authors) {
         let query = common::query(&justin, hypotheses.clone(), information_gain);
-        let mut planner =
-            ReachPlanner::new(justin.model.clone(), &justin.parts, params.clone()).unwrap();
+        let mut planner = ReachPlanner::new(justin.model.clone(), &justin.parts, params).unwrap();
         let first = planner
             .plan(&query, &justin.environment, &mut seeded_rng(0))
             .unwrap();
