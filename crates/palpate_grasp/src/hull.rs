@@ -19,8 +19,8 @@
 //!    the horizon is coned to the new point. A new facet's hyperplane comes
 //!    in O(D) from the two normals at its horizon ridge, checked against its
 //!    vertices (Gram-Schmidt when the check fails); facets keep their
-//!    vertices in ascending order so that ridges pair up through a hash map
-//!    of vertex lists without sorting.
+//!    vertices in ascending order, so that the ridges of the new facets pair
+//!    up through a small open-addressing table of their vertex lists.
 //!
 //! Degenerate input (many points on one hyperplane, as symmetric grasps give)
 //! is handled by "thick" facets: a point is above a facet only when its
@@ -32,8 +32,6 @@
 //! from every horizon ridge).
 
 use nalgebra::DMatrix;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 
 /// Relative tolerance of the "point above facet" test, times the largest
 /// absolute coordinate of the input.
@@ -182,10 +180,15 @@ fn checked_tolerance<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullErr
     Ok(REL_TOLERANCE * scale.max(f64::MIN_POSITIVE))
 }
 
+/// Facets reserved per point that may join the hull (most runs create
+/// fewer: 4 contacts x 8 edges create about 35 per point added).
+const FACETS_RESERVED_PER_POINT: usize = 40;
+
 /// Facets whose supporting value is checked per round of
 /// [`min_facet_support`] before the points they miss are added: more
-/// rounds are cheaper than more points.
-const SUPPORT_BATCH: usize = 8;
+/// rounds are cheaper than more points (at 4 contacts x 8 edges, 2 adds 15
+/// points and creates 290 facets where 8 added 16 and created 340).
+const SUPPORT_BATCH: usize = 2;
 
 /// `min_u max_i <p_i, u>` over the outward unit normals `u` of the facets of
 /// the hull of `points`: for an origin inside the hull, the radius of the
@@ -195,7 +198,8 @@ const SUPPORT_BATCH: usize = 8;
 /// The hull of every point is never built. The value is the minimum over
 /// the facets near the origin only, so the hull of a subset `S` is grown
 /// lazily (Quickhull, one point at a time): start from the initial simplex
-/// and the extreme points along each axis; take the facets of the hull of
+/// (seeding it with the extreme points along each axis as well doubled the
+/// facets built at 4 contacts x 8 edges); take the facets of the hull of
 /// `S` nearest the origin, and for each the largest projection of ANY point
 /// on its normal (its support value); a facet some point lies beyond (by
 /// more than [`Hull::tolerance`]) gets that point added to `S`. When the
@@ -211,36 +215,36 @@ const SUPPORT_BATCH: usize = 8;
 /// As [`convex_hull`].
 pub fn min_facet_support<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullError> {
     let tolerance = checked_tolerance(points)?;
-    let mut seeds: Vec<usize> = (0..D)
-        .flat_map(|k| {
-            let extreme = |sign: f64| {
-                (0..points.len())
-                    .max_by(|&a, &b| (sign * points[a][k]).total_cmp(&(sign * points[b][k])))
-                    .unwrap_or(0)
-            };
-            [extreme(1.0), extreme(-1.0)]
-        })
-        .collect();
-    seeds.sort_unstable();
-    seeds.dedup();
-    let mut builder = Builder::new(points, tolerance, Some(&seeds))?;
-    builder.run()?;
+    let mut builder = Builder::new(points, tolerance, Some(&[]))?;
     let mut added = vec![false; points.len()];
-    for &p in seeds.iter().chain(&builder.simplex) {
+    for &p in &builder.simplex {
         added[p] = true;
     }
     // Each facet's support value, computed once: alive facets never change.
     let mut support: Vec<Option<(usize, f64)>> = Vec::new();
     loop {
-        let mut order: Vec<usize> = (0..builder.facets.len())
-            .filter(|&f| builder.facets[f].alive)
-            .collect();
-        order.sort_unstable_by(|&a, &b| {
-            builder.facets[a]
-                .offset
-                .total_cmp(&builder.facets[b].offset)
-        });
         support.resize(builder.facets.len(), None);
+        // The facets in order of offset, but only those the loop below can
+        // reach: the nearest facet's support value bounds `best`, and a
+        // facet whose offset is not below it is never checked. Sorting every
+        // alive facet cost a tenth of the run time.
+        let by_offset = |&a: &usize, &b: &usize| {
+            let (fa, fb) = (&builder.facets[a], &builder.facets[b]);
+            fa.offset.total_cmp(&fb.offset).then(a.cmp(&b))
+        };
+        let nearest = (0..builder.facets.len())
+            .filter(|&f| builder.facets[f].alive)
+            .min_by(by_offset)
+            .ok_or(HullError::Numerical("hull without facets"))?;
+        let (_, bound) = *support[nearest]
+            .get_or_insert_with(|| farthest_along(points, &builder.facets[nearest].normal));
+        let mut order: Vec<usize> = (0..builder.facets.len())
+            .filter(|&f| {
+                let facet = &builder.facets[f];
+                facet.alive && (facet.offset < bound || f == nearest)
+            })
+            .collect();
+        order.sort_unstable_by(by_offset);
         let mut best = f64::INFINITY;
         let mut missed = 0;
         for f in order {
@@ -297,36 +301,22 @@ struct WorkFacet<const D: usize> {
 
 /// One new facet's ridge still to be paired, keyed by its sorted vertices.
 struct OpenRidge<const D: usize> {
+    /// [`ridge_hash`] of `key`: full keys are compared only when it ties.
+    hash: u64,
     key: [usize; D],
     facet: usize,
     slot: usize,
 }
 
-/// A multiply-rotate hash (as rustc's FxHash) for ridge keys: they are small
-/// vertex indices, not attacker-controlled, so SipHash's cost buys nothing.
-#[derive(Default)]
-struct RidgeHasher(u64);
+/// A free entry of [`Builder::ridge_table`].
+const EMPTY_SLOT: u32 = u32::MAX;
 
-impl Hasher for RidgeHasher {
-    fn write(&mut self, bytes: &[u8]) {
-        for chunk in bytes.chunks(8) {
-            let mut word = [0u8; 8];
-            word[..chunk.len()].copy_from_slice(chunk);
-            self.write_u64(u64::from_le_bytes(word));
-        }
-    }
-
-    fn write_u64(&mut self, x: u64) {
-        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    }
-
-    fn write_usize(&mut self, x: usize) {
-        self.write_u64(x as u64);
-    }
-
-    fn finish(&self) -> u64 {
-        self.0
-    }
+/// A multiply-rotate hash (as rustc's FxHash) of a ridge's vertices: they
+/// are small vertex indices, not attacker-controlled.
+fn ridge_hash<const D: usize>(key: &[usize; D]) -> u64 {
+    key.iter().fold(0_u64, |h, &v| {
+        (h.rotate_left(5) ^ v as u64).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95)
+    })
 }
 
 struct Builder<'a, const D: usize> {
@@ -342,7 +332,9 @@ struct Builder<'a, const D: usize> {
     horizon: Vec<(usize, usize)>,
     created: Vec<usize>,
     open: Vec<OpenRidge<D>>,
-    ridges: HashMap<[usize; D], (usize, usize), BuildHasherDefault<RidgeHasher>>,
+    /// Open-addressing table of indices into `open` ([`EMPTY_SLOT`] when
+    /// free), a power of two at least twice as long.
+    ridge_table: Vec<u32>,
 }
 
 impl<'a, const D: usize> Builder<'a, D> {
@@ -364,7 +356,10 @@ impl<'a, const D: usize> Builder<'a, D> {
         let mut builder = Builder {
             points,
             simplex: Vec::new(),
-            facets: Vec::new(),
+            // Quickhull in 6-D creates a few dozen facets per point added:
+            // reserved (for every point: the lazy hull may add any) so that
+            // growing does not copy the facets.
+            facets: Vec::with_capacity(FACETS_RESERVED_PER_POINT * points.len()),
             interior,
             tolerance,
             stamp: 0,
@@ -372,7 +367,7 @@ impl<'a, const D: usize> Builder<'a, D> {
             horizon: Vec::new(),
             created: Vec::new(),
             open: Vec::new(),
-            ridges: HashMap::default(),
+            ridge_table: Vec::new(),
         };
         // Facet i omits simplex vertex i; its neighbour across the ridge
         // opposite simplex vertex j is facet j. Vertices are kept ascending.
@@ -527,6 +522,7 @@ impl<'a, const D: usize> Builder<'a, D> {
                 key[..other].copy_from_slice(&vertices[..other]);
                 key[other..D - 1].copy_from_slice(&vertices[other + 1..]);
                 self.open.push(OpenRidge {
+                    hash: ridge_hash(&key),
                     key,
                     facet: id,
                     slot: other,
@@ -534,22 +530,47 @@ impl<'a, const D: usize> Builder<'a, D> {
             }
             self.created.push(id);
         }
-        // Each ridge through the apex is shared by exactly two new facets:
-        // pair them through a hash map of ridge keys (sorting the keys cost
-        // a third of the run time).
-        self.ridges.clear();
-        for r in &self.open {
-            match self.ridges.remove(&r.key) {
-                Some((facet, slot)) => {
-                    self.facets[facet].neighbours[slot] = r.facet;
-                    self.facets[r.facet].neighbours[r.slot] = facet;
+        self.pair_open_ridges()
+    }
+
+    /// Links the new facets across the ridges through the apex: each is
+    /// shared by exactly two of them. A table of indices with linear probing
+    /// finds the partner; a std `HashMap` of the keys cost a third of the run
+    /// time, sorting the keys as much.
+    fn pair_open_ridges(&mut self) -> Result<(), HullError> {
+        let size = (2 * self.open.len()).next_power_of_two();
+        let mask = size - 1;
+        self.ridge_table.clear();
+        self.ridge_table.resize(size, EMPTY_SLOT);
+        let mut paired = 0;
+        for i in 0..self.open.len() {
+            let (hash, key) = (self.open[i].hash, self.open[i].key);
+            let mut at = hash as usize & mask;
+            loop {
+                let j = self.ridge_table[at];
+                if j == EMPTY_SLOT {
+                    self.ridge_table[at] = i as u32;
+                    break;
                 }
-                None => {
-                    self.ridges.insert(r.key, (r.facet, r.slot));
+                let other = &self.open[j as usize];
+                if other.hash == hash && other.key == key {
+                    // A third facet on the same ridge finds the pair's
+                    // first entry already taken.
+                    if other.slot == usize::MAX {
+                        return Err(HullError::Numerical("horizon is not a closed manifold"));
+                    }
+                    let (facet, slot) = (other.facet, other.slot);
+                    let (r_facet, r_slot) = (self.open[i].facet, self.open[i].slot);
+                    self.facets[facet].neighbours[slot] = r_facet;
+                    self.facets[r_facet].neighbours[r_slot] = facet;
+                    self.open[j as usize].slot = usize::MAX;
+                    paired += 2;
+                    break;
                 }
+                at = (at + 1) & mask;
             }
         }
-        if !self.ridges.is_empty() {
+        if paired != self.open.len() {
             return Err(HullError::Numerical("horizon is not a closed manifold"));
         }
         Ok(())
