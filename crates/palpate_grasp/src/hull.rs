@@ -180,6 +180,11 @@ fn checked_tolerance<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullErr
     Ok(REL_TOLERANCE * scale.max(f64::MIN_POSITIVE))
 }
 
+/// Facets seen, on the horizon or created in one step that the step's
+/// buffers hold before they grow (a step at 4 contacts x 8 edges replaces
+/// a few dozen).
+const STEP_BUFFER: usize = 128;
+
 /// Facets reserved per point that may join the hull (most runs create
 /// fewer: 4 contacts x 8 edges create about 35 per point added).
 const FACETS_RESERVED_PER_POINT: usize = 40;
@@ -222,6 +227,7 @@ pub fn min_facet_support<const D: usize>(points: &[[f64; D]]) -> Result<f64, Hul
     }
     // Each facet's support value, computed once: alive facets never change.
     let mut support: Vec<Option<(usize, f64)>> = Vec::new();
+    let mut order = Vec::new();
     loop {
         support.resize(builder.facets.len(), None);
         // The facets in order of offset, but only those the loop below can
@@ -238,16 +244,15 @@ pub fn min_facet_support<const D: usize>(points: &[[f64; D]]) -> Result<f64, Hul
             .ok_or(HullError::Numerical("hull without facets"))?;
         let (_, bound) = *support[nearest]
             .get_or_insert_with(|| farthest_along(points, &builder.facets[nearest].normal));
-        let mut order: Vec<usize> = (0..builder.facets.len())
-            .filter(|&f| {
-                let facet = &builder.facets[f];
-                facet.alive && (facet.offset < bound || f == nearest)
-            })
-            .collect();
+        order.clear();
+        order.extend((0..builder.facets.len()).filter(|&f| {
+            let facet = &builder.facets[f];
+            facet.alive && (facet.offset < bound || f == nearest)
+        }));
         order.sort_unstable_by(by_offset);
         let mut best = f64::INFINITY;
         let mut missed = 0;
-        for f in order {
+        for &f in &order {
             let facet = &builder.facets[f];
             if facet.offset >= best || missed == SUPPORT_BATCH {
                 break;
@@ -260,6 +265,7 @@ pub fn min_facet_support<const D: usize>(points: &[[f64; D]]) -> Result<f64, Hul
             if value - facet.offset > tolerance && !added[farthest] {
                 added[farthest] = true;
                 builder.facets[f].outside.push(farthest);
+                builder.pending.push(f);
                 missed += 1;
             }
         }
@@ -327,7 +333,10 @@ struct Builder<'a, const D: usize> {
     interior: [f64; D],
     tolerance: f64,
     stamp: u32,
+    /// Facets that may have outside points, for [`Self::run`].
+    pending: Vec<usize>,
     // Buffers of one step, kept to avoid reallocating them every step.
+    orphans: Vec<usize>,
     visible: Vec<usize>,
     horizon: Vec<(usize, usize)>,
     created: Vec<usize>,
@@ -363,11 +372,13 @@ impl<'a, const D: usize> Builder<'a, D> {
             interior,
             tolerance,
             stamp: 0,
-            visible: Vec::new(),
-            horizon: Vec::new(),
-            created: Vec::new(),
-            open: Vec::new(),
-            ridge_table: Vec::new(),
+            pending: Vec::new(),
+            orphans: Vec::new(),
+            visible: Vec::with_capacity(STEP_BUFFER),
+            horizon: Vec::with_capacity(STEP_BUFFER),
+            created: Vec::with_capacity(STEP_BUFFER),
+            open: Vec::with_capacity(D * STEP_BUFFER),
+            ridge_table: Vec::with_capacity(4 * D * STEP_BUFFER),
         };
         // Facet i omits simplex vertex i; its neighbour across the ridge
         // opposite simplex vertex j is facet j. Vertices are kept ascending.
@@ -393,15 +404,16 @@ impl<'a, const D: usize> Builder<'a, D> {
             None => (0..points.len()).filter(|i| !simplex.contains(i)).collect(),
         };
         builder.assign(&candidates, &all_facets);
+        builder.pending = all_facets;
         builder.simplex = simplex;
         Ok(builder)
     }
 
-    /// Adds the farthest outside point of some facet until none is left.
+    /// Adds the farthest outside point of a pending facet until no facet
+    /// has outside points left.
     fn run(&mut self) -> Result<(), HullError> {
-        let mut pending: Vec<usize> = (0..self.facets.len()).collect();
-        let mut orphans = Vec::new();
-        while let Some(start) = pending.pop() {
+        let mut orphans = std::mem::take(&mut self.orphans);
+        while let Some(start) = self.pending.pop() {
             if !self.facets[start].alive || self.facets[start].outside.is_empty() {
                 continue;
             }
@@ -419,13 +431,14 @@ impl<'a, const D: usize> Builder<'a, D> {
             }
             let created = std::mem::take(&mut self.created);
             self.assign(&orphans, &created);
-            pending.extend(
+            self.pending.extend(
                 created
                     .iter()
                     .filter(|&&f| !self.facets[f].outside.is_empty()),
             );
             self.created = created;
         }
+        self.orphans = orphans;
         Ok(())
     }
 
