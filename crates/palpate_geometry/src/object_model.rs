@@ -5,7 +5,8 @@
 //! consistently oriented [`TriangleMesh`]. Queries inside a signed-distance
 //! grid (the mesh's bounding box expanded by [`SdfOptions::margin_m`]) cost
 //! one trilinear lookup; outside it they fall back to an exact mesh query
-//! (parry `TriMesh` with pseudo-normals). The normal is the normalised
+//! (the closest triangle by a bounding-volume hierarchy of the mesh's own,
+//! `closest.rs`, the sign from parry's pseudo-normals). The normal is the normalised
 //! gradient of the signed distance: the outward surface normal at the closest
 //! surface point.
 //!
@@ -25,13 +26,13 @@
 //!   bounds it and `from_mesh` refuses a grid that would exceed it.
 
 mod closed;
+mod closest;
 mod grid;
 pub mod primitives;
 
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use parry3d_f64::query::PointQueryWithLocation;
 use parry3d_f64::shape::{TriMesh, TrianglePointLocation};
 use rand::RngExt;
 
@@ -39,6 +40,7 @@ use crate::convert::{point_from_glam, point_to_glam, vec_from_glam};
 use crate::math::{Point3, Real, Vector3};
 use crate::mesh::{MeshError, TriangleMesh};
 use crate::rng::SeededRng;
+use closest::ClosestPoint;
 use grid::SdfGrid;
 
 /// How the signed-distance grid of an [`ObjectModel`] is built.
@@ -76,6 +78,8 @@ pub struct ObjectModel {
     source: PathBuf,
     mesh: TriangleMesh,
     trimesh: TriMesh,
+    /// The exact query's hierarchy over `trimesh`'s triangles.
+    closest: ClosestPoint,
     grid: SdfGrid,
     mesh_bounds: (Point3<Real>, Point3<Real>),
     centroid: Point3<Real>,
@@ -136,6 +140,7 @@ impl ObjectModel {
         mesh.validate(source_path)?;
         closed::check_closed_and_oriented(&mesh, source_path)?;
         let trimesh = mesh.to_parry(source_path)?;
+        let closest = ClosestPoint::new(&trimesh);
         let (lo, hi) = mesh.bounds();
         let dims = SdfGrid::dims_for(&lo, &hi, options.margin_m, options.cell_size_m);
         let nodes = dims.iter().try_fold(1usize, |acc, &n| acc.checked_mul(n));
@@ -154,8 +159,8 @@ impl ObjectModel {
             |p, bound| {
                 // The bound is a proof, so the bounded query always answers; the
                 // unbounded one is only a guard against rounding at the bound.
-                exact_query(&trimesh, p, bound.min(Real::MAX))
-                    .or_else(|| exact_query(&trimesh, p, Real::MAX))
+                exact_query(&trimesh, &closest, p, bound.min(Real::MAX))
+                    .or_else(|| exact_query(&trimesh, &closest, p, Real::MAX))
                     .map_or(Real::NAN, |(d, _)| d)
             },
         );
@@ -173,6 +178,7 @@ impl ObjectModel {
             source: source_path.to_path_buf(),
             mesh,
             trimesh,
+            closest,
             grid,
             mesh_bounds: (lo, hi),
             centroid,
@@ -250,7 +256,7 @@ impl ObjectModel {
         if outside.norm_squared() > max_dist * max_dist {
             return None;
         }
-        exact_query(&self.trimesh, p, max_dist)
+        exact_query(&self.trimesh, &self.closest, p, max_dist)
     }
 
     /// Grid lookup with a normalised gradient, `None` outside the grid or
@@ -262,8 +268,8 @@ impl ObjectModel {
         (norm > 1e-9).then(|| (d, g / norm))
     }
 
-    /// Exact signed distance (m) by a mesh query (about 1-2 us): for tests,
-    /// and for the far field.
+    /// Exact signed distance (m) by a mesh query (about 1 us near the mug):
+    /// for tests, and for the far field.
     #[must_use]
     pub fn exact_signed_distance(&self, p: &Point3<Real>) -> Real {
         self.exact_distance_and_normal(p).0
@@ -275,7 +281,8 @@ impl ObjectModel {
     /// A non-finite `p` gives `(NaN, 0)`.
     #[must_use]
     pub fn exact_distance_and_normal(&self, p: &Point3<Real>) -> (Real, Vector3<Real>) {
-        exact_query(&self.trimesh, p, Real::MAX).unwrap_or((Real::NAN, Vector3::zeros()))
+        exact_query(&self.trimesh, &self.closest, p, Real::MAX)
+            .unwrap_or((Real::NAN, Vector3::zeros()))
     }
 
     /// True when `p` lies inside the signed-distance grid.
@@ -381,27 +388,21 @@ impl ObjectModel {
 }
 
 /// The exact signed distance and outward normal at `p`, or `None` if the
-/// surface is further than `max_dist` (or `p` is not finite).
+/// surface is further than `max_dist` (or `p` is not finite). The closest
+/// point of `closest`'s triangles, signed as parry's `TriMesh` projection
+/// signs it: inside when `p` lies behind the pseudo-normal of the closest
+/// feature (the face normal, or the angle-weighted normal of an edge or a
+/// vertex), which is exact on a closed, oriented mesh.
 fn exact_query(
     trimesh: &TriMesh,
+    closest: &ClosestPoint,
     p: &Point3<Real>,
     max_dist: Real,
 ) -> Option<(Real, Vector3<Real>)> {
-    let (proj, (part, location)) = trimesh.project_local_point_and_get_location_with_max_dist(
-        point_to_glam(p),
-        true,
-        max_dist,
-    )?;
-    let offset = p - point_from_glam(proj.point);
-    let unsigned = offset.norm();
-    let d = if proj.is_inside { -unsigned } else { unsigned };
-    if unsigned > 1e-10 {
-        return Some((d, offset / d));
-    }
-    // On the surface: the pseudo-normal of the feature, as parry's own
-    // inside test uses it.
+    let glam_p = point_to_glam(p);
+    let (part, proj, location) = closest.closest(glam_p, max_dist)?;
     let pseudo = trimesh.pseudo_normals_if_oriented();
-    let normal = match (location, pseudo) {
+    let feature_normal = match (location, pseudo) {
         (TrianglePointLocation::OnEdge(i, _), Some(pn)) => {
             pn.edges_pseudo_normal[part as usize][i as usize]
         }
@@ -410,9 +411,18 @@ fn exact_query(
         }
         _ => trimesh.triangle(part).scaled_normal(),
     };
+    let is_inside = (glam_p - proj.point).dot(feature_normal) <= 0.0;
+    let offset = p - point_from_glam(proj.point);
+    let unsigned = offset.norm();
+    let d = if is_inside { -unsigned } else { unsigned };
+    if unsigned > 1e-10 {
+        return Some((d, offset / d));
+    }
+    // On the surface: the pseudo-normal of the feature, as the inside test
+    // uses it.
     Some((
         d,
-        vec_from_glam(normal)
+        vec_from_glam(feature_normal)
             .try_normalize(0.0)
             .unwrap_or_else(Vector3::zeros),
     ))
