@@ -1,15 +1,17 @@
 //! Laws of the quality and of the hull, as property tests with fixed seeds:
 //! invariance under permuting contacts and under scaling the whole grasp,
 //! torque_scale acting on the torque part only, epsilon never negative, the
-//! hull containing its input, and the hull's epsilon agreeing with brute-force
-//! facet enumeration on small and degenerate (lattice) point sets.
+//! hull containing its input, the hull's epsilon agreeing with brute-force
+//! facet enumeration on small and degenerate (lattice) point sets, the lazy
+//! (fast) epsilon agreeing with the full hull's on grasps and point sets,
+//! and flat wrench sets (rank below 6) never in force closure.
 
 mod oracle;
 
 use palpate_geometry::math::{Point3, Vector3};
 use palpate_grasp::hull::{HullError, affine_rank, convex_hull};
 use palpate_grasp::wrench::primitive_wrenches;
-use palpate_grasp::{Contact, QualityParams, evaluate, quality_of_wrenches};
+use palpate_grasp::{Contact, GraspQuality, QualityParams, evaluate, quality_of_wrenches};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
@@ -283,5 +285,74 @@ proptest! {
         let q = quality_of_wrenches(&points).unwrap();
         let reference = epsilon_by_full_hull(&points);
         prop_assert!((q.epsilon - reference).abs() <= 1e-8, "lazy {} vs full {reference}", q.epsilon);
+    }
+}
+
+/// A grasp of exactly 4 contacts x 8 edges (the bench's size) on a sphere,
+/// mu 0.2..1.0: the case the lazy hull is tuned for.
+fn four_by_eight_grasp() -> impl Strategy<Value = (Vec<Contact>, QualityParams)> {
+    (
+        prop::collection::vec(prop::array::uniform3(-1.0..1.0f64), 4),
+        0.2..1.0f64,
+        0.02..0.1f64,
+    )
+        .prop_map(|(raw, mu, radius)| {
+            let contacts = raw
+                .into_iter()
+                .map(|d| {
+                    let d = (Vector3::from(d) + Vector3::new(1e-3, 0.0, 0.0)).normalize();
+                    Contact::new(Point3::from(d * radius), -d)
+                })
+                .collect();
+            let params = QualityParams {
+                mu,
+                edges: 8,
+                center: Point3::origin(),
+                torque_scale: radius,
+            };
+            (contacts, params)
+        })
+}
+
+/// Points spanning a random affine subspace of 1..=5 dimensions of 6-D
+/// (a random offset plus combinations of `rank` random directions), as
+/// coplanar or otherwise flat wrench sets are: no interior.
+fn flat_points() -> impl Strategy<Value = Vec<[f64; 6]>> {
+    (1usize..=5).prop_flat_map(|rank| {
+        (
+            prop::array::uniform6(-0.5..0.5f64),
+            prop::collection::vec(prop::array::uniform6(-1.0..1.0f64), rank),
+            prop::collection::vec(prop::collection::vec(-1.0..1.0f64, rank), 7..40),
+        )
+            .prop_map(|(offset, directions, weights)| {
+                weights
+                    .iter()
+                    .map(|w| {
+                        std::array::from_fn(|k| {
+                            offset[k] + directions.iter().zip(w).map(|(d, a)| a * d[k]).sum::<f64>()
+                        })
+                    })
+                    .collect()
+            })
+    })
+}
+
+proptest! {
+    #![proptest_config(config(128, 0x6a5b_0005))]
+
+    #[test]
+    fn fast_epsilon_matches_the_full_hull_at_four_by_eight((contacts, params) in four_by_eight_grasp()) {
+        let w = primitive_wrenches(&contacts, &params).unwrap();
+        let q = quality_of_wrenches(&w).unwrap();
+        let reference = epsilon_by_full_hull(&w);
+        prop_assert!((q.epsilon - reference).abs() <= 1e-9, "fast {} vs full {reference}", q.epsilon);
+        prop_assert_eq!(q.force_closure, q.epsilon > 0.0);
+    }
+
+    #[test]
+    fn flat_wrench_sets_have_no_force_closure(points in flat_points()) {
+        prop_assert!(affine_rank(&points) < 6);
+        prop_assert_eq!(quality_of_wrenches(&points).unwrap(), GraspQuality::NONE);
+        prop_assert_eq!(epsilon_by_full_hull(&points), 0.0);
     }
 }
