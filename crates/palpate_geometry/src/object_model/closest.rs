@@ -74,11 +74,12 @@ impl Node {
     }
 }
 
-/// A triangle with the disc used to skip it cheaply: the triangle lies in
-/// the disc of radius `radius` about `centre` in its plane.
+/// The disc used to skip a triangle cheaply: the triangle lies in the disc
+/// of radius `radius` about `centre` in its plane. Kept apart from the
+/// vertices: most triangles a query reaches are skipped by their disc, and
+/// only those it keeps need their vertices fetched.
 #[derive(Debug, Clone)]
-struct LeafTriangle {
-    triangle: Triangle,
+struct Disc {
     /// The centroid.
     centre: GlamVec,
     /// Unit normal of the plane (zero for a degenerate triangle, whose
@@ -86,11 +87,19 @@ struct LeafTriangle {
     normal: GlamVec,
     /// Largest distance from `centre` to a vertex.
     radius: Real,
+}
+
+/// A triangle of a leaf.
+#[derive(Debug, Clone)]
+struct LeafTriangle {
+    triangle: Triangle,
+    /// Unit normal, as its disc's.
+    normal: GlamVec,
     /// Index of the triangle in the `TriMesh`.
     id: u32,
 }
 
-impl LeafTriangle {
+impl Disc {
     /// Whether the triangle may be nearer to `p` than `sqrt(best)`: a lower
     /// bound of the squared distance from the disc, `h^2 + (rho - radius)^2`
     /// with `h` the height of `p` above the plane and `rho` its distance
@@ -109,7 +118,9 @@ impl LeafTriangle {
         let slack = 1e-12 * (centre_sq + self.radius * self.radius);
         bound - slack < best
     }
+}
 
+impl LeafTriangle {
     /// The squared distance from `p` to the triangle, by the Voronoi
     /// regions of its vertices, edges and face (Ericson, Real-Time Collision
     /// Detection, 5.1.5), without the closest point's location: some ten
@@ -166,6 +177,8 @@ pub(crate) struct ClosestPoint {
     nodes: Vec<Node>,
     root: Child,
     triangles: Vec<LeafTriangle>,
+    /// The triangles' discs, in the same order.
+    discs: Vec<Disc>,
 }
 
 impl ClosestPoint {
@@ -184,7 +197,7 @@ impl ClosestPoint {
         let mut order: Vec<u32> = (0..count).collect();
         let mut nodes = Vec::with_capacity(2 * order.len() / LEAF_SIZE + 1);
         let (root, _) = build(mesh, &centroids, &mut order, 0, 0, &mut nodes);
-        let triangles = order
+        let (triangles, discs) = order
             .iter()
             .map(|&id| {
                 let triangle = mesh.triangle(id);
@@ -196,19 +209,24 @@ impl ClosestPoint {
                     .iter()
                     .map(|&v| (v - centre).length())
                     .fold(0.0, Real::max);
-                LeafTriangle {
-                    triangle,
+                let disc = Disc {
                     centre,
                     normal,
                     radius,
+                };
+                let leaf = LeafTriangle {
+                    triangle,
+                    normal,
                     id,
-                }
+                };
+                (leaf, disc)
             })
-            .collect();
+            .unzip();
         Self {
             nodes,
             root,
             triangles,
+            discs,
         }
     }
 
@@ -260,9 +278,9 @@ impl ClosestPoint {
             if child.count == 0 {
                 continue;
             }
-            let first = child.index as usize;
-            for leaf in &self.triangles[first..first + child.count as usize] {
-                if !leaf.may_beat(p, best) {
+            let run = child.index as usize..(child.index + child.count) as usize;
+            for (disc, leaf) in self.discs[run.clone()].iter().zip(&self.triangles[run]) {
+                if !disc.may_beat(p, best) {
                     continue;
                 }
                 let d = leaf.distance_squared(p);
