@@ -17,7 +17,7 @@
 //!   `grid.rs`) the nodes themselves are interpolated where that looks
 //!   harmless (within 0.5 mm at the block's centre). The tests measure both
 //!   on the mug (`tests/object_model_grid_error.rs`).
-//! - Building costs about 0.5 s of CPU for the 5,148-triangle mug at the
+//! - Building costs about 0.4 s of CPU for the 5,148-triangle mug at the
 //!   default options (release; more in an unoptimised build): build once
 //!   per object and share the model.
 //! - The grid's normal is the gradient of the interpolant, so it turns
@@ -268,8 +268,8 @@ impl ObjectModel {
         (norm > 1e-9).then(|| (d, g / norm))
     }
 
-    /// Exact signed distance (m) by a mesh query (about 1 us near the mug):
-    /// for tests, and for the far field.
+    /// Exact signed distance (m) by a mesh query (about 1.5 us near the
+    /// mug): for tests, and for the far field.
     #[must_use]
     pub fn exact_signed_distance(&self, p: &Point3<Real>) -> Real {
         self.exact_distance_and_normal(p).0

@@ -51,11 +51,12 @@
 //! - Tolerances are relative (`1e-10` of the largest coordinate in the hull,
 //!   `1e-9` for the rank and for force closure): grasps closer than that to
 //!   the force-closure boundary are reported as not force closure.
-//! - The hull is built from scratch on every call; its cost grows quickly
-//!   with the number of wrenches (contacts times edges): under 1 ms for 4
-//!   contacts x 8 edges (release), but about 2 s and 357,000 facets for 6
-//!   contacts x 64 edges. [`wrench::MAX_EDGES`] caps the edges per contact
-//!   at 64.
+//! - The hull is built from scratch on every call, lazily (only the facets
+//!   near the origin); its cost grows with the number of wrenches
+//!   (contacts times edges): about 80 us for 4 contacts x 8 edges
+//!   (release, `docs/results.md#ferrari-canny-hull`), while the full hull of
+//!   6 contacts x 64 edges has 357,000 facets and takes about 2 s.
+//!   [`wrench::MAX_EDGES`] caps the edges per contact at 64.
 
 pub mod contact;
 pub mod error;

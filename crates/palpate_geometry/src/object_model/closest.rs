@@ -2,8 +2,8 @@
 //! hierarchy over the triangles searched nearest-first with squared
 //! distances.
 //!
-//! It answers what parry's `TriMesh` point projection answers, two to three
-//! times faster. The tree is split by the surface area heuristic (median
+//! It answers what parry's `TriMesh` point projection answers, about twice
+//! as fast (`docs/results.md#exact-signed-distance`). The tree is split by the surface area heuristic (median
 //! splits visited half again as many nodes), an internal node holds both
 //! children's boxes so that one fetch tests both, distances stay squared,
 //! a triangle is skipped when the disc about its centroid in its plane is
