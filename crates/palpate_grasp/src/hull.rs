@@ -186,7 +186,7 @@ fn checked_tolerance<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullErr
 const STEP_BUFFER: usize = 128;
 
 /// Facets reserved per point that may join the hull (most runs create
-/// fewer: 4 contacts x 8 edges create about 35 per point added).
+/// fewer: 4 contacts x 8 edges create about 20 per point added).
 const FACETS_RESERVED_PER_POINT: usize = 40;
 
 /// Facets whose supporting value is checked per round of
