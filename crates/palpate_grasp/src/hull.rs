@@ -19,8 +19,8 @@
 //!    the horizon is coned to the new point. A new facet's hyperplane comes
 //!    in O(D) from the two normals at its horizon ridge, checked against its
 //!    vertices (Gram-Schmidt when the check fails); facets keep their
-//!    vertices in ascending order so that ridges pair up through a hash map
-//!    of vertex lists without sorting.
+//!    vertices in ascending order, so that the ridges of the new facets pair
+//!    up through a small open-addressing table of their vertex lists.
 //!
 //! Degenerate input (many points on one hyperplane, as symmetric grasps give)
 //! is handled by "thick" facets: a point is above a facet only when its
@@ -32,8 +32,6 @@
 //! from every horizon ridge).
 
 use nalgebra::DMatrix;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 
 /// Relative tolerance of the "point above facet" test, times the largest
 /// absolute coordinate of the input.
@@ -182,10 +180,20 @@ fn checked_tolerance<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullErr
     Ok(REL_TOLERANCE * scale.max(f64::MIN_POSITIVE))
 }
 
+/// Facets seen, on the horizon or created in one step that the step's
+/// buffers hold before they grow (a step at 4 contacts x 8 edges replaces
+/// a few dozen).
+const STEP_BUFFER: usize = 128;
+
+/// Facets reserved per point that may join the hull (most runs create
+/// fewer: 4 contacts x 8 edges create about 20 per point added).
+const FACETS_RESERVED_PER_POINT: usize = 40;
+
 /// Facets whose supporting value is checked per round of
 /// [`min_facet_support`] before the points they miss are added: more
-/// rounds are cheaper than more points.
-const SUPPORT_BATCH: usize = 8;
+/// rounds are cheaper than more points (at 4 contacts x 8 edges, 2 adds 15
+/// points and creates 290 facets where 8 added 16 and created 340).
+const SUPPORT_BATCH: usize = 2;
 
 /// `min_u max_i <p_i, u>` over the outward unit normals `u` of the facets of
 /// the hull of `points`: for an origin inside the hull, the radius of the
@@ -195,7 +203,8 @@ const SUPPORT_BATCH: usize = 8;
 /// The hull of every point is never built. The value is the minimum over
 /// the facets near the origin only, so the hull of a subset `S` is grown
 /// lazily (Quickhull, one point at a time): start from the initial simplex
-/// and the extreme points along each axis; take the facets of the hull of
+/// (seeding it with the extreme points along each axis as well doubled the
+/// facets built at 4 contacts x 8 edges); take the facets of the hull of
 /// `S` nearest the origin, and for each the largest projection of ANY point
 /// on its normal (its support value); a facet some point lies beyond (by
 /// more than [`Hull::tolerance`]) gets that point added to `S`. When the
@@ -211,39 +220,39 @@ const SUPPORT_BATCH: usize = 8;
 /// As [`convex_hull`].
 pub fn min_facet_support<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullError> {
     let tolerance = checked_tolerance(points)?;
-    let mut seeds: Vec<usize> = (0..D)
-        .flat_map(|k| {
-            let extreme = |sign: f64| {
-                (0..points.len())
-                    .max_by(|&a, &b| (sign * points[a][k]).total_cmp(&(sign * points[b][k])))
-                    .unwrap_or(0)
-            };
-            [extreme(1.0), extreme(-1.0)]
-        })
-        .collect();
-    seeds.sort_unstable();
-    seeds.dedup();
-    let mut builder = Builder::new(points, tolerance, Some(&seeds))?;
-    builder.run()?;
+    let mut builder = Builder::new(points, tolerance, Some(&[]))?;
     let mut added = vec![false; points.len()];
-    for &p in seeds.iter().chain(&builder.simplex) {
+    for &p in &builder.simplex {
         added[p] = true;
     }
     // Each facet's support value, computed once: alive facets never change.
     let mut support: Vec<Option<(usize, f64)>> = Vec::new();
+    let mut order = Vec::new();
     loop {
-        let mut order: Vec<usize> = (0..builder.facets.len())
-            .filter(|&f| builder.facets[f].alive)
-            .collect();
-        order.sort_unstable_by(|&a, &b| {
-            builder.facets[a]
-                .offset
-                .total_cmp(&builder.facets[b].offset)
-        });
         support.resize(builder.facets.len(), None);
+        // The facets in order of offset, but only those the loop below can
+        // reach: the nearest facet's support value bounds `best`, and a
+        // facet whose offset is not below it is never checked. Sorting every
+        // alive facet cost a tenth of the run time.
+        let by_offset = |&a: &usize, &b: &usize| {
+            let (fa, fb) = (&builder.facets[a], &builder.facets[b]);
+            fa.offset.total_cmp(&fb.offset).then(a.cmp(&b))
+        };
+        let nearest = (0..builder.facets.len())
+            .filter(|&f| builder.facets[f].alive)
+            .min_by(by_offset)
+            .ok_or(HullError::Numerical("hull without facets"))?;
+        let (_, bound) = *support[nearest]
+            .get_or_insert_with(|| farthest_along(points, &builder.facets[nearest].normal));
+        order.clear();
+        order.extend((0..builder.facets.len()).filter(|&f| {
+            let facet = &builder.facets[f];
+            facet.alive && (facet.offset < bound || f == nearest)
+        }));
+        order.sort_unstable_by(by_offset);
         let mut best = f64::INFINITY;
         let mut missed = 0;
-        for f in order {
+        for &f in &order {
             let facet = &builder.facets[f];
             if facet.offset >= best || missed == SUPPORT_BATCH {
                 break;
@@ -256,6 +265,7 @@ pub fn min_facet_support<const D: usize>(points: &[[f64; D]]) -> Result<f64, Hul
             if value - facet.offset > tolerance && !added[farthest] {
                 added[farthest] = true;
                 builder.facets[f].outside.push(farthest);
+                builder.pending.push(f);
                 missed += 1;
             }
         }
@@ -297,36 +307,22 @@ struct WorkFacet<const D: usize> {
 
 /// One new facet's ridge still to be paired, keyed by its sorted vertices.
 struct OpenRidge<const D: usize> {
+    /// [`ridge_hash`] of `key`: full keys are compared only when it ties.
+    hash: u64,
     key: [usize; D],
     facet: usize,
     slot: usize,
 }
 
-/// A multiply-rotate hash (as rustc's FxHash) for ridge keys: they are small
-/// vertex indices, not attacker-controlled, so SipHash's cost buys nothing.
-#[derive(Default)]
-struct RidgeHasher(u64);
+/// A free entry of [`Builder::ridge_table`].
+const EMPTY_SLOT: u32 = u32::MAX;
 
-impl Hasher for RidgeHasher {
-    fn write(&mut self, bytes: &[u8]) {
-        for chunk in bytes.chunks(8) {
-            let mut word = [0u8; 8];
-            word[..chunk.len()].copy_from_slice(chunk);
-            self.write_u64(u64::from_le_bytes(word));
-        }
-    }
-
-    fn write_u64(&mut self, x: u64) {
-        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    }
-
-    fn write_usize(&mut self, x: usize) {
-        self.write_u64(x as u64);
-    }
-
-    fn finish(&self) -> u64 {
-        self.0
-    }
+/// A multiply-rotate hash (as rustc's FxHash) of a ridge's vertices: they
+/// are small vertex indices, not attacker-controlled.
+fn ridge_hash<const D: usize>(key: &[usize; D]) -> u64 {
+    key.iter().fold(0_u64, |h, &v| {
+        (h.rotate_left(5) ^ v as u64).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95)
+    })
 }
 
 struct Builder<'a, const D: usize> {
@@ -337,12 +333,17 @@ struct Builder<'a, const D: usize> {
     interior: [f64; D],
     tolerance: f64,
     stamp: u32,
+    /// Facets that may have outside points, for [`Self::run`].
+    pending: Vec<usize>,
     // Buffers of one step, kept to avoid reallocating them every step.
+    orphans: Vec<usize>,
     visible: Vec<usize>,
     horizon: Vec<(usize, usize)>,
     created: Vec<usize>,
     open: Vec<OpenRidge<D>>,
-    ridges: HashMap<[usize; D], (usize, usize), BuildHasherDefault<RidgeHasher>>,
+    /// Open-addressing table of indices into `open` ([`EMPTY_SLOT`] when
+    /// free), a power of two at least twice as long.
+    ridge_table: Vec<u32>,
 }
 
 impl<'a, const D: usize> Builder<'a, D> {
@@ -364,15 +365,20 @@ impl<'a, const D: usize> Builder<'a, D> {
         let mut builder = Builder {
             points,
             simplex: Vec::new(),
-            facets: Vec::new(),
+            // Quickhull in 6-D creates a few dozen facets per point added:
+            // reserved (for every point: the lazy hull may add any) so that
+            // growing does not copy the facets.
+            facets: Vec::with_capacity(FACETS_RESERVED_PER_POINT * points.len()),
             interior,
             tolerance,
             stamp: 0,
-            visible: Vec::new(),
-            horizon: Vec::new(),
-            created: Vec::new(),
-            open: Vec::new(),
-            ridges: HashMap::default(),
+            pending: Vec::new(),
+            orphans: Vec::new(),
+            visible: Vec::with_capacity(STEP_BUFFER),
+            horizon: Vec::with_capacity(STEP_BUFFER),
+            created: Vec::with_capacity(STEP_BUFFER),
+            open: Vec::with_capacity(D * STEP_BUFFER),
+            ridge_table: Vec::with_capacity(4 * D * STEP_BUFFER),
         };
         // Facet i omits simplex vertex i; its neighbour across the ridge
         // opposite simplex vertex j is facet j. Vertices are kept ascending.
@@ -398,15 +404,16 @@ impl<'a, const D: usize> Builder<'a, D> {
             None => (0..points.len()).filter(|i| !simplex.contains(i)).collect(),
         };
         builder.assign(&candidates, &all_facets);
+        builder.pending = all_facets;
         builder.simplex = simplex;
         Ok(builder)
     }
 
-    /// Adds the farthest outside point of some facet until none is left.
+    /// Adds the farthest outside point of a pending facet until no facet
+    /// has outside points left.
     fn run(&mut self) -> Result<(), HullError> {
-        let mut pending: Vec<usize> = (0..self.facets.len()).collect();
-        let mut orphans = Vec::new();
-        while let Some(start) = pending.pop() {
+        let mut orphans = std::mem::take(&mut self.orphans);
+        while let Some(start) = self.pending.pop() {
             if !self.facets[start].alive || self.facets[start].outside.is_empty() {
                 continue;
             }
@@ -424,13 +431,14 @@ impl<'a, const D: usize> Builder<'a, D> {
             }
             let created = std::mem::take(&mut self.created);
             self.assign(&orphans, &created);
-            pending.extend(
+            self.pending.extend(
                 created
                     .iter()
                     .filter(|&&f| !self.facets[f].outside.is_empty()),
             );
             self.created = created;
         }
+        self.orphans = orphans;
         Ok(())
     }
 
@@ -487,6 +495,9 @@ impl<'a, const D: usize> Builder<'a, D> {
 
     /// New facets joining `apex` to every horizon ridge, linked to the hidden
     /// facets and to each other; their ids are left in `self.created`.
+    // Kept out of line, as is `pair_open_ridges`: inlined into
+    // `min_facet_support`'s loop they made the whole 7% slower (callgrind).
+    #[inline(never)]
     fn cone_horizon(&mut self, apex: usize) -> Result<(), HullError> {
         self.created.clear();
         self.open.clear();
@@ -527,6 +538,7 @@ impl<'a, const D: usize> Builder<'a, D> {
                 key[..other].copy_from_slice(&vertices[..other]);
                 key[other..D - 1].copy_from_slice(&vertices[other + 1..]);
                 self.open.push(OpenRidge {
+                    hash: ridge_hash(&key),
                     key,
                     facet: id,
                     slot: other,
@@ -534,22 +546,48 @@ impl<'a, const D: usize> Builder<'a, D> {
             }
             self.created.push(id);
         }
-        // Each ridge through the apex is shared by exactly two new facets:
-        // pair them through a hash map of ridge keys (sorting the keys cost
-        // a third of the run time).
-        self.ridges.clear();
-        for r in &self.open {
-            match self.ridges.remove(&r.key) {
-                Some((facet, slot)) => {
-                    self.facets[facet].neighbours[slot] = r.facet;
-                    self.facets[r.facet].neighbours[r.slot] = facet;
+        self.pair_open_ridges()
+    }
+
+    /// Links the new facets across the ridges through the apex: each is
+    /// shared by exactly two of them. A table of indices with linear probing
+    /// finds the partner; a std `HashMap` of the keys cost a third of the run
+    /// time, sorting the keys as much.
+    #[inline(never)]
+    fn pair_open_ridges(&mut self) -> Result<(), HullError> {
+        let size = (2 * self.open.len()).next_power_of_two();
+        let mask = size - 1;
+        self.ridge_table.clear();
+        self.ridge_table.resize(size, EMPTY_SLOT);
+        let mut paired = 0;
+        for i in 0..self.open.len() {
+            let (hash, key) = (self.open[i].hash, self.open[i].key);
+            let mut at = hash as usize & mask;
+            loop {
+                let j = self.ridge_table[at];
+                if j == EMPTY_SLOT {
+                    self.ridge_table[at] = i as u32;
+                    break;
                 }
-                None => {
-                    self.ridges.insert(r.key, (r.facet, r.slot));
+                let other = &self.open[j as usize];
+                if other.hash == hash && other.key == key {
+                    // A third facet on the same ridge finds the pair's
+                    // first entry already taken.
+                    if other.slot == usize::MAX {
+                        return Err(HullError::Numerical("horizon is not a closed manifold"));
+                    }
+                    let (facet, slot) = (other.facet, other.slot);
+                    let (r_facet, r_slot) = (self.open[i].facet, self.open[i].slot);
+                    self.facets[facet].neighbours[slot] = r_facet;
+                    self.facets[r_facet].neighbours[r_slot] = facet;
+                    self.open[j as usize].slot = usize::MAX;
+                    paired += 2;
+                    break;
                 }
+                at = (at + 1) & mask;
             }
         }
-        if !self.ridges.is_empty() {
+        if paired != self.open.len() {
             return Err(HullError::Numerical("horizon is not a closed manifold"));
         }
         Ok(())
@@ -640,25 +678,44 @@ fn initial_simplex<const D: usize>(
             affine_rank: 0,
             dim: D,
         })?;
+    let origin = points[first];
     let mut chosen = vec![first];
     let mut basis: Vec<[f64; D]> = Vec::with_capacity(D);
+    // Every point's offset from the span so far, updated by one projection
+    // per new basis vector (instead of the whole basis per point and
+    // round); the chosen point's own is recomputed carefully.
+    let mut residuals: Vec<[f64; D]> = points.iter().map(|p| sub(p, &origin)).collect();
     while chosen.len() <= D {
-        let mut best = None;
-        let mut best_norm = tolerance;
-        for (i, p) in points.iter().enumerate() {
-            let residual = orthogonal_residual(&sub(p, &points[first]), &basis);
-            let norm = dot(&residual, &residual).sqrt();
-            if norm > best_norm {
-                best = Some((i, residual));
-                best_norm = norm;
-            }
-        }
-        let (index, residual) = best.ok_or(HullError::LowerDimensional {
+        let lower = HullError::LowerDimensional {
             affine_rank: basis.len(),
             dim: D,
-        })?;
+        };
+        let (index, _) = residuals.iter().map(|r| dot(r, r)).enumerate().fold(
+            (None, tolerance * tolerance),
+            |best, (i, norm_sq)| {
+                if norm_sq > best.1 {
+                    (Some(i), norm_sq)
+                } else {
+                    best
+                }
+            },
+        );
+        let index = index.ok_or(lower.clone())?;
+        let residual = orthogonal_residual(&sub(&points[index], &origin), &basis);
+        let norm = dot(&residual, &residual).sqrt();
+        // (The points are finite: no NaN here.)
+        if norm <= tolerance {
+            return Err(lower);
+        }
+        let q = scaled(&residual, 1.0 / norm);
+        for r in &mut residuals {
+            let c = dot(r, &q);
+            for (x, qk) in r.iter_mut().zip(&q) {
+                *x -= c * qk;
+            }
+        }
         chosen.push(index);
-        basis.push(scaled(&residual, 1.0 / best_norm));
+        basis.push(q);
     }
     Ok(chosen)
 }
