@@ -22,13 +22,6 @@ fn test_dir(name: &str) -> PathBuf {
     dir
 }
 
-fn without_timings(mut r: TrialsReport) -> TrialsReport {
-    r.trials = r.trials.into_iter().map(|t| t.without_timings()).collect();
-    r.timing.median_plan_secs.clear();
-    r.timing.wall_secs = 0.0;
-    r
-}
-
 fn read(path: &Path) -> TrialsReport {
     serde_json::from_str(&std::fs::read_to_string(path).expect("written")).expect("a report")
 }
@@ -58,8 +51,8 @@ fn three_shards_merge_into_the_single_run() {
     shards.reverse();
     let merged = merge(&shards).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(
-        without_timings(merged),
-        without_timings(read(&dir.join("whole.json")))
+        merged.without_timings(),
+        read(&dir.join("whole.json")).without_timings()
     );
 
     // Through the command, with --out.

@@ -83,3 +83,23 @@ pub struct TrialsReport {
     /// Wall-clock figures (the only part that varies between runs).
     pub timing: Timing,
 }
+
+impl TrialsReport {
+    /// The report with every wall-clock figure set to zero (the records'
+    /// and the summary's): what two runs of the same seed, or a sharded run
+    /// merged and a single run, must agree on bit for bit.
+    #[must_use]
+    pub fn without_timings(mut self) -> Self {
+        self.trials = self
+            .trials
+            .into_iter()
+            .map(TrialRecord::without_timings)
+            .collect();
+        self.timing = Timing {
+            median_plan_secs: std::collections::BTreeMap::new(),
+            wall_secs: 0.0,
+            phase_secs: PhaseSecs::default(),
+        };
+        self
+    }
+}

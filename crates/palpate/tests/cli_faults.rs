@@ -103,14 +103,6 @@ fn report(path: &Path) -> TrialsReport {
     serde_json::from_str(&text).expect("a report")
 }
 
-/// The report with every wall-clock figure zeroed.
-fn without_timings(mut r: TrialsReport) -> TrialsReport {
-    r.trials = r.trials.into_iter().map(|t| t.without_timings()).collect();
-    r.timing.median_plan_secs.clear();
-    r.timing.wall_secs = 0.0;
-    r
-}
-
 fn finish(child: Child) -> Output {
     child.wait_with_output().expect("the run ends")
 }
@@ -151,8 +143,8 @@ fn a_killed_run_resumes_to_the_uninterrupted_report() {
     );
     assert_eq!(journal_records(&journal), 4);
     assert_eq!(
-        without_timings(report(&killed)),
-        without_timings(report(&whole))
+        report(&killed).without_timings(),
+        report(&whole).without_timings()
     );
 }
 
