@@ -60,9 +60,10 @@ pub struct PlannerParams {
     /// Check only the motions of the paths A* finds, searching again
     /// without the invalid ones (Lazy PRM), in the global and local PRMs,
     /// rather than each motion when A* selects its node. Default true: the
-    /// same plans in every run compared (docs/planner.md#lazy-path-validation)
-    /// for about a twelfth of the motion checks; false is the search the
-    /// results before it were measured with.
+    /// same plans in all but one of the 200 strategy runs compared
+    /// (docs/planner.md#lazy-path-validation) for about a twelfth of the
+    /// motion checks; false is the search the results before it were
+    /// measured with.
     pub validate_paths_only: bool,
     /// Samples of each local PRM pass. Default 60 (authors: 1000).
     pub local_nodes: usize,
