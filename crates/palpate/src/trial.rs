@@ -285,10 +285,10 @@ pub fn run_trial_traced(
         strategies: Vec::new(),
     };
     let trial_seed = derive_seed(seed, spec.seed);
-    let setup_started = Instant::now();
-    let setup = catch_unwind(AssertUnwindSafe(|| setup(world, index, trial_seed)))
-        .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))));
-    let setup_secs = setup_started.elapsed().as_secs_f64();
+    let (setup, setup_secs) = timed(|| {
+        catch_unwind(AssertUnwindSafe(|| setup(world, index, trial_seed)))
+            .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))))
+    });
     let mut trace = traced.then(|| TrialTrace::new(world, index + 1, seed));
     let (mut record, belief, truth, tracker) = match setup {
         Ok((setup, belief, truth, cloud, tracker)) => {
@@ -394,6 +394,13 @@ fn setup(
         None
     };
     Ok((setup, belief, truth, cloud, tracker))
+}
+
+/// What `work` returns and its wall-clock seconds (the records' timings).
+fn timed<T>(work: impl FnOnce() -> T) -> (T, f64) {
+    let started = Instant::now();
+    let value = work();
+    (value, started.elapsed().as_secs_f64())
 }
 
 fn failed_iteration(failure: Failure) -> IterationRecord {
@@ -577,9 +584,9 @@ impl<'a> StrategyRun<'a> {
             rec.scoring.false_contact = approach.false_contact;
             rec.scoring.missed_chains = chain_names(world.parts(), &approach.missed_chains);
         };
-        let executing = Instant::now();
-        let attempted = attempt(&mut self.testbed, &plan.trajectory, world.grasp());
-        rec.timing.execute_secs = executing.elapsed().as_secs_f64();
+        let (attempted, secs) =
+            timed(|| attempt(&mut self.testbed, &plan.trajectory, world.grasp()));
+        rec.timing.execute_secs = secs;
         let attempted = match attempted {
             Ok(attempted) => attempted,
             Err(AttemptError::Execute(e)) => {
@@ -639,9 +646,14 @@ impl<'a> StrategyRun<'a> {
         // A touch of the environment alone says nothing about the object:
         // no update (Section IV-D).
         if !object_chains.is_empty() {
-            self.timed_update(rec, traversed_configurations(report), object_chains)?;
+            let (updated, secs) =
+                timed(|| self.update(rec, traversed_configurations(report), object_chains));
+            rec.timing.update_secs += secs;
+            updated?;
         }
-        self.timed_withdraw(rec, report, false)?;
+        let (withdrawn, secs) = timed(|| self.withdraw(rec, report, false));
+        rec.timing.withdraw_secs += secs;
+        withdrawn?;
         self.track(rec);
         Ok(Next::Replan)
     }
@@ -686,8 +698,12 @@ impl<'a> StrategyRun<'a> {
         }
         let mut traversed = traversed_configurations(report);
         traversed.push(grasp.final_configuration);
-        self.timed_update(rec, traversed, object_chains)?;
-        self.timed_withdraw(rec, report, true)?;
+        let (updated, secs) = timed(|| self.update(rec, traversed, object_chains));
+        rec.timing.update_secs += secs;
+        updated?;
+        let (withdrawn, secs) = timed(|| self.withdraw(rec, report, true));
+        rec.timing.withdraw_secs += secs;
+        withdrawn?;
         self.track(rec);
         Ok(Next::Replan)
     }
@@ -698,40 +714,13 @@ impl<'a> StrategyRun<'a> {
         let Some(tracker) = &mut self.tracker else {
             return;
         };
-        let started = Instant::now();
-        rec.tracking = Some(
-            match tracker.observe(self.world, &self.testbed, &mut self.belief) {
-                Ok(motion) => Tracking::Seen(motion),
-                Err(detail) => Tracking::Lost { detail },
-            },
-        );
-        rec.timing.update_secs += started.elapsed().as_secs_f64();
-    }
-
-    /// [`Self::update`], its wall-clock time added to the record.
-    fn timed_update(
-        &mut self,
-        rec: &mut IterationRecord,
-        traversed: Vec<Vec<Real>>,
-        contacts: Vec<ChainId>,
-    ) -> Result<(), Failure> {
-        let started = Instant::now();
-        let updated = self.update(rec, traversed, contacts);
-        rec.timing.update_secs += started.elapsed().as_secs_f64();
-        updated
-    }
-
-    /// [`Self::withdraw`], its wall-clock time added to the record.
-    fn timed_withdraw(
-        &mut self,
-        rec: &mut IterationRecord,
-        approach: &ExecutionReport,
-        closed: bool,
-    ) -> Result<(), Failure> {
-        let started = Instant::now();
-        let withdrawn = self.withdraw(rec, approach, closed);
-        rec.timing.withdraw_secs += started.elapsed().as_secs_f64();
-        withdrawn
+        let (observed, secs) =
+            timed(|| tracker.observe(self.world, &self.testbed, &mut self.belief));
+        rec.timing.update_secs += secs;
+        rec.tracking = Some(match observed {
+            Ok(motion) => Tracking::Seen(motion),
+            Err(detail) => Tracking::Lost { detail },
+        });
     }
 
     /// Plans to `goal`, the others of `hypotheses` after it (J compares

@@ -143,7 +143,7 @@ pub fn affine_rank<const D: usize>(points: &[[f64; D]]) -> usize {
 /// [`HullError::Numerical`] if rounding breaks the construction.
 pub fn convex_hull<const D: usize>(points: &[[f64; D]]) -> Result<Hull<D>, HullError> {
     let tolerance = checked_tolerance(points)?;
-    let mut builder = Builder::new(points, tolerance, None)?;
+    let mut builder = Builder::new(points, tolerance, true)?;
     builder.run()?;
     Ok(Hull {
         facets: builder
@@ -220,7 +220,7 @@ const SUPPORT_BATCH: usize = 2;
 /// As [`convex_hull`].
 pub fn min_facet_support<const D: usize>(points: &[[f64; D]]) -> Result<f64, HullError> {
     let tolerance = checked_tolerance(points)?;
-    let mut builder = Builder::new(points, tolerance, Some(&[]))?;
+    let mut builder = Builder::new(points, tolerance, false)?;
     let mut added = vec![false; points.len()];
     for &p in &builder.simplex {
         added[p] = true;
@@ -347,14 +347,10 @@ struct Builder<'a, const D: usize> {
 }
 
 impl<'a, const D: usize> Builder<'a, D> {
-    /// The initial simplex and the first outside sets: of every point, or
-    /// of `candidates` only (the others are not part of the hull until they
-    /// are given to a facet's outside set).
-    fn new(
-        points: &'a [[f64; D]],
-        tolerance: f64,
-        candidates: Option<&[usize]>,
-    ) -> Result<Self, HullError> {
+    /// The initial simplex and, with `all_outside`, the first outside sets
+    /// of every other point; without, the simplex alone (the lazy hull gives
+    /// points to facets' outside sets itself).
+    fn new(points: &'a [[f64; D]], tolerance: f64, all_outside: bool) -> Result<Self, HullError> {
         let simplex = initial_simplex(points, tolerance)?;
         let mut interior = [0.0; D];
         for &v in &simplex {
@@ -395,15 +391,10 @@ impl<'a, const D: usize> Builder<'a, D> {
             builder.push_facet(vertices, neighbours, None)?;
         }
         let all_facets: Vec<usize> = (0..builder.facets.len()).collect();
-        let candidates: Vec<usize> = match candidates {
-            Some(chosen) => chosen
-                .iter()
-                .copied()
-                .filter(|i| !simplex.contains(i))
-                .collect(),
-            None => (0..points.len()).filter(|i| !simplex.contains(i)).collect(),
-        };
-        builder.assign(&candidates, &all_facets);
+        if all_outside {
+            let others: Vec<usize> = (0..points.len()).filter(|i| !simplex.contains(i)).collect();
+            builder.assign(&others, &all_facets);
+        }
         builder.pending = all_facets;
         builder.simplex = simplex;
         Ok(builder)

@@ -250,22 +250,32 @@ fn many_contact_grasp() -> impl Strategy<Value = (Vec<Contact>, QualityParams)> 
         0.0..1.0f64,
         3usize..=8,
     )
-        .prop_map(|(raw, mu, edges)| {
-            let contacts = raw
-                .into_iter()
-                .map(|d| {
-                    let d = (Vector3::from(d) + Vector3::new(1e-3, 0.0, 0.0)).normalize();
-                    Contact::new(Point3::from(d * 0.05), -d)
-                })
-                .collect();
-            let params = QualityParams {
-                mu,
-                edges,
-                center: Point3::origin(),
-                torque_scale: 0.05,
-            };
-            (contacts, params)
+        .prop_map(|(raw, mu, edges)| grasp_on_sphere(&raw, 0.05, mu, edges))
+}
+
+/// Contacts in the directions `raw` (nudged off the origin) on a sphere of
+/// `radius` about the origin, pushing inwards, and their quality
+/// parameters (torques scaled by the radius).
+fn grasp_on_sphere(
+    raw: &[[f64; 3]],
+    radius: f64,
+    mu: f64,
+    edges: usize,
+) -> (Vec<Contact>, QualityParams) {
+    let contacts = raw
+        .iter()
+        .map(|&d| {
+            let d = (Vector3::from(d) + Vector3::new(1e-3, 0.0, 0.0)).normalize();
+            Contact::new(Point3::from(d * radius), -d)
         })
+        .collect();
+    let params = QualityParams {
+        mu,
+        edges,
+        center: Point3::origin(),
+        torque_scale: radius,
+    };
+    (contacts, params)
 }
 
 proptest! {
@@ -296,22 +306,7 @@ fn four_by_eight_grasp() -> impl Strategy<Value = (Vec<Contact>, QualityParams)>
         0.2..1.0f64,
         0.02..0.1f64,
     )
-        .prop_map(|(raw, mu, radius)| {
-            let contacts = raw
-                .into_iter()
-                .map(|d| {
-                    let d = (Vector3::from(d) + Vector3::new(1e-3, 0.0, 0.0)).normalize();
-                    Contact::new(Point3::from(d * radius), -d)
-                })
-                .collect();
-            let params = QualityParams {
-                mu,
-                edges: 8,
-                center: Point3::origin(),
-                torque_scale: radius,
-            };
-            (contacts, params)
-        })
+        .prop_map(|(raw, mu, radius)| grasp_on_sphere(&raw, radius, mu, 8))
 }
 
 /// Points spanning a random affine subspace of 1..=5 dimensions of 6-D

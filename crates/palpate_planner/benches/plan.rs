@@ -27,6 +27,14 @@ use palpate_geometry::rng::seeded_rng;
 use palpate_planner::ValidityChecker;
 use palpate_planner::reach::{PlannerParams, ReachOutcome, ReachPlanner};
 use std::hint::black_box;
+use std::sync::OnceLock;
+
+/// The scenario, loaded once for every bench of the file (the mug's grid
+/// takes a fraction of a second to build).
+fn justin() -> &'static common::Justin {
+    static JUSTIN: OnceLock<common::Justin> = OnceLock::new();
+    JUSTIN.get_or_init(|| common::justin(0.002))
+}
 
 /// The plain and information-gain plans under `params`, with lazy path
 /// validation and with every selected motion checked.
@@ -44,12 +52,12 @@ fn variants(params: PlannerParams) -> [(&'static str, bool, PlannerParams); 4] {
 }
 
 fn plans(c: &mut Criterion) {
-    let justin = common::justin(0.002);
+    let justin = justin();
     let hypotheses = common::spread_hypotheses(&justin.environment.world_from_object);
     let mut group = c.benchmark_group("justin_reach");
     group.sample_size(20);
     for (name, information_gain, params) in variants(PlannerParams::default()) {
-        let query = common::query(&justin, hypotheses.clone(), information_gain);
+        let query = common::query(justin, hypotheses.clone(), information_gain);
         let mut seed = 0;
         group.bench_function(name, |b| {
             b.iter(|| {
@@ -68,7 +76,7 @@ fn plans(c: &mut Criterion) {
 }
 
 fn authors_sizes(c: &mut Criterion) {
-    let justin = common::justin(0.002);
+    let justin = justin();
     let hypotheses = common::spread_hypotheses(&justin.environment.world_from_object);
     let authors = PlannerParams {
         global_nodes: 10_000,
@@ -79,7 +87,7 @@ fn authors_sizes(c: &mut Criterion) {
     let mut group = c.benchmark_group("justin_reach_authors_sizes");
     group.sample_size(10);
     for (name, information_gain, params) in variants(authors) {
-        let query = common::query(&justin, hypotheses.clone(), information_gain);
+        let query = common::query(justin, hypotheses.clone(), information_gain);
         let mut planner = ReachPlanner::new(justin.model.clone(), &justin.parts, params).unwrap();
         let first = planner
             .plan(&query, &justin.environment, &mut seeded_rng(0))
@@ -104,7 +112,7 @@ fn authors_sizes(c: &mut Criterion) {
 }
 
 fn state_check(c: &mut Criterion) {
-    let justin = common::justin(0.002);
+    let justin = justin();
     let planner = ReachPlanner::new(
         justin.model.clone(),
         &justin.parts,

@@ -90,17 +90,28 @@ impl KdTree {
             ids.push(id);
             coordinates.extend_from_slice(point);
         }
-        let mut tree = Self {
-            ids,
-            coordinates,
+        // The tree is built over a permutation of the points, moved into
+        // tree order once at the end.
+        let mut builder = Builder {
+            coordinates: &coordinates,
             dimension,
+            order: (0..ids.len()).collect(),
             nodes: Vec::new(),
         };
-        if !tree.ids.is_empty() {
-            let n = tree.ids.len();
-            tree.build(0, n);
+        if !ids.is_empty() {
+            builder.build(0, ids.len());
         }
-        tree
+        let Builder { order, nodes, .. } = builder;
+        Self {
+            ids: order.iter().map(|&i| ids[i]).collect(),
+            coordinates: order
+                .iter()
+                .flat_map(|&i| &coordinates[i * dimension..(i + 1) * dimension])
+                .copied()
+                .collect(),
+            dimension,
+            nodes,
+        }
     }
 
     /// Number of points.
@@ -117,62 +128,6 @@ impl KdTree {
 
     fn point(&self, slot: usize) -> &[f64] {
         &self.coordinates[slot * self.dimension..(slot + 1) * self.dimension]
-    }
-
-    /// Builds the subtree over slots `start..end`; returns its node index.
-    fn build(&mut self, start: usize, end: usize) -> usize {
-        if end - start <= LEAF_SIZE || self.dimension == 0 {
-            self.nodes.push(Node::Leaf { start, end });
-            return self.nodes.len() - 1;
-        }
-        let axis = self.widest_axis(start, end);
-        let middle = start + (end - start) / 2;
-        self.select(start, end, middle, axis);
-        let split = self.point(middle)[axis];
-        let index = self.nodes.len();
-        // A placeholder, filled once both children exist.
-        self.nodes.push(Node::Leaf { start, end });
-        let low = self.build(start, middle + 1);
-        let high = self.build(middle + 1, end);
-        self.nodes[index] = Node::Split {
-            axis,
-            split,
-            low,
-            high,
-        };
-        index
-    }
-
-    /// The axis along which slots `start..end` spread the most.
-    fn widest_axis(&self, start: usize, end: usize) -> usize {
-        (0..self.dimension)
-            .map(|axis| {
-                let (lo, hi) =
-                    (start..end).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
-                        let v = self.point(s)[axis];
-                        (lo.min(v), hi.max(v))
-                    });
-                (hi - lo, axis)
-            })
-            .max_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)))
-            .map_or(0, |(_, axis)| axis)
-    }
-
-    /// Reorders slots `start..end` so that slot `nth` holds the point of
-    /// rank `nth - start` along `axis`, smaller or equal ones before it and
-    /// larger or equal ones after.
-    fn select(&mut self, start: usize, end: usize, nth: usize, axis: usize) {
-        let dimension = self.dimension;
-        let mut order: Vec<usize> = (start..end).collect();
-        order.select_nth_unstable_by(nth - start, |&a, &b| {
-            self.point(a)[axis]
-                .total_cmp(&self.point(b)[axis])
-                .then(a.cmp(&b))
-        });
-        let ids: Vec<usize> = order.iter().map(|&s| self.ids[s]).collect();
-        let coordinates: Vec<f64> = order.iter().flat_map(|&s| self.point(s).to_vec()).collect();
-        self.ids[start..end].copy_from_slice(&ids);
-        self.coordinates[start * dimension..end * dimension].copy_from_slice(&coordinates);
     }
 
     /// The `k` points nearest to `query` under `distance` (which must be the
@@ -239,6 +194,68 @@ impl KdTree {
         let mut found = heap.into_vec();
         found.sort_unstable();
         out.extend(found.into_iter().map(|c| (c.distance, c.id)));
+    }
+}
+
+/// The tree's nodes over `order`, a permutation of the points (slot `s` of
+/// the tree holds point `order[s]` of `coordinates`).
+struct Builder<'a> {
+    coordinates: &'a [f64],
+    dimension: usize,
+    order: Vec<usize>,
+    nodes: Vec<Node>,
+}
+
+impl Builder<'_> {
+    fn coordinate(&self, point: usize, axis: usize) -> f64 {
+        self.coordinates[point * self.dimension + axis]
+    }
+
+    /// Builds the subtree over slots `start..end`; returns its node index.
+    fn build(&mut self, start: usize, end: usize) -> usize {
+        if end - start <= LEAF_SIZE || self.dimension == 0 {
+            self.nodes.push(Node::Leaf { start, end });
+            return self.nodes.len() - 1;
+        }
+        let axis = self.widest_axis(start, end);
+        let middle = start + (end - start) / 2;
+        // Slot `middle` gets the point of its rank along `axis`, smaller or
+        // equal ones before it and larger or equal ones after.
+        let (coordinates, dimension) = (self.coordinates, self.dimension);
+        let along = |p: usize| coordinates[p * dimension + axis];
+        self.order[start..end].select_nth_unstable_by(middle - start, |&a, &b| {
+            along(a).total_cmp(&along(b)).then(a.cmp(&b))
+        });
+        let split = along(self.order[middle]);
+        let index = self.nodes.len();
+        // A placeholder, filled once both children exist.
+        self.nodes.push(Node::Leaf { start, end });
+        let low = self.build(start, middle + 1);
+        let high = self.build(middle + 1, end);
+        self.nodes[index] = Node::Split {
+            axis,
+            split,
+            low,
+            high,
+        };
+        index
+    }
+
+    /// The axis along which slots `start..end` spread the most.
+    fn widest_axis(&self, start: usize, end: usize) -> usize {
+        (0..self.dimension)
+            .map(|axis| {
+                let (lo, hi) = self.order[start..end].iter().fold(
+                    (f64::INFINITY, f64::NEG_INFINITY),
+                    |(lo, hi), &p| {
+                        let v = self.coordinate(p, axis);
+                        (lo.min(v), hi.max(v))
+                    },
+                );
+                (hi - lo, axis)
+            })
+            .max_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)))
+            .map_or(0, |(_, axis)| axis)
     }
 }
 

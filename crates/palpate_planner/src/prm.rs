@@ -375,8 +375,7 @@ where
             .map_init(
                 || objective.new_scratch(),
                 |scratch, &next| {
-                    let key = (node.min(next), node.max(next));
-                    if motions.get(&key) == Some(&false) {
+                    if motions.get(&motion_key(node, next)) == Some(&false) {
                         return (next, f64::INFINITY, None);
                     }
                     let to = this.state(next);
@@ -411,7 +410,7 @@ where
             .par_iter()
             .map_init(
                 || checker.new_scratch(),
-                |scratch, &(a, b)| match motions.get(&(a.min(b), a.max(b))) {
+                |scratch, &(a, b)| match motions.get(&motion_key(a, b)) {
                     Some(&known) => (known, false),
                     None => (
                         motion.check_motion(checker, this.state(a), this.state(b), scratch),
@@ -424,16 +423,22 @@ where
         for (&(a, b), (ok, fresh)) in edges.iter().zip(results) {
             if fresh {
                 self.stats.motion_checks += 1;
-                self.motions.insert((a.min(b), a.max(b)), ok);
+                self.motions.insert(motion_key(a, b), ok);
             }
             valid.push(ok);
         }
     }
 
+    /// True when the motion between nodes `a` and `b` was validated and
+    /// found invalid.
+    fn known_invalid(&self, a: usize, b: usize) -> bool {
+        self.motions.get(&motion_key(a, b)) == Some(&false)
+    }
+
     /// Motions of `path` (node ids) not validated yet.
     fn unchecked_motions(&self, path: &[usize]) -> usize {
         path.windows(2)
-            .filter(|w| !self.motions.contains_key(&(w[0].min(w[1]), w[0].max(w[1]))))
+            .filter(|w| !self.motions.contains_key(&motion_key(w[0], w[1])))
             .count()
     }
 
@@ -452,6 +457,11 @@ where
                 .checker
                 .is_valid(state, &mut self.checker.new_scratch())
     }
+}
+
+/// The cache key of the motion between nodes `a` and `b`, either way.
+fn motion_key(a: usize, b: usize) -> (usize, usize) {
+    (a.min(b), a.max(b))
 }
 
 /// The PRM seen as a graph for one query.
@@ -484,11 +494,11 @@ where
             self.successors.insert(node, list);
         }
         // Motions found invalid since the list was made are left out.
-        let motions = &self.prm.motions;
+        let prm = &*self.prm;
         out.extend(
-            self.successors[&node].iter().filter(|&&(next, _)| {
-                motions.get(&(node.min(next), node.max(next))) != Some(&false)
-            }),
+            self.successors[&node]
+                .iter()
+                .filter(|&&(next, _)| !prm.known_invalid(node, next)),
         );
     }
 
@@ -496,13 +506,8 @@ where
         if self.prm.params.validate_paths_only {
             // Optimistic: what is not known to be invalid is taken as valid;
             // the found path is checked afterwards (`Prm::solve`).
-            let motions = &self.prm.motions;
             valid.clear();
-            valid.extend(
-                edges
-                    .iter()
-                    .map(|&(a, b)| motions.get(&(a.min(b), a.max(b))) != Some(&false)),
-            );
+            valid.extend(edges.iter().map(|&(a, b)| !self.prm.known_invalid(a, b)));
             return;
         }
         self.prm.validate(edges, valid);
@@ -568,14 +573,11 @@ where
                 successors: std::mem::take(&mut successors),
                 motion_checks_before,
             };
-            let spent = if paths_only {
-                expanded_before_growth + graph.successors.len()
-            } else {
-                iterations
-            };
-            let result = astar(&mut graph, START, GOAL, termination, spent);
+            let result = astar(&mut graph, START, GOAL, termination, iterations);
             heuristics = std::mem::take(&mut graph.heuristics);
             successors = std::mem::take(&mut graph.successors);
+            // Under path validation a search again re-expands kept nodes:
+            // the budget counts each node once.
             iterations = if paths_only {
                 expanded_before_growth + successors.len()
             } else {

@@ -65,40 +65,44 @@ fn unit_square() -> RealVectorSpace {
     RealVectorSpace::new(vec![0.0; 2], vec![1.0; 2]).unwrap()
 }
 
-fn prm_k10(map: Map) -> Box<dyn Planner> {
-    let params = PrmParams {
-        batch_nodes: 300,
-        max_nodes: 1500,
-        neighbours: 10,
-        max_edge_distance: f64::INFINITY,
-        validate_paths_only: false,
-    };
+fn prm(map: Map, params: PrmParams) -> Box<dyn Planner> {
     let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
     Box::new(Prm::new(unit_square(), map, motion, PathLength, params))
+}
+
+const K10: PrmParams = PrmParams {
+    batch_nodes: 300,
+    max_nodes: 1500,
+    neighbours: 10,
+    max_edge_distance: f64::INFINITY,
+    validate_paths_only: false,
+};
+
+fn prm_k10(map: Map) -> Box<dyn Planner> {
+    prm(map, K10)
 }
 
 fn prm_k10_paths_only(map: Map) -> Box<dyn Planner> {
-    let params = PrmParams {
-        batch_nodes: 300,
-        max_nodes: 1500,
-        neighbours: 10,
-        max_edge_distance: f64::INFINITY,
-        validate_paths_only: true,
-    };
-    let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
-    Box::new(Prm::new(unit_square(), map, motion, PathLength, params))
+    prm(
+        map,
+        PrmParams {
+            validate_paths_only: true,
+            ..K10
+        },
+    )
 }
 
 fn prm_short_edges(map: Map) -> Box<dyn Planner> {
-    let params = PrmParams {
-        batch_nodes: 200,
-        max_nodes: 2000,
-        neighbours: 15,
-        max_edge_distance: 0.2,
-        validate_paths_only: false,
-    };
-    let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
-    Box::new(Prm::new(unit_square(), map, motion, PathLength, params))
+    prm(
+        map,
+        PrmParams {
+            batch_nodes: 200,
+            max_nodes: 2000,
+            neighbours: 15,
+            max_edge_distance: 0.2,
+            validate_paths_only: false,
+        },
+    )
 }
 
 const PLANNERS: [(&str, Factory); 3] = [

@@ -204,7 +204,8 @@ impl ClosestPoint {
                 let normal = (triangle.b - triangle.a)
                     .cross(triangle.c - triangle.a)
                     .normalize_or_zero();
-                let centre = (triangle.a + triangle.b + triangle.c) / 3.0;
+                let [x, y, z] = centroids[id as usize];
+                let centre = GlamVec::new(x, y, z);
                 let radius = [triangle.a, triangle.b, triangle.c]
                     .iter()
                     .map(|&v| (v - centre).length())
