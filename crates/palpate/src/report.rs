@@ -18,8 +18,8 @@ use serde::{Deserialize, Serialize};
 pub use record::{
     BeliefSpread, ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal,
     IterationOutcome, IterationRecord, IterationScoring, IterationTiming, PlanRecord, PlanRefusal,
-    PoseError, Setup, StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
-    WithdrawalRecord,
+    PoseError, RetargetRecord, Setup, StrategyEnd, StrategyRecord, TrialRecord, TrialStep,
+    UpdateRecord, WithdrawalRecord,
 };
 pub use summary::{NominalQuality, PhaseSecs, Summary, Timing};
 

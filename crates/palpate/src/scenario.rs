@@ -43,6 +43,10 @@ use compose::Layers;
 use crate::trial::Strategy;
 
 /// Every strategy, the default of [`Scenario::strategies`].
+fn default_retarget_within_m() -> Real {
+    0.035
+}
+
 fn all_strategies() -> Vec<Strategy> {
     Strategy::ALL.to_vec()
 }
@@ -173,6 +177,14 @@ pub enum WithdrawPolicy {
     /// approach's executed time only, and the next reach is planned from
     /// where the robot then is.
     Retreat,
+    /// After a failed grasp the hand re-opens and the robot stays at the
+    /// pre-grasp; when the updated `p1` moved less than the scenario's
+    /// `retarget_within_m` (the pre-grasp cage's clearance) the next reach
+    /// is planned from there, otherwise (or when nothing can be planned
+    /// from there) the robot withdraws as under `start` first. After a touch
+    /// on the approach it withdraws as under `start`: a reach planned from a
+    /// configuration in contact would trip the guard at once.
+    Retarget,
 }
 
 impl WithdrawPolicy {
@@ -183,6 +195,7 @@ impl WithdrawPolicy {
             Self::Teleport => "teleport",
             Self::Start => "start",
             Self::Retreat => "retreat",
+            Self::Retarget => "retarget",
         }
     }
 }
@@ -203,6 +216,13 @@ pub struct Scenario {
     /// the paper's withdrawal, executed).
     #[serde(default)]
     pub withdraw: WithdrawPolicy,
+    /// Under `withdraw = "retarget"`: the largest move of the goal (m, the
+    /// object's centroid at the failed grasp's goal to the new `p1`) for
+    /// which the next reach starts where the hand is. Missing: 0.035, the
+    /// clearance of the shipped grasp's pre-grasp cage (docs/deviations.md,
+    /// D-21): within it the object is still between the open fingers.
+    #[serde(default = "default_retarget_within_m")]
+    pub retarget_within_m: Real,
     /// The strategies every trial runs, by name (`single`, `regrasp`,
     /// `regrasp-ig`, `regrasp-es`, `regrasp-esc`), in the report's order;
     /// each once, at least one. Missing: all of them. Every strategy runs
@@ -405,6 +425,12 @@ impl Scenario {
             "min_grasp_quality",
             self.min_grasp_quality,
             non_negative(self.min_grasp_quality),
+            "finite and >= 0",
+        );
+        p.check(
+            "retarget_within_m",
+            self.retarget_within_m,
+            non_negative(self.retarget_within_m),
             "finite and >= 0",
         );
         let tables = [

@@ -13,7 +13,9 @@
 //!    observed on the way (contact and no-contact) unless the contact was
 //!    with the environment, withdraw (executed on the testbed: re-open the
 //!    hand, then back along the approach, to the start or, with the
-//!    `retreat` policy, part of the way, [`crate::withdraw`]), and go to 1.
+//!    `retreat` policy, part of the way, [`crate::withdraw`]; with the
+//!    `retarget` policy a failed grasp's hand stays at the pre-grasp when
+//!    the updated goal moved less than the cage), and go to 1.
 //!
 //! Nothing that fails inside a trial aborts it: a failed setup, plan,
 //! execution or update becomes the trial's recorded outcome
@@ -43,8 +45,9 @@ use crate::calibration;
 use crate::expected_success::{SuccessModel, draw_particles};
 use crate::report::{
     ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal, IterationOutcome,
-    IterationRecord, IterationScoring, IterationTiming, PlanRecord, PlanRefusal, PoseError, Setup,
-    StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord, WithdrawalRecord,
+    IterationRecord, IterationScoring, IterationTiming, PlanRecord, PlanRefusal, PoseError,
+    RetargetRecord, Setup, StrategyEnd, StrategyRecord, TrialRecord, TrialStep, UpdateRecord,
+    WithdrawalRecord,
 };
 use crate::scenario::WithdrawPolicy;
 use crate::scoring::{belief_spread, pose_error};
@@ -416,6 +419,7 @@ fn failed_iteration(failure: Failure) -> IterationRecord {
         update: None,
         withdrawal: None,
         tracking: None,
+        retarget: None,
         scoring: IterationScoring::default(),
     }
 }
@@ -441,8 +445,13 @@ struct StrategyRun<'a> {
     /// The belief has been updated with a tactile observation.
     touched: bool,
     /// Where the next reach starts: the start configuration, or where a
-    /// `retreat` withdrawal left the robot.
+    /// `retreat` withdrawal or a `retarget` stay left the robot.
     next_start: Vec<Real>,
+    /// The goal (object pose) of the last executed reach.
+    last_goal: Option<Pose>,
+    /// Under `retarget`, after a failed grasp: the withdrawal to the start
+    /// not yet made, made by the next iteration unless it re-targets.
+    deferred: Option<DeferredWithdrawal>,
     /// Follows the object with the camera, when the scenario asks.
     tracker: Option<ObjectTracker>,
     /// Records the run when the trial is traced (observes only).
@@ -515,6 +524,8 @@ fn run_strategy_traced(
         quality: 0.0,
         touched: false,
         next_start: world.start().to_vec(),
+        last_goal: None,
+        deferred: None,
         tracker,
         tracer,
     };
@@ -562,10 +573,9 @@ impl<'a> StrategyRun<'a> {
         if let Some(tracer) = &mut self.tracer {
             tracer.begin(&self.belief, &hypotheses);
         }
-        let started = Instant::now();
-        let plan = match self.strategy {
-            Strategy::ReGraspCapture => self.plan_by_capture(rec, &hypotheses, started)?,
-            _ => self.plan_by_hypotheses(rec, &hypotheses, started)?,
+        let plan = match self.deferred.take() {
+            Some(deferred) => self.retarget_or_withdraw(rec, &hypotheses, &deferred)?,
+            None => self.plan(rec, &hypotheses, Instant::now())?,
         };
         let Some(plan) = plan else {
             // Nothing was executed, so nothing was observed: the belief is
@@ -723,6 +733,57 @@ impl<'a> StrategyRun<'a> {
         });
     }
 
+    /// The strategy's plan from `self.next_start`.
+    fn plan(
+        &mut self,
+        rec: &mut IterationRecord,
+        hypotheses: &[Pose],
+        started: Instant,
+    ) -> Result<Option<Box<ReachPlan>>, Failure> {
+        if self.strategy == Strategy::ReGraspCapture && self.touched {
+            self.plan_by_capture(rec, hypotheses, started)
+        } else {
+            self.plan_by_hypotheses(rec, hypotheses, started)
+        }
+    }
+
+    /// Under `retarget`, after a failed grasp with the hand re-opened at
+    /// the pre-grasp: plans from there when the new `p1` moved less than
+    /// the scenario's `retarget_within_m` from the failed goal; otherwise,
+    /// or when nothing can be planned from there, withdraws to the start
+    /// along `deferred`'s approach and plans from the start.
+    fn retarget_or_withdraw(
+        &mut self,
+        rec: &mut IterationRecord,
+        hypotheses: &[Pose],
+        deferred: &DeferredWithdrawal,
+    ) -> Result<Option<Box<ReachPlan>>, Failure> {
+        let centroid = self.world.object().centroid();
+        let goal_moved_m = (deferred.goal * centroid - hypotheses[0] * centroid).norm();
+        if goal_moved_m < self.world.scenario().retarget_within_m
+            && let Some(plan) = self.plan(rec, hypotheses, Instant::now())?
+        {
+            rec.retarget = Some(RetargetRecord {
+                goal_moved_m,
+                retargeted: true,
+                withdrawal: None,
+            });
+            return Ok(Some(plan));
+        }
+        let tried_secs = rec.plan_secs;
+        let (withdrawn, secs) =
+            timed(|| self.withdraw_along(&deferred.traversed, WithdrawPolicy::Start, 0.0));
+        rec.timing.withdraw_secs += secs;
+        rec.retarget = Some(RetargetRecord {
+            goal_moved_m,
+            retargeted: false,
+            withdrawal: Some(withdrawn?),
+        });
+        let plan = self.plan(rec, hypotheses, Instant::now())?;
+        rec.plan_secs += tried_secs;
+        Ok(plan)
+    }
+
     /// Plans to `goal`, the others of `hypotheses` after it (J compares
     /// against them), and records the goal's error and, when it is refused,
     /// why under 1-based `number`.
@@ -789,6 +850,7 @@ impl<'a> StrategyRun<'a> {
                 }
                 Some(found) => {
                     rec.goal_hypothesis = Some(goal + 1);
+                    self.last_goal = Some(hypotheses[goal]);
                     return Ok(Some(found));
                 }
                 None => {}
@@ -835,8 +897,18 @@ impl<'a> StrategyRun<'a> {
             }
         }
         rec.plan_secs = started.elapsed().as_secs_f64();
-        if planned.is_empty() {
-            return Ok(None);
+        if planned.len() <= 1 {
+            // Nothing to choose between: no scoring.
+            return Ok(planned.pop().map(|(number, goal, plan)| {
+                rec.goal_hypothesis = Some(number);
+                rec.scoring.goal_error = Some(pose_error(
+                    &self.world.object().centroid(),
+                    &goal,
+                    &self.truth,
+                ));
+                self.last_goal = Some(goal);
+                plan
+            }));
         }
         let chosen = self.most_likely_to_succeed(rec, planned, |plan, goal| {
             model.capture_plan_value(plan, goal)
@@ -891,6 +963,7 @@ impl<'a> StrategyRun<'a> {
             .unwrap_or_else(|| unreachable!("a candidate was planned"));
         rec.goal_hypothesis = Some(number);
         rec.scoring.goal_error = Some(pose_error(&centroid, &goal, &self.truth));
+        self.last_goal = Some(goal);
         Ok(plan)
     }
 
@@ -942,10 +1015,10 @@ impl<'a> StrategyRun<'a> {
     /// Withdraws by the scenario's policy, executing the motion with the
     /// guards off (it leads away from the contact): re-opens the hand to
     /// the pre-grasp when it `closed`, then goes back along the
-    /// configurations `approach` traversed, timed with the planner's motion
-    /// limits. When the robot does not end within
-    /// [`crate::withdraw::ARRIVAL_TOLERANCE_RAD`] of the target it is set
-    /// there, and the record says so. Sets where the next reach starts.
+    /// configurations `approach` traversed ([`Self::withdraw_along`]);
+    /// under `retarget` after a failed grasp it stays with the hand open
+    /// and leaves the way back to the next iteration. Sets where the next
+    /// reach starts.
     fn withdraw(
         &mut self,
         rec: &mut IterationRecord,
@@ -967,57 +1040,98 @@ impl<'a> StrategyRun<'a> {
             });
             return Ok(());
         }
-        let limits = self.planner.motion_limits();
-        let samples = self.planner.params().samples_per_segment;
-        let fail = failure(TrialStep::Withdraw);
         let mut executed_secs = 0.0;
-        let mut run = |testbed: &mut Testbed, path: &[Vec<Real>]| -> Result<(), Failure> {
-            let trajectory = time_parameterise(path, &limits, samples);
-            // A path whose states all coincide needs no motion.
-            if trajectory.configurations.len() < 2 {
-                return Ok(());
-            }
-            let report = testbed
-                .execute_unguarded(&trajectory)
-                .map_err(|e| fail(e.to_string()))?;
-            executed_secs += report.stopped_at_secs - trajectory.times_secs[0];
-            Ok(())
-        };
         if closed {
             let current = self.measured();
             let mut open = current.clone();
             for &(i, v) in world.pregrasp() {
                 open[i] = v;
             }
-            run(&mut self.testbed, &[current, open])?;
+            executed_secs += self.execute_unguarded(&[current, open])?;
         }
-        let (path, target) = crate::withdraw::path_back(
-            &approach.traversed,
-            policy,
-            &self.measured(),
-            world.start(),
-        );
-        run(&mut self.testbed, &path)?;
+        if policy == WithdrawPolicy::Retarget
+            && closed
+            && let Some(goal) = self.last_goal
+        {
+            self.deferred = Some(DeferredWithdrawal {
+                traversed: approach.traversed.clone(),
+                goal,
+            });
+            let end_configuration = self.measured();
+            self.next_start = end_configuration.clone();
+            rec.withdrawal = Some(WithdrawalRecord {
+                policy,
+                executed_secs,
+                teleported: false,
+                end_configuration,
+            });
+            return Ok(());
+        }
+        rec.withdrawal = Some(self.withdraw_along(&approach.traversed, policy, executed_secs)?);
+        Ok(())
+    }
+
+    /// Goes back along `traversed` (an approach's executed configurations)
+    /// to `policy`'s target, timed with the planner's motion limits. When
+    /// the robot does not end within
+    /// [`crate::withdraw::ARRIVAL_TOLERANCE_RAD`] of the target it is set
+    /// there, and the record says so. `executed_secs` is the trajectory
+    /// time already spent on this withdrawal (re-opening the hand).
+    fn withdraw_along(
+        &mut self,
+        traversed: &[(Real, Vec<Real>)],
+        policy: WithdrawPolicy,
+        executed_secs: f64,
+    ) -> Result<WithdrawalRecord, Failure> {
+        let world = self.world;
+        let (path, target) =
+            crate::withdraw::path_back(traversed, policy, &self.measured(), world.start());
+        let executed_secs = executed_secs + self.execute_unguarded(&path)?;
         let teleported = !crate::withdraw::arrived(&self.testbed.configuration(), &target);
         if teleported {
             self.testbed
                 .set_configuration(&target)
-                .map_err(|e| fail(e.to_string()))?;
+                .map_err(|e| failure(TrialStep::Withdraw)(e.to_string()))?;
         }
         let end_configuration = self.measured();
         self.next_start = match policy {
             // The paper plans every reach from the start.
-            WithdrawPolicy::Teleport | WithdrawPolicy::Start => world.start().to_vec(),
+            WithdrawPolicy::Teleport | WithdrawPolicy::Start | WithdrawPolicy::Retarget => {
+                world.start().to_vec()
+            }
             WithdrawPolicy::Retreat => end_configuration.clone(),
         };
-        rec.withdrawal = Some(WithdrawalRecord {
+        Ok(WithdrawalRecord {
             policy,
             executed_secs,
             teleported,
             end_configuration,
-        });
-        Ok(())
+        })
     }
+
+    /// Executes `path` with the guards off, timed with the planner's motion
+    /// limits; returns its trajectory time (0 for a path whose states all
+    /// coincide, which needs no motion).
+    fn execute_unguarded(&mut self, path: &[Vec<Real>]) -> Result<f64, Failure> {
+        let limits = self.planner.motion_limits();
+        let trajectory =
+            time_parameterise(path, &limits, self.planner.params().samples_per_segment);
+        if trajectory.configurations.len() < 2 {
+            return Ok(0.0);
+        }
+        let report = self
+            .testbed
+            .execute_unguarded(&trajectory)
+            .map_err(|e| failure(TrialStep::Withdraw)(e.to_string()))?;
+        Ok(report.stopped_at_secs - trajectory.times_secs[0])
+    }
+}
+
+/// The way back to the start that a `retarget` stay after a failed grasp
+/// put off: the approach it would retrace, and the goal that failed.
+struct DeferredWithdrawal {
+    traversed: Vec<(Real, Vec<Real>)>,
+    goal: Pose,
 }
 
 /// The stream of a trial's seed the object tracker's re-captures are drawn

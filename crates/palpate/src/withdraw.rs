@@ -2,8 +2,9 @@
 //! testbed executes: back along the configurations the approach traversed,
 //! to the start ([`WithdrawPolicy::Start`], the paper's) or over the
 //! approach's last [`RETREAT_FRACTION`] of executed time only
-//! ([`WithdrawPolicy::Retreat`]). docs/information.md, "Withdraw policies",
-//! says why.
+//! ([`WithdrawPolicy::Retreat`]); [`WithdrawPolicy::Retarget`] goes back to
+//! the start when it does not re-target. docs/information.md, "Withdraw
+//! policies", says why.
 
 use palpate_geometry::math::Real;
 
@@ -58,8 +59,9 @@ pub fn path_back(
     let t_stop = traversed.last().map_or(0.0, |(t, _)| *t);
     let (kept, target): (Vec<Vec<Real>>, Vec<Real>) = match policy {
         // `teleport` never asks for a path (the trial sets the robot on the
-        // start); were it asked, the path would be `start`'s.
-        WithdrawPolicy::Teleport | WithdrawPolicy::Start => (
+        // start); were it asked, the path would be `start`'s. `retarget`
+        // asks for one when it does not re-target: back to the start.
+        WithdrawPolicy::Teleport | WithdrawPolicy::Start | WithdrawPolicy::Retarget => (
             traversed.iter().map(|(_, q)| q.clone()).collect(),
             start.to_vec(),
         ),

@@ -100,6 +100,7 @@ fn the_withdraw_policy_defaults_to_teleport_and_a_bad_one_is_named() {
     for (name, policy) in [
         ("start", WithdrawPolicy::Start),
         ("retreat", WithdrawPolicy::Retreat),
+        ("retarget", WithdrawPolicy::Retarget),
     ] {
         let text = reference.replace("withdraw = \"teleport\"", &format!("withdraw = \"{name}\""));
         assert_eq!(parse(&text).unwrap().withdraw, policy);
@@ -121,6 +122,21 @@ fn the_withdraw_policy_defaults_to_teleport_and_a_bad_one_is_named() {
         .unwrap()
         + 1;
     assert_eq!((line, field.as_str()), (expected_line, "withdraw"));
+}
+
+#[test]
+fn the_retarget_distance_defaults_to_the_cage_and_a_negative_one_is_named() {
+    let reference = reference_text();
+    assert!((parse(&reference).unwrap().retarget_within_m - 0.035).abs() < 1e-15);
+    let text = reference.replace(
+        "withdraw = \"teleport\"",
+        "withdraw = \"retarget\"\nretarget_within_m = -0.01",
+    );
+    let message = parse(&text).unwrap_err().to_string();
+    assert!(
+        message.contains("mutated.toml") && message.contains("retarget_within_m"),
+        "{message}"
+    );
 }
 
 #[test]

@@ -342,8 +342,31 @@ pub struct IterationRecord {
     /// scenario tracks it (`track_object`, docs/faults.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tracking: Option<crate::tracking::Tracking>,
+    /// Under the `retarget` policy, after a failed grasp: whether this
+    /// iteration re-targeted from where the hand was, or withdrew to the
+    /// start first. Absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub retarget: Option<RetargetRecord>,
     /// Scoring only.
     pub scoring: IterationScoring,
+}
+
+/// How an iteration under the `retarget` withdraw policy began, after the
+/// previous one's grasp failed and the robot stayed with the hand re-opened
+/// at the pre-grasp.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RetargetRecord {
+    /// How far the goal moved (m): the distance between the object's
+    /// centroid at the failed grasp's goal and at the new `p1`.
+    pub goal_moved_m: f64,
+    /// The reach was planned from where the hand was. False when the goal
+    /// moved by the scenario's `retarget_within_m` or more, or when no goal
+    /// could be planned to from there (those refusals are in the
+    /// iteration's `refusals`); the robot then withdrew to the start first.
+    pub retargeted: bool,
+    /// That withdrawal to the start, when it was made.
+    pub withdrawal: Option<WithdrawalRecord>,
 }
 
 /// How a strategy's run ended.
@@ -505,6 +528,7 @@ mod tests {
                 update: None,
                 withdrawal: None,
                 tracking: None,
+                retarget: None,
                 scoring: IterationScoring::default(),
             }],
         };
