@@ -1,8 +1,8 @@
 //! One end-to-end trial of each strategy (single, ReGrasp, ReGrasp+IG and
-//! the two beyond the paper) on
-//! the reduced setup (`palpate_tests::reduced_table`): the typed records are
-//! internally consistent and the same seed gives the same record twice
-//! (everything but the plan times, which are wall-clock measurements).
+//! the three beyond the paper) on the reduced setup
+//! (`palpate_tests::reduced_table`): the typed records are internally
+//! consistent and the same seed gives the same record twice (everything
+//! but the plan times, which are wall-clock measurements).
 
 use palpate::report::{IterationOutcome, Setup, StrategyEnd, StrategyRecord, TrialRecord};
 use palpate::trial::{Strategy, run_trial};
@@ -118,17 +118,28 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     check_run(record.strategy("regrasp-ig").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-es").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-esc").expect("ran"), MAX_ITERATIONS);
-    // Only regrasp-es (once the belief has been updated by a touch) and
-    // regrasp-esc (on every iteration) weigh candidates; then they weigh
-    // every goal they planned to (at most CAPTURE_PLANS for regrasp-esc) and
-    // execute the one of highest expected success.
+    check_run(record.strategy("regrasp-esp").expect("ran"), MAX_ITERATIONS);
+    // Only regrasp-es and regrasp-esc (once the belief has been updated by
+    // a touch) and regrasp-esp (on every iteration) weigh candidates; then
+    // they weigh every plan they made (at most CAPTURE_PLANS for the
+    // capture strategies, which take a lone plan unweighed) and execute the
+    // one of highest expected success.
     for s in &record.strategies {
         let mut touched = false;
         for it in &s.iterations {
-            let weighs = (s.strategy == "regrasp-es" && touched) || s.strategy == "regrasp-esc";
+            let weighs = match s.strategy.as_str() {
+                "regrasp-es" | "regrasp-esc" => touched,
+                "regrasp-esp" => true,
+                _ => false,
+            };
             assert_eq!(it.scoring.candidate_errors.len(), it.candidates.len());
-            if s.strategy == "regrasp-esc" {
+            if s.strategy == "regrasp-esc" || s.strategy == "regrasp-esp" {
                 assert!(it.candidates.len() <= palpate::trial::CAPTURE_PLANS);
+                assert_ne!(it.candidates.len(), 1, "a lone plan is not weighed");
+            }
+            if s.strategy == "regrasp-esp" && !touched {
+                // Every candidate before the first touch is a path to p1.
+                assert!(it.candidates.iter().all(|c| c.hypothesis == 1));
             }
             touched |= it.update.is_some();
             if !weighs {
@@ -143,9 +154,12 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
                 .iter()
                 .map(|c| c.expected_success)
                 .fold(f64::NEG_INFINITY, f64::max);
-            let chosen = it.candidates.iter().find(|c| c.hypothesis == goal);
+            // regrasp-esp's paths to p1 share its number: one of them is
+            // the best.
             assert!(
-                chosen.is_some_and(|c| c.expected_success == best),
+                it.candidates
+                    .iter()
+                    .any(|c| c.hypothesis == goal && c.expected_success == best),
                 "{:?}",
                 it.candidates
             );

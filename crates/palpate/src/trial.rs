@@ -86,16 +86,27 @@ pub enum Strategy {
     /// grasp holds) is executed (docs/information.md).
     #[serde(rename = "regrasp-esc")]
     ReGraspCapture,
+    /// Beyond the paper: [`Strategy::ReGraspCapture`]'s choice once the
+    /// belief holds a tactile observation; before it, [`CAPTURE_PLANS`]
+    /// plans to `p1` (each over its own local roadmaps), of which the one
+    /// of highest expected success (no touch on the approach, and the grasp
+    /// holds) is executed. The goal stays `p1`; the path is the one least
+    /// likely to be stopped on the way, so that more first attempts end at
+    /// the pre-grasp, in a grasp or in a failed grasp, the most informative
+    /// failure (docs/information.md).
+    #[serde(rename = "regrasp-esp")]
+    ReGraspPaths,
 }
 
 impl Strategy {
     /// Every strategy, in the order of the report and the table.
-    pub const ALL: [Self; 5] = [
+    pub const ALL: [Self; 6] = [
         Self::Single,
         Self::ReGrasp,
         Self::ReGraspIg,
         Self::ReGraspExpected,
         Self::ReGraspCapture,
+        Self::ReGraspPaths,
     ];
 
     /// The name used on the command line and in reports.
@@ -107,6 +118,7 @@ impl Strategy {
             Self::ReGraspIg => "regrasp-ig",
             Self::ReGraspExpected => "regrasp-es",
             Self::ReGraspCapture => "regrasp-esc",
+            Self::ReGraspPaths => "regrasp-esp",
         }
     }
 
@@ -125,6 +137,7 @@ impl Strategy {
             Self::ReGraspIg => "ReG+IG",
             Self::ReGraspExpected => "ReG+ES",
             Self::ReGraspCapture => "ReG+ESC",
+            Self::ReGraspPaths => "ReG+ESP",
         }
     }
 
@@ -137,6 +150,7 @@ impl Strategy {
             Self::ReGraspIg => "ReGrasp+IG",
             Self::ReGraspExpected => "ReGrasp+ES",
             Self::ReGraspCapture => "ReGrasp+ESC",
+            Self::ReGraspPaths => "ReGrasp+ESP",
         }
     }
 }
@@ -740,10 +754,12 @@ impl<'a> StrategyRun<'a> {
         hypotheses: &[Pose],
         started: Instant,
     ) -> Result<Option<Box<ReachPlan>>, Failure> {
-        if self.strategy == Strategy::ReGraspCapture && self.touched {
-            self.plan_by_capture(rec, hypotheses, started)
-        } else {
-            self.plan_by_hypotheses(rec, hypotheses, started)
+        match self.strategy {
+            Strategy::ReGraspCapture | Strategy::ReGraspPaths if self.touched => {
+                self.plan_by_capture(rec, hypotheses, started)
+            }
+            Strategy::ReGraspPaths => self.plan_paths_to_p1(rec, hypotheses, started),
+            _ => self.plan_by_hypotheses(rec, hypotheses, started),
         }
     }
 
@@ -897,8 +913,51 @@ impl<'a> StrategyRun<'a> {
             }
         }
         rec.plan_secs = started.elapsed().as_secs_f64();
+        let chosen = self.choose_by_capture(rec, planned, &model)?;
+        rec.plan_secs = started.elapsed().as_secs_f64();
+        Ok(chosen)
+    }
+
+    /// [`Strategy::ReGraspPaths`] before the first touch: up to
+    /// [`CAPTURE_PLANS`] plans to `p1` (the random stream moves on between
+    /// them, so each has its own local roadmaps), and the one of highest
+    /// expected success with the grasp model
+    /// ([`SuccessModel::capture_plan_value`]: the goal is the same, so the
+    /// approach decides). When `p1` is refused, the hypotheses are tried as
+    /// ReGrasp tries them.
+    fn plan_paths_to_p1(
+        &mut self,
+        rec: &mut IterationRecord,
+        hypotheses: &[Pose],
+        started: Instant,
+    ) -> Result<Option<Box<ReachPlan>>, Failure> {
+        let mut planned = Vec::new();
+        while planned.len() < CAPTURE_PLANS {
+            let others = hypotheses.iter().skip(1).copied();
+            match self.plan_to(rec, hypotheses[0], 1, others)? {
+                Some(found) => planned.push((1, hypotheses[0], found)),
+                None => break,
+            }
+        }
+        if planned.is_empty() {
+            return self.plan_by_hypotheses(rec, hypotheses, started);
+        }
+        let model = self.success_model()?;
+        let chosen = self.choose_by_capture(rec, planned, &model)?;
+        rec.plan_secs = started.elapsed().as_secs_f64();
+        Ok(chosen)
+    }
+
+    /// Of the planned candidates, the one of highest expected success with
+    /// the grasp model ([`Self::most_likely_to_succeed`]); a lone one is
+    /// taken without scoring.
+    fn choose_by_capture(
+        &mut self,
+        rec: &mut IterationRecord,
+        mut planned: Vec<(usize, Pose, Box<ReachPlan>)>,
+        model: &SuccessModel<'_>,
+    ) -> Result<Option<Box<ReachPlan>>, Failure> {
         if planned.len() <= 1 {
-            // Nothing to choose between: no scoring.
             return Ok(planned.pop().map(|(number, goal, plan)| {
                 rec.goal_hypothesis = Some(number);
                 rec.scoring.goal_error = Some(pose_error(
@@ -910,11 +969,10 @@ impl<'a> StrategyRun<'a> {
                 plan
             }));
         }
-        let chosen = self.most_likely_to_succeed(rec, planned, |plan, goal| {
+        self.most_likely_to_succeed(rec, planned, |plan, goal| {
             model.capture_plan_value(plan, goal)
-        })?;
-        rec.plan_secs = started.elapsed().as_secs_f64();
-        Ok(Some(chosen))
+        })
+        .map(Some)
     }
 
     fn success_model(&mut self) -> Result<SuccessModel<'a>, Failure> {
