@@ -24,10 +24,21 @@ fn test_dir(name: &str) -> PathBuf {
 }
 
 /// Runs `table`'s trials with ReGrasp alone, writing `dir/name.json`.
-fn study(mut table: toml::Table, dir: &Path, name: &str, seed: u64) -> (PathBuf, TrialsReport) {
+fn study(table: toml::Table, dir: &Path, name: &str, seed: u64) -> (PathBuf, TrialsReport) {
+    study_of(table, dir, name, seed, &["regrasp"])
+}
+
+/// [`study`] with these `strategies`.
+fn study_of(
+    mut table: toml::Table,
+    dir: &Path,
+    name: &str,
+    seed: u64,
+    strategies: &[&str],
+) -> (PathBuf, TrialsReport) {
     table.insert(
         "strategies".into(),
-        toml::Value::Array(vec!["regrasp".into()]),
+        toml::Value::Array(strategies.iter().map(|&s| s.into()).collect()),
     );
     let scenario = write_scenario(&table, dir, &format!("{name}.toml"));
     let out = dir.join(format!("{name}.json"));
@@ -89,6 +100,7 @@ fn false_contacts_are_recorded_survived_and_counted_by_compare() {
         a: clean_path.clone(),
         b: faulty_path.clone(),
         strategies: Vec::new(),
+        pairs: Vec::new(),
     })
     .unwrap_or_else(|e| panic!("{e}"));
     assert!(text.contains("trials paired: 2"), "{text}");
@@ -104,19 +116,47 @@ fn false_contacts_are_recorded_survived_and_counted_by_compare() {
         a: clean_path,
         b: other_path,
         strategies: Vec::new(),
+        pairs: Vec::new(),
     })
     .expect_err("different studies");
     assert!(err.to_string().contains("different studies"), "{err}");
     let unknown = compare(&CompareArgs {
         a: faulty_path.clone(),
-        b: faulty_path,
+        b: faulty_path.clone(),
         strategies: vec!["regrasp-ig".into()],
+        pairs: Vec::new(),
     })
     .expect_err("a strategy neither ran");
     assert!(
         unknown.to_string().contains("--strategy regrasp-ig"),
         "{unknown}"
     );
+
+    // One strategy of A against another of B: the single attempt of the
+    // clean study against ReGrasp under faults.
+    let (both_path, _) = study_of(reduced_table(2, 3), &dir, "both", 5, &["single", "regrasp"]);
+    let (text, _) = compare(&CompareArgs {
+        a: both_path.clone(),
+        b: faulty_path.clone(),
+        strategies: Vec::new(),
+        pairs: vec!["single:regrasp".into()],
+    })
+    .unwrap_or_else(|e| panic!("{e}"));
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("single:regrasp"))
+        .unwrap_or_else(|| panic!("a line for the pair: {text}"));
+    assert!(line.contains("/2"), "{line}");
+    for bad in ["regrasp", "regrasp:regrasp-ig"] {
+        let err = compare(&CompareArgs {
+            a: both_path.clone(),
+            b: faulty_path.clone(),
+            strategies: Vec::new(),
+            pairs: vec![bad.into()],
+        })
+        .expect_err("a malformed or unknown pair");
+        assert!(err.to_string().contains("--pair"), "{err}");
+    }
 }
 
 #[test]

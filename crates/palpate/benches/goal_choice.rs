@@ -5,7 +5,10 @@
 //!   expected success of each (`regrasp-es` after a touch);
 //! - `capture`: the capture value of the `palpate::trial::CAPTURE_POOL`
 //!   goals, plans to the best up to `palpate::trial::CAPTURE_PLANS` and the
-//!   expected success of each (`regrasp-esc`'s iteration).
+//!   expected success of each (`regrasp-esc`'s and `regrasp-esp`'s
+//!   iteration after a touch);
+//! - `paths`: `palpate::trial::CAPTURE_PLANS` plans to `p1` and the
+//!   expected success of each (`regrasp-esp`'s iteration before a touch).
 //!
 //! The steps are those of `palpate::trial` composed from the same public
 //! parts; the belief is the fitted one (before any touch), whose plans and
@@ -112,6 +115,21 @@ fn goal_choice(c: &mut Criterion) {
             let values: Vec<f64> = plans
                 .iter()
                 .map(|(p, g)| model.capture_plan_value(p, g).expect("scores"))
+                .collect();
+            black_box(values)
+        });
+    });
+    group.bench_function("paths", |b| {
+        b.iter(|| {
+            seed += 1;
+            let plans: Vec<_> = (0..CAPTURE_PLANS as u64)
+                .filter_map(|k| plan(&world, &belief, hypotheses[0], &hypotheses[1..], seed + k))
+                .collect();
+            let model =
+                SuccessModel::new(&world, &belief, &mut seeded_rng(seed)).expect("a sample");
+            let values: Vec<f64> = plans
+                .iter()
+                .map(|p| model.capture_plan_value(p, &hypotheses[0]).expect("scores"))
                 .collect();
             black_box(values)
         });

@@ -1,5 +1,6 @@
-//! The expected success of a reach under the belief: what `regrasp-es` and
-//! `regrasp-esc` choose their goal by (docs/information.md).
+//! The expected success of a reach under the belief: what `regrasp-es`,
+//! `regrasp-esc` and `regrasp-esp` choose their goal and path by
+//! (docs/information.md).
 //!
 //! A reach succeeds when its approach touches nothing and every sensed
 //! fingertip closes on the object. Under a particle `b` the probability of

@@ -224,10 +224,10 @@ pub struct Scenario {
     #[serde(default = "default_retarget_within_m")]
     pub retarget_within_m: Real,
     /// The strategies every trial runs, by name (`single`, `regrasp`,
-    /// `regrasp-ig`, `regrasp-es`, `regrasp-esc`), in the report's order;
-    /// each once, at least one. Missing: all of them. Every strategy runs
-    /// from the same belief and random stream, so leaving one out changes
-    /// no other's result.
+    /// `regrasp-ig`, `regrasp-es`, `regrasp-esc`, `regrasp-esp`), in the
+    /// report's order; each once, at least one. Missing: all of them. Every
+    /// strategy runs from the same belief and random stream, so leaving one
+    /// out changes no other's result.
     #[serde(default = "all_strategies")]
     pub strategies: Vec<Strategy>,
     /// Re-capture the scene after each withdrawal and move the belief by

@@ -56,7 +56,7 @@ mod update;
 
 pub use belief::{Belief, PoseCovariance, log_sum_exp};
 pub use error::BeliefError;
-pub use params::{BeliefParams, MAX_PARTICLES, MAX_PER_UPDATE};
+pub use params::{BeliefParams, MAX_PARTICLES, MAX_PER_UPDATE, TouchReading};
 pub use reweight::{ParticleScore, UpdateReport};
 pub use robot::ObservedRobot;
 pub use update::{Evidence, score_particles, update};

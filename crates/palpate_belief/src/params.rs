@@ -14,6 +14,23 @@ pub const MAX_PARTICLES: usize = 1_000_000;
 /// their value.
 pub const MAX_PER_UPDATE: usize = 10_000;
 
+/// Where the update reads the contact of a chain that sensed one
+/// ([`BeliefParams::touch_reading`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TouchReading {
+    /// `h` at the chain's fingertip pad (Section IV-A): a contact elsewhere
+    /// on the chain, or with the pad facing away from the surface, reads
+    /// `h = 0` at the true pose.
+    #[default]
+    Pad,
+    /// The larger of `h` at the pad and `eta exp(-lambda d)` with `d` the
+    /// distance from the chain's nearest link sample at the stop to the
+    /// object's surface (0 inside it; `h = 0` beyond `d_max`): the joint
+    /// torques that report the contact say which chain touched, not where.
+    Chain,
+}
+
 /// Parameters of the particle belief, its update, resampling and hypotheses.
 ///
 /// Unknown fields are an error; missing fields take the defaults stated on
@@ -112,6 +129,11 @@ pub struct BeliefParams {
     /// other links; the authors' code used the same link/object test).
     /// Set to a negative value to disable. Default 0.01 m.
     pub touch_tolerance_m: f64,
+    /// Where the contact of a chain that sensed one is read: at its
+    /// fingertip pad (`pad`, Section IV-A as specified, the default) or
+    /// anywhere on its links (`chain`). docs/belief.md, "Where a touch is
+    /// read".
+    pub touch_reading: TouchReading,
     /// Spacing (m) of the sample points on every robot link's collision
     /// surface, for [`crate::ObservedRobot::new`]. Default 0.01 m: finer than
     /// the finger links (2-7 cm), coarse enough that one update stays fast.
@@ -145,6 +167,7 @@ impl Default for BeliefParams {
             penetration_log_likelihood: (1e-6f64).ln(),
             likelihood_floor: 1e-6,
             touch_tolerance_m: 0.01,
+            touch_reading: TouchReading::Pad,
             link_sample_spacing_m: 0.01,
             mode_bandwidth: 0.5,
             mode_starts: 8,

@@ -129,4 +129,111 @@ impl Clusters {
         }
         false
     }
+
+    /// The smallest distance (m) from a point (world) to the surface of the
+    /// object at `object_from_world`, 0 for a point inside it; `None` when
+    /// every point is further than `reach`.
+    pub(crate) fn nearest_distance(
+        &self,
+        object: &ObjectModel,
+        object_from_world: &Pose,
+        reach: f64,
+    ) -> Option<f64> {
+        let (lo, hi) = object.mesh_bounds();
+        let in_box = |q: &Point3<f64>, slack: f64| {
+            (0..3).all(|a| q[a] >= lo[a] - slack && q[a] <= hi[a] + slack)
+        };
+        let mut best = reach;
+        let mut found = false;
+        for (centre, range) in self.centres.iter().zip(&self.ranges) {
+            let c = object_from_world * centre;
+            let slack = self.radius + best;
+            // As in `touches`: a cell whose centre is further than the
+            // best distance plus its radius (and a grid cell of
+            // interpolation slack) holds no nearer point.
+            if !in_box(&c, slack)
+                || (object.grid_contains(&c)
+                    && object.signed_distance(&c) > slack + object.cell_size_m())
+            {
+                continue;
+            }
+            for p in &self.points[range.clone()] {
+                let q = object_from_world * p;
+                if !in_box(&q, best) {
+                    continue;
+                }
+                let d = object.signed_distance(&q).max(0.0);
+                if d <= best {
+                    best = d;
+                    found = true;
+                }
+            }
+        }
+        found.then_some(best)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use palpate_geometry::math::pose_from_xyz_rpy;
+    use palpate_geometry::object_model::{SdfOptions, primitives};
+    use rand::RngExt;
+
+    use super::*;
+
+    /// The nearest distance equals the brute-force minimum over the points
+    /// (0 inside), and is `None` exactly when every point is beyond reach.
+    #[test]
+    fn the_nearest_distance_is_the_brute_force_minimum() {
+        let options = SdfOptions {
+            cell_size_m: 0.004,
+            ..SdfOptions::default()
+        };
+        let object = ObjectModel::from_mesh(
+            primitives::cylinder(0.04, 0.1, 48),
+            Path::new("<cylinder>"),
+            &options,
+        )
+        .expect("a cylinder model");
+        // The object's frame is the world's shifted: the points' centres
+        // fall within 12 cm of the cylinder's axis.
+        let object_from_world = pose_from_xyz_rpy([-0.5, 0.1, -0.05], [0.0, 0.0, 0.0]);
+        let mut rng = seeded_rng(17);
+        let (mut within, mut beyond) = (0, 0);
+        for trial in 0..40 {
+            let centre: [f64; 3] =
+                std::array::from_fn(|a| [0.5, -0.1, 0.05][a] + rng.random_range(-0.12..0.12));
+            let points: Vec<Point3<f64>> = (0..60)
+                .map(|_| {
+                    Point3::from(std::array::from_fn::<f64, 3, _>(|a| {
+                        centre[a] + rng.random_range(-0.03..0.03)
+                    }))
+                })
+                .collect();
+            let brute = points
+                .iter()
+                .map(|p| object.signed_distance(&(object_from_world * p)).max(0.0))
+                .fold(f64::INFINITY, f64::min);
+            let reach = 0.05;
+            let clusters = Clusters::new(points, 0.01);
+            let nearest = clusters.nearest_distance(&object, &object_from_world, reach);
+            if brute <= reach {
+                let d = nearest.unwrap_or_else(|| panic!("trial {trial}: none, brute {brute}"));
+                assert!(
+                    (d - brute).abs() < 1e-12,
+                    "trial {trial}: {d} against {brute}"
+                );
+                within += 1;
+            } else {
+                assert_eq!(nearest, None, "trial {trial}: brute {brute}");
+                beyond += 1;
+            }
+        }
+        assert!(
+            within >= 10 && beyond >= 5,
+            "{within} within reach, {beyond} beyond"
+        );
+    }
 }

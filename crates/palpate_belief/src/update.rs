@@ -49,7 +49,7 @@ use rayon::prelude::*;
 use crate::belief::Belief;
 use crate::error::BeliefError;
 use crate::occupancy::{PlacedShape, SweptOccupancy};
-use crate::params::BeliefParams;
+use crate::params::{BeliefParams, TouchReading};
 use crate::reweight::{ParticleScore, UpdateReport};
 use crate::robot::ObservedRobot;
 use crate::samples::{Clusters, ObjectSamples, TOUCH_CLUSTER_M};
@@ -70,6 +70,9 @@ struct Reading {
     world_from_pad: Pose,
     /// True for a sensor whose chain sensed contact, at the stop.
     contacted: bool,
+    /// With [`TouchReading::Chain`], for a contacted sensor: its chain's
+    /// index in `Prepared::touch`, whose nearest link sample is read too.
+    chain: Option<usize>,
 }
 
 /// Everything the per-particle score needs, computed once per update.
@@ -86,6 +89,8 @@ struct Prepared<'a> {
     object: ObjectSamples,
     /// Per contacted chain: the samples of its links at the stop (world).
     touch: Vec<Clusters>,
+    /// The touch test runs (`touch_tolerance_m >= 0`).
+    touch_test: bool,
     /// The contribution shared by every particle: contacted sensors too far
     /// from every particle's object have `h = 0`.
     shared: ParticleScore,
@@ -251,7 +256,9 @@ fn prepare<'a>(
         (centre, reach),
         params,
     );
-    let touch = if params.touch_tolerance_m >= 0.0 {
+    let touch_test = params.touch_tolerance_m >= 0.0;
+    let chain_reading = params.touch_reading == TouchReading::Chain;
+    let touch = if touch_test || chain_reading {
         touch_clusters(&contacted_groups, robot, &poses.links[stop])
     } else {
         Vec::new()
@@ -272,6 +279,7 @@ fn prepare<'a>(
         occupancy,
         object: samples,
         touch,
+        touch_test,
         shared,
         reading_configurations: reading_configs.len(),
         sweep_configurations: sweep_configs.len(),
@@ -406,9 +414,14 @@ fn readings_at(
             let contacted = c == stop && contacted_groups.contains(&sensor.group);
             let pad = pads[c][s];
             if near_pad(&pad) {
+                // `touch` is built in the order of `contacted_groups`.
+                let chain = (contacted && params.touch_reading == TouchReading::Chain)
+                    .then(|| contacted_groups.iter().position(|g| *g == sensor.group))
+                    .flatten();
                 readings.push(Reading {
                     world_from_pad: pad,
                     contacted,
+                    chain,
                 });
             } else if contacted {
                 // h = 0 for every particle: the floor, for all alike.
@@ -505,16 +518,37 @@ fn score(
     let mut touch_as_free = ParticleScore::default();
     let floor = params.likelihood_floor;
     let centroid = world_from_object * prepared.centroid;
+    let object_from_world = world_from_object.inverse();
+    // With `TouchReading::Chain`: per contacted chain, `h` at its nearest
+    // link sample, computed when first read.
+    let mut chain_h: Vec<Option<f64>> = if params.touch_reading == TouchReading::Chain {
+        vec![None; prepared.touch.len()]
+    } else {
+        Vec::new()
+    };
     for reading in &prepared.readings {
         // Beyond the object's radius plus d_max the likelihood is 0: skip
         // the query.
         let far =
             (reading.world_from_pad.translation.vector - centroid.coords).norm() > prepared.reach_m;
-        let h = if far {
+        let mut h = if far {
             0.0
         } else {
             contact_model.contact_likelihood(&reading.world_from_pad, world_from_object)
         };
+        if let Some(k) = reading.chain {
+            let on_chain = *chain_h[k].get_or_insert_with(|| {
+                let observation = contact_model.params();
+                prepared.touch[k]
+                    .nearest_distance(
+                        prepared.object_model,
+                        &object_from_world,
+                        observation.d_max_m,
+                    )
+                    .map_or(0.0, |d| observation.eta * (-observation.lambda * d).exp())
+            });
+            h = h.max(on_chain);
+        }
         if reading.contacted {
             let term = reading_term(h, 1.0, floor);
             out.add(term);
@@ -539,8 +573,7 @@ fn score(
             penetration.add(term);
         }
     }
-    if !prepared.touch.is_empty() {
-        let object_from_world = world_from_object.inverse();
+    if prepared.touch_test {
         for chain in &prepared.touch {
             if !chain.touches(
                 prepared.object_model,

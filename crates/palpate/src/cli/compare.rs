@@ -1,6 +1,9 @@
-//! `palpate compare A.json B.json [--strategy NAME]...`: the same trials run
-//! under two conditions (two reports of one study, say without and with
-//! sensing faults, or a glued and a free object), paired trial by trial.
+//! `palpate compare A.json B.json [--strategy NAME]... [--pair A_NAME:B_NAME]...`:
+//! the same trials run under two conditions (two reports of one study, say
+//! without and with sensing faults, or a glued and a free object), paired
+//! trial by trial. `--pair` compares one strategy of A with another of B
+//! (ReGrasp under the paper's observation model against a strategy under
+//! another, say).
 //!
 //! For each strategy both reports ran: success in each with its Wilson
 //! interval, McNemar's exact test on the discordant trials, and the paired
@@ -39,6 +42,10 @@ pub struct CompareArgs {
     /// reports ran).
     #[arg(long = "strategy", value_name = "NAME")]
     pub strategies: Vec<String>,
+    /// Compare strategy `A_NAME` of A with strategy `B_NAME` of B
+    /// (repeatable; after the `--strategy` ones).
+    #[arg(long = "pair", value_name = "A_NAME:B_NAME")]
+    pub pairs: Vec<String>,
 }
 
 /// Seed of the bootstrap (fixed: the same reports give the same text).
@@ -52,26 +59,7 @@ pub fn run(args: &CompareArgs) -> Result<(String, Outcome), CliError> {
     let a = load(&args.a)?;
     let b = load(&args.b)?;
     let pairs = pair_trials(&a, &b, args)?;
-    let strategies: Vec<String> = if args.strategies.is_empty() {
-        a.strategies
-            .iter()
-            .filter(|s| b.strategies.contains(s))
-            .cloned()
-            .collect()
-    } else {
-        args.strategies.clone()
-    };
-    for name in &strategies {
-        for (report, path) in [(&a, &args.a), (&b, &args.b)] {
-            if !report.strategies.contains(name) {
-                return Err(CliError::BadInput(format!(
-                    "--strategy {name}: not in {} (it has {})",
-                    path.display(),
-                    report.strategies.join(", ")
-                )));
-            }
-        }
-    }
+    let strategies = compared_strategies(&a, &b, args)?;
     let mut out = String::new();
     let _ = writeln!(out, "A = {}", args.a.display());
     let _ = writeln!(out, "B = {}", args.b.display());
@@ -90,10 +78,10 @@ pub fn run(args: &CompareArgs) -> Result<(String, Outcome), CliError> {
         "iterations B-A [95% bootstrap]",
         "Wilcoxon p"
     );
-    for (k, name) in strategies.iter().enumerate() {
+    for (k, names) in strategies.iter().enumerate() {
         compare_strategy(
             &mut out,
-            name,
+            names,
             &pairs,
             derive_seed(BOOTSTRAP_SEED, k as u64),
         );
@@ -101,7 +89,8 @@ pub fn run(args: &CompareArgs) -> Result<(String, Outcome), CliError> {
     for (label, second) in [("A", false), ("B", true)] {
         let _ = writeln!(out);
         let _ = writeln!(out, "{label}: what the testbed knew, on the paired trials");
-        for name in &strategies {
+        for (name_a, name_b) in &strategies {
+            let name = if second { name_b } else { name_a };
             let runs: Vec<(&TrialRecord, &StrategyRecord)> = pairs
                 .iter()
                 .map(|&(ta, tb)| if second { tb } else { ta })
@@ -114,6 +103,49 @@ pub fn run(args: &CompareArgs) -> Result<(String, Outcome), CliError> {
         }
     }
     Ok((out, Outcome::Ok))
+}
+
+/// The strategies compared, as `(name in A, name in B)`: the `--strategy`
+/// ones, then the `--pair` ones; without either, every strategy both
+/// reports ran.
+fn compared_strategies(
+    a: &TrialsReport,
+    b: &TrialsReport,
+    args: &CompareArgs,
+) -> Result<Vec<(String, String)>, CliError> {
+    let mut compared: Vec<(String, String, &str)> = args
+        .strategies
+        .iter()
+        .map(|s| (s.clone(), s.clone(), "--strategy"))
+        .collect();
+    for pair in &args.pairs {
+        let Some((name_a, name_b)) = pair.split_once(':') else {
+            return Err(CliError::BadInput(format!(
+                "--pair {pair}: expected A_NAME:B_NAME"
+            )));
+        };
+        compared.push((name_a.to_owned(), name_b.to_owned(), "--pair"));
+    }
+    if compared.is_empty() {
+        return Ok(a
+            .strategies
+            .iter()
+            .filter(|s| b.strategies.contains(s))
+            .map(|s| (s.clone(), s.clone()))
+            .collect());
+    }
+    for (name_a, name_b, flag) in &compared {
+        for (name, report, path) in [(name_a, a, &args.a), (name_b, b, &args.b)] {
+            if !report.strategies.contains(name) {
+                return Err(CliError::BadInput(format!(
+                    "{flag} {name}: not in {} (it has {})",
+                    path.display(),
+                    report.strategies.join(", ")
+                )));
+            }
+        }
+    }
+    Ok(compared.into_iter().map(|(a, b, _)| (a, b)).collect())
 }
 
 /// The trials of both reports, matched by number; both must hold the same
@@ -169,14 +201,19 @@ fn percent_range(successes: usize, runs: usize) -> String {
 /// ran in both.
 fn compare_strategy(
     out: &mut String,
-    name: &str,
+    (name_a, name_b): &(String, String),
     pairs: &[(&TrialRecord, &TrialRecord)],
     seed: u64,
 ) {
     let runs: Vec<(&StrategyRecord, &StrategyRecord)> = pairs
         .iter()
-        .filter_map(|(ta, tb)| Some((ta.strategy(name)?, tb.strategy(name)?)))
+        .filter_map(|(ta, tb)| Some((ta.strategy(name_a)?, tb.strategy(name_b)?)))
         .collect();
+    let name = if name_a == name_b {
+        name_a.clone()
+    } else {
+        format!("{name_a}:{name_b}")
+    };
     let column = |second: bool| -> (Vec<bool>, Vec<f64>) {
         runs.iter()
             .map(|&(a, b)| {
