@@ -27,7 +27,7 @@ use palpate::world::World;
 use palpate_belief::Belief;
 use palpate_geometry::math::Pose;
 use palpate_geometry::rng::seeded_rng;
-use palpate_planner::reach::{HandGoal, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery};
+use palpate_planner::reach::{ReachOutcome, ReachPlan};
 
 fn plan(
     world: &World,
@@ -36,23 +36,13 @@ fn plan(
     others: &[Pose],
     seed: u64,
 ) -> Option<Box<ReachPlan>> {
-    let scenario = world.scenario();
-    let mut hypotheses = vec![goal];
-    hypotheses.extend_from_slice(others);
-    let query = ReachQuery {
-        start: world.start().to_vec(),
-        world_from_palm_goal: goal * scenario.grasp.object_from_palm.pose(),
-        pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
-        covariance_diagonal: belief.covariance_diagonal(),
-        hypotheses,
-        information_gain: None,
-    };
-    let mut planner = ReachPlanner::new(
-        world.model().clone(),
-        world.parts(),
-        scenario.planner.clone(),
-    )
-    .ok()?;
+    let query = world.reach_query(
+        world.start().to_vec(),
+        goal,
+        others.iter().copied(),
+        belief.covariance_diagonal(),
+    );
+    let mut planner = world.new_planner().ok()?;
     match planner.plan(&query, &world.environment(goal), &mut seeded_rng(seed)) {
         Ok(ReachOutcome::Planned(found)) => Some(found),
         _ => None,

@@ -16,7 +16,7 @@ use palpate::scenario::{Scenario, ScenarioOverride};
 use palpate::trial::initial_belief;
 use palpate::world::World;
 use palpate_geometry::rng::{derive_seed, seeded_rng};
-use palpate_planner::reach::{HandGoal, ReachOutcome, ReachPlanner, ReachQuery};
+use palpate_planner::reach::ReachOutcome;
 
 fn main() {
     let args: Vec<u64> = std::env::args()
@@ -45,20 +45,13 @@ fn main() {
         };
         let hypotheses = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng);
         let model = SuccessModel::new(&world, &belief, &mut rng).expect("a sample");
-        let mut planner = ReachPlanner::new(
-            world.model().clone(),
-            world.parts(),
-            scenario.planner.clone(),
-        )
-        .expect("a planner");
-        let query = ReachQuery {
-            start: world.start().to_vec(),
-            world_from_palm_goal: hypotheses[0] * scenario.grasp.object_from_palm.pose(),
-            pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
-            covariance_diagonal: belief.covariance_diagonal(),
-            hypotheses: hypotheses.clone(),
-            information_gain: None,
-        };
+        let mut planner = world.new_planner().expect("a planner");
+        let query = world.reach_query(
+            world.start().to_vec(),
+            hypotheses[0],
+            hypotheses[1..].iter().copied(),
+            belief.covariance_diagonal(),
+        );
         let capture = model.capture_value(&hypotheses[0]);
         let survival: Vec<String> = (0..plans)
             .filter_map(|k| {

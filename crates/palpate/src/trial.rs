@@ -35,7 +35,7 @@ use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
 use palpate_kinematics::{ChainId, RobotParts};
 use palpate_planner::Budget;
 use palpate_planner::reach::{
-    HandGoal, InformationGain, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery, time_parameterise,
+    InformationGain, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery, time_parameterise,
 };
 use palpate_testbed::{ExecutionReport, GraspReport, Testbed};
 use rand::RngExt;
@@ -508,13 +508,10 @@ fn run_strategy_traced(
         .new_testbed()
         .map_err(|e| failure(TrialStep::Testbed)(e.to_string()))
         .and_then(|testbed| {
-            ReachPlanner::new(
-                world.model().clone(),
-                world.parts(),
-                scenario.planner.clone(),
-            )
-            .map(|planner| (testbed, planner))
-            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
+            world
+                .new_planner()
+                .map(|planner| (testbed, planner))
+                .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
         });
     let (mut testbed, planner) = match parts {
         Ok(parts) => parts,
@@ -811,19 +808,17 @@ impl<'a> StrategyRun<'a> {
         others: impl Iterator<Item = Pose>,
     ) -> Result<Option<Box<ReachPlan>>, Failure> {
         let world = self.world;
-        let scenario = world.scenario();
-        let mut ordered = vec![goal];
-        ordered.extend(others);
         let query = ReachQuery {
-            start: self.next_start.clone(),
-            world_from_palm_goal: goal * scenario.grasp.object_from_palm.pose(),
-            pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
-            covariance_diagonal: self.belief.covariance_diagonal(),
-            hypotheses: ordered,
             information_gain: (self.strategy == Strategy::ReGraspIg).then(|| InformationGain {
                 contact_model: world.contact_model().clone(),
                 sensors: world.sensors().clone(),
             }),
+            ..world.reach_query(
+                self.next_start.clone(),
+                goal,
+                others,
+                self.belief.covariance_diagonal(),
+            )
         };
         rec.scoring.goal_error = Some(pose_error(&world.object().centroid(), &goal, &self.truth));
         let outcome = self
@@ -865,8 +860,7 @@ impl<'a> StrategyRun<'a> {
                     planned.push((goal + 1, hypotheses[goal], found));
                 }
                 Some(found) => {
-                    rec.goal_hypothesis = Some(goal + 1);
-                    self.last_goal = Some(hypotheses[goal]);
+                    self.chose(rec, goal + 1, hypotheses[goal]);
                     return Ok(Some(found));
                 }
                 None => {}
@@ -959,13 +953,7 @@ impl<'a> StrategyRun<'a> {
     ) -> Result<Option<Box<ReachPlan>>, Failure> {
         if planned.len() <= 1 {
             return Ok(planned.pop().map(|(number, goal, plan)| {
-                rec.goal_hypothesis = Some(number);
-                rec.scoring.goal_error = Some(pose_error(
-                    &self.world.object().centroid(),
-                    &goal,
-                    &self.truth,
-                ));
-                self.last_goal = Some(goal);
+                self.chose(rec, number, goal);
                 plan
             }));
         }
@@ -1019,10 +1007,21 @@ impl<'a> StrategyRun<'a> {
             .into_iter()
             .nth(best.map_or(0, |(_, k)| k))
             .unwrap_or_else(|| unreachable!("a candidate was planned"));
-        rec.goal_hypothesis = Some(number);
-        rec.scoring.goal_error = Some(pose_error(&centroid, &goal, &self.truth));
-        self.last_goal = Some(goal);
+        self.chose(rec, number, goal);
         Ok(plan)
+    }
+
+    /// The plan to `goal`, numbered `number` among the goals tried, is the
+    /// one executed: its number and goal error go in the record, and the
+    /// goal is kept for a `retarget` stay.
+    fn chose(&mut self, rec: &mut IterationRecord, number: usize, goal: Pose) {
+        rec.goal_hypothesis = Some(number);
+        rec.scoring.goal_error = Some(pose_error(
+            &self.world.object().centroid(),
+            &goal,
+            &self.truth,
+        ));
+        self.last_goal = Some(goal);
     }
 
     fn update(

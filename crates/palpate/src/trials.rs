@@ -10,7 +10,7 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use palpate_geometry::rng::{derive_seed, seeded_rng};
-use palpate_planner::reach::{HandGoal, ReachOutcome, ReachPlanner, ReachQuery};
+use palpate_planner::reach::ReachOutcome;
 use rayon::prelude::*;
 
 use crate::attempt::{Attempt, attempt};
@@ -30,26 +30,14 @@ pub const NOMINAL_RUNS: u64 = 5;
 /// pose, which is what scoring is for. A run that cannot plan, is stopped on
 /// the way or does not close in force closure scores 0.
 fn nominal_run(world: &World, planner_seed: u64) -> f64 {
-    let scenario = world.scenario();
     let Ok(mut testbed) = world.new_testbed() else {
         return 0.0;
     };
     let truth = testbed.true_object_pose();
-    let Ok(mut planner) = ReachPlanner::new(
-        world.model().clone(),
-        world.parts(),
-        scenario.planner.clone(),
-    ) else {
+    let Ok(mut planner) = world.new_planner() else {
         return 0.0;
     };
-    let query = ReachQuery {
-        start: world.start().to_vec(),
-        world_from_palm_goal: truth * scenario.grasp.object_from_palm.pose(),
-        pregrasp: HandGoal::Joints(world.pregrasp().to_vec()),
-        hypotheses: vec![truth],
-        covariance_diagonal: [1e-6; 6],
-        information_gain: None,
-    };
+    let query = world.reach_query(world.start().to_vec(), truth, [], [1e-6; 6]);
     let outcome = planner.plan(
         &query,
         &world.environment(truth),

@@ -13,7 +13,7 @@ use palpate_geometry::mesh::TriangleMesh;
 use palpate_geometry::object_model::ObjectModel;
 use palpate_kinematics::{Model, RobotParts};
 use palpate_observation::{ContactModel, SensorLinks};
-use palpate_planner::reach::Environment;
+use palpate_planner::reach::{Environment, HandGoal, ReachError, ReachPlanner, ReachQuery};
 use palpate_testbed::{TableBox, Testbed, TestbedSetup};
 
 use crate::scenario::{Scenario, ScenarioError};
@@ -179,6 +179,42 @@ impl World {
     #[must_use]
     pub fn grasp(&self) -> &[(usize, Real)] {
         &self.grasp
+    }
+
+    /// A reach planner for the robot with the scenario's parameters.
+    ///
+    /// # Errors
+    /// [`ReachError`] when the parameters or the robot's parts are invalid.
+    pub fn new_planner(&self) -> Result<ReachPlanner, ReachError> {
+        ReachPlanner::new(
+            self.model().clone(),
+            self.parts(),
+            self.scenario.planner.clone(),
+        )
+    }
+
+    /// The query of a reach from `start` to the grasp's pre-grasp with the
+    /// object at `goal` (the palm at `goal * object_from_palm`, the fingers
+    /// at the pre-grasp), with `goal` first among the hypotheses and
+    /// `others` after it, and no information-gain term.
+    #[must_use]
+    pub fn reach_query(
+        &self,
+        start: Vec<Real>,
+        goal: Pose,
+        others: impl IntoIterator<Item = Pose>,
+        covariance_diagonal: [Real; 6],
+    ) -> ReachQuery {
+        let mut hypotheses = vec![goal];
+        hypotheses.extend(others);
+        ReachQuery {
+            start,
+            world_from_palm_goal: goal * self.scenario.grasp.object_from_palm.pose(),
+            pregrasp: HandGoal::Joints(self.pregrasp().to_vec()),
+            hypotheses,
+            covariance_diagonal,
+            information_gain: None,
+        }
     }
 
     /// The planner's obstacles with the object at `world_from_object` (the

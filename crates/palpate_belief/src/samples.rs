@@ -102,26 +102,14 @@ impl Clusters {
         object_from_world: &Pose,
         tolerance: f64,
     ) -> bool {
-        let (lo, hi) = object.mesh_bounds();
-        let in_box = |q: &Point3<f64>, slack: f64| {
-            (0..3).all(|a| q[a] >= lo[a] - slack && q[a] <= hi[a] + slack)
-        };
-        let slack = self.radius + tolerance;
+        let bounds = MeshBox::of(object);
         for (centre, range) in self.centres.iter().zip(&self.ranges) {
-            let c = object_from_world * centre;
-            // Outside the mesh's box inflated by the reach, every point of
-            // the cell is further than the tolerance; the signed distance is
-            // 1-Lipschitz, so a centre further than the reach (plus a grid
-            // cell of interpolation slack) rules the cell out too.
-            if !in_box(&c, slack)
-                || (object.grid_contains(&c)
-                    && object.signed_distance(&c) > slack + object.cell_size_m())
-            {
+            if self.cell_beyond(object, &bounds, &(object_from_world * centre), tolerance) {
                 continue;
             }
             let hit = self.points[range.clone()].iter().any(|p| {
                 let q = object_from_world * p;
-                in_box(&q, tolerance) && object.signed_distance(&q) <= tolerance
+                bounds.contains(&q, tolerance) && object.signed_distance(&q) <= tolerance
             });
             if hit {
                 return true;
@@ -139,27 +127,17 @@ impl Clusters {
         object_from_world: &Pose,
         reach: f64,
     ) -> Option<f64> {
-        let (lo, hi) = object.mesh_bounds();
-        let in_box = |q: &Point3<f64>, slack: f64| {
-            (0..3).all(|a| q[a] >= lo[a] - slack && q[a] <= hi[a] + slack)
-        };
+        let bounds = MeshBox::of(object);
         let mut best = reach;
         let mut found = false;
         for (centre, range) in self.centres.iter().zip(&self.ranges) {
-            let c = object_from_world * centre;
-            let slack = self.radius + best;
-            // As in `touches`: a cell whose centre is further than the
-            // best distance plus its radius (and a grid cell of
-            // interpolation slack) holds no nearer point.
-            if !in_box(&c, slack)
-                || (object.grid_contains(&c)
-                    && object.signed_distance(&c) > slack + object.cell_size_m())
-            {
+            // A cell that holds no point within `best` holds no nearer one.
+            if self.cell_beyond(object, &bounds, &(object_from_world * centre), best) {
                 continue;
             }
             for p in &self.points[range.clone()] {
                 let q = object_from_world * p;
-                if !in_box(&q, best) {
+                if !bounds.contains(&q, best) {
                     continue;
                 }
                 let d = object.signed_distance(&q).max(0.0);
@@ -170,6 +148,43 @@ impl Clusters {
             }
         }
         found.then_some(best)
+    }
+
+    /// True when no point of the cell centred at `c` (object frame) can lie
+    /// within `reach` of the surface. Outside the mesh's box inflated by the
+    /// cell's radius and the reach, every point of the cell is further; the
+    /// signed distance is 1-Lipschitz, so a centre further than the radius
+    /// and the reach (plus a grid cell of interpolation slack) rules the
+    /// cell out too.
+    fn cell_beyond(
+        &self,
+        object: &ObjectModel,
+        bounds: &MeshBox,
+        c: &Point3<f64>,
+        reach: f64,
+    ) -> bool {
+        let slack = self.radius + reach;
+        !bounds.contains(c, slack)
+            || (object.grid_contains(c) && object.signed_distance(c) > slack + object.cell_size_m())
+    }
+}
+
+/// The object's mesh box (object frame), which the cluster queries test
+/// points against before any distance query.
+struct MeshBox {
+    lo: Point3<f64>,
+    hi: Point3<f64>,
+}
+
+impl MeshBox {
+    fn of(object: &ObjectModel) -> Self {
+        let (lo, hi) = object.mesh_bounds();
+        Self { lo, hi }
+    }
+
+    /// True when `q` lies in the box inflated by `slack`.
+    fn contains(&self, q: &Point3<f64>, slack: f64) -> bool {
+        (0..3).all(|a| q[a] >= self.lo[a] - slack && q[a] <= self.hi[a] + slack)
     }
 }
 

@@ -87,10 +87,10 @@ struct Prepared<'a> {
     /// The robot's swept volume, and the object samples tested against it.
     occupancy: SweptOccupancy,
     object: ObjectSamples,
-    /// Per contacted chain: the samples of its links at the stop (world).
+    /// Per contacted chain, in the order of the evidence's contacts: the
+    /// samples of its links at the stop (world), for the touch test and the
+    /// chain reading; empty when neither runs.
     touch: Vec<Clusters>,
-    /// The touch test runs (`touch_tolerance_m >= 0`).
-    touch_test: bool,
     /// The contribution shared by every particle: contacted sensors too far
     /// from every particle's object have `h = 0`.
     shared: ParticleScore,
@@ -279,7 +279,6 @@ fn prepare<'a>(
         occupancy,
         object: samples,
         touch,
-        touch_test,
         shared,
         reading_configurations: reading_configs.len(),
         sweep_configurations: sweep_configs.len(),
@@ -479,7 +478,7 @@ fn swept_occupancy(
 }
 
 /// Per contacted chain: the samples of its links at the stop (world), for
-/// the touch test.
+/// the touch test and the chain reading.
 fn touch_clusters(
     contacted_groups: &[ChainId],
     robot: &ObservedRobot,
@@ -500,6 +499,59 @@ fn touch_clusters(
         .collect()
 }
 
+/// The contacted chains' link samples (`Prepared::touch`) against one
+/// particle's object: the touch test, and with [`TouchReading::Chain`] the
+/// distance of each chain's nearest sample, computed once and read by both
+/// the chain's `h` and its touch test.
+struct ChainDistances {
+    object_from_world: Pose,
+    /// With [`TouchReading::Chain`], per chain: its nearest sample's
+    /// distance within `reach` (`None` beyond), once computed.
+    nearest: Vec<Option<Option<f64>>>,
+    /// How far `nearest` looks: `d_max`, or the touch tolerance if larger.
+    reach: f64,
+}
+
+impl ChainDistances {
+    fn new(
+        world_from_object: &Pose,
+        prepared: &Prepared<'_>,
+        contact_model: &ContactModel,
+        params: &BeliefParams,
+    ) -> Self {
+        let chain_reading = params.touch_reading == TouchReading::Chain;
+        Self {
+            object_from_world: world_from_object.inverse(),
+            nearest: if chain_reading {
+                vec![None; prepared.touch.len()]
+            } else {
+                Vec::new()
+            },
+            reach: contact_model.params().d_max_m.max(params.touch_tolerance_m),
+        }
+    }
+
+    /// The distance from chain `k`'s nearest link sample to the surface (0
+    /// inside), `None` beyond the reach. Only with [`TouchReading::Chain`].
+    fn distance(&mut self, k: usize, prepared: &Prepared<'_>) -> Option<f64> {
+        let (object_from_world, reach) = (&self.object_from_world, self.reach);
+        *self.nearest[k].get_or_insert_with(|| {
+            prepared.touch[k].nearest_distance(prepared.object_model, object_from_world, reach)
+        })
+    }
+
+    /// Chain `k` has a link sample within `tolerance` of the surface, or
+    /// inside it. With [`TouchReading::Chain`] the nearest distance already
+    /// says so; otherwise the scan stops at the first such sample.
+    fn touches(&mut self, k: usize, prepared: &Prepared<'_>, tolerance: f64) -> bool {
+        if self.nearest.is_empty() {
+            prepared.touch[k].touches(prepared.object_model, &self.object_from_world, tolerance)
+        } else {
+            self.distance(k, prepared).is_some_and(|d| d <= tolerance)
+        }
+    }
+}
+
 fn score(
     world_from_object: &Pose,
     prepared: &Prepared<'_>,
@@ -518,14 +570,10 @@ fn score(
     let mut touch_as_free = ParticleScore::default();
     let floor = params.likelihood_floor;
     let centroid = world_from_object * prepared.centroid;
-    let object_from_world = world_from_object.inverse();
-    // With `TouchReading::Chain`: per contacted chain, `h` at its nearest
-    // link sample, computed when first read.
-    let mut chain_h: Vec<Option<f64>> = if params.touch_reading == TouchReading::Chain {
-        vec![None; prepared.touch.len()]
-    } else {
-        Vec::new()
-    };
+    // The contacted chains' link samples against this particle's object,
+    // when some chain sensed contact.
+    let mut chains = (!prepared.touch.is_empty())
+        .then(|| ChainDistances::new(world_from_object, prepared, contact_model, params));
     for reading in &prepared.readings {
         // Beyond the object's radius plus d_max the likelihood is 0: skip
         // the query.
@@ -536,17 +584,10 @@ fn score(
         } else {
             contact_model.contact_likelihood(&reading.world_from_pad, world_from_object)
         };
-        if let Some(k) = reading.chain {
-            let on_chain = *chain_h[k].get_or_insert_with(|| {
-                let observation = contact_model.params();
-                prepared.touch[k]
-                    .nearest_distance(
-                        prepared.object_model,
-                        &object_from_world,
-                        observation.d_max_m,
-                    )
-                    .map_or(0.0, |d| observation.eta * (-observation.lambda * d).exp())
-            });
+        if let (Some(k), Some(chains)) = (reading.chain, chains.as_mut()) {
+            let on_chain = chains
+                .distance(k, prepared)
+                .map_or(0.0, |d| contact_model.likelihood_at_distance(d));
             h = h.max(on_chain);
         }
         if reading.contacted {
@@ -573,13 +614,12 @@ fn score(
             penetration.add(term);
         }
     }
-    if prepared.touch_test {
-        for chain in &prepared.touch {
-            if !chain.touches(
-                prepared.object_model,
-                &object_from_world,
-                params.touch_tolerance_m,
-            ) {
+    // A negative tolerance disables the touch test.
+    if params.touch_tolerance_m >= 0.0
+        && let Some(chains) = chains.as_mut()
+    {
+        for k in 0..prepared.touch.len() {
+            if !chains.touches(k, prepared, params.touch_tolerance_m) {
                 let penalty = ParticleScore {
                     log_likelihood: params.penetration_log_likelihood,
                     contradictions: 1,

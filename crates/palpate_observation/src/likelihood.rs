@@ -45,6 +45,19 @@ impl ContactModel {
         &self.object
     }
 
+    /// `eta exp(-lambda d)` for a surface `d` away (`d <= 0`, inside, reads
+    /// as 0: `eta`), and 0 beyond `d_max`: the likelihood as a function of
+    /// the distance alone, without the pad's test that it faces the surface
+    /// (for a contact read on a link rather than on a pad).
+    #[must_use]
+    pub fn likelihood_at_distance(&self, d: Real) -> Real {
+        if d > self.params.d_max_m {
+            0.0
+        } else {
+            decay(self.params.eta, self.params.lambda, d)
+        }
+    }
+
     /// `p(y = 1 | x, p)` for one pad (`world_from_pad`: origin on the pad,
     /// +z its outward normal) and the object at `world_from_object`. Both
     /// normals are compared in the object frame. A non-finite pose gives 0.
@@ -117,10 +130,15 @@ impl<'a> Pad<'a> {
             .object
             .distance_and_gradient_within(&origin, self.d_max)
         {
-            Some((d, gradient)) if normal.dot(&gradient) < 0.0 => {
-                self.eta * (-self.lambda * d.max(0.0)).exp()
-            }
+            Some((d, gradient)) if normal.dot(&gradient) < 0.0 => decay(self.eta, self.lambda, d),
             _ => 0.0,
         }
     }
+}
+
+/// `eta exp(-lambda d)`, with a penetration (`d < 0`) clamped to `d = 0`:
+/// the surest contact, likelihood `eta`, never above it.
+#[inline]
+fn decay(eta: Real, lambda: Real, d: Real) -> Real {
+    eta * (-lambda * d.max(0.0)).exp()
 }
