@@ -1,5 +1,5 @@
 //! One end-to-end trial of each strategy (single, ReGrasp, ReGrasp+IG and
-//! the three beyond the paper) on the reduced setup
+//! the four beyond the paper) on the reduced setup
 //! (`palpate_tests::reduced_table`): the typed records are internally
 //! consistent and the same seed gives the same record twice (everything
 //! but the plan times, which are wall-clock measurements).
@@ -119,6 +119,20 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     check_run(record.strategy("regrasp-es").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-esc").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-esp").expect("ran"), MAX_ITERATIONS);
+    check_run(record.strategy("regrasp-tr").expect("ran"), MAX_ITERATIONS);
+    // regrasp-tr plans once per iteration and records the touch probability
+    // its plan predicts; no other strategy does.
+    for s in &record.strategies {
+        for plan in s.iterations.iter().filter_map(|it| it.plan.as_ref()) {
+            let rise = plan.touch_rise;
+            if s.strategy == "regrasp-tr" {
+                let rise = rise.expect("regrasp-tr records its plan's touch rise");
+                assert!(rise.is_finite() && rise >= 0.0, "{rise}");
+            } else {
+                assert_eq!(rise, None, "{}", s.strategy);
+            }
+        }
+    }
     // Only regrasp-es and regrasp-esc (once the belief has been updated by
     // a touch) and regrasp-esp (on every iteration) weigh candidates; then
     // they weigh every plan they made (at most CAPTURE_PLANS for the

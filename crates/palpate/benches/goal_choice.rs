@@ -8,7 +8,12 @@
 //!   expected success of each (`regrasp-esc`'s and `regrasp-esp`'s
 //!   iteration after a touch);
 //! - `paths`: `palpate::trial::CAPTURE_PLANS` plans to `p1` and the
-//!   expected success of each (`regrasp-esp`'s iteration before a touch).
+//!   expected success of each (`regrasp-esp`'s iteration before a touch);
+//! - `touch_risk`: a draw for the touch risk and one plan to `p1` that
+//!   prices it (`regrasp-tr`'s iteration before a touch);
+//! - `touch_risk_capture`: the capture value of the pool's goals and one
+//!   plan that prices the touch risk to the best (`regrasp-tr`'s iteration
+//!   after a touch).
 //!
 //! The steps are those of `palpate::trial` composed from the same public
 //! parts; the belief is the fitted one (before any touch), whose plans and
@@ -27,7 +32,7 @@ use palpate::world::World;
 use palpate_belief::Belief;
 use palpate_geometry::math::Pose;
 use palpate_geometry::rng::seeded_rng;
-use palpate_planner::reach::{ReachOutcome, ReachPlan};
+use palpate_planner::reach::{ReachOutcome, ReachPlan, ReachQuery, TouchRisk};
 
 fn plan(
     world: &World,
@@ -36,12 +41,27 @@ fn plan(
     others: &[Pose],
     seed: u64,
 ) -> Option<Box<ReachPlan>> {
-    let query = world.reach_query(
-        world.start().to_vec(),
-        goal,
-        others.iter().copied(),
-        belief.covariance_diagonal(),
-    );
+    plan_priced(world, belief, goal, others, None, seed)
+}
+
+/// [`plan`], with the touch risk priced when `touch_risk` is given.
+fn plan_priced(
+    world: &World,
+    belief: &Belief,
+    goal: Pose,
+    others: &[Pose],
+    touch_risk: Option<TouchRisk>,
+    seed: u64,
+) -> Option<Box<ReachPlan>> {
+    let query = ReachQuery {
+        touch_risk,
+        ..world.reach_query(
+            world.start().to_vec(),
+            goal,
+            others.iter().copied(),
+            belief.covariance_diagonal(),
+        )
+    };
     let mut planner = world.new_planner().ok()?;
     match planner.plan(&query, &world.environment(goal), &mut seeded_rng(seed)) {
         Ok(ReachOutcome::Planned(found)) => Some(found),
@@ -122,6 +142,45 @@ fn goal_choice(c: &mut Criterion) {
                 .map(|p| model.capture_plan_value(p, &hypotheses[0]).expect("scores"))
                 .collect();
             black_box(values)
+        });
+    });
+    group.bench_function("touch_risk", |b| {
+        b.iter(|| {
+            seed += 1;
+            let risk = world
+                .touch_risk(&belief, &mut seeded_rng(seed))
+                .expect("a draw");
+            black_box(plan_priced(
+                &world,
+                &belief,
+                hypotheses[0],
+                &hypotheses[1..],
+                Some(risk),
+                seed,
+            ))
+        });
+    });
+    group.bench_function("touch_risk_capture", |b| {
+        b.iter(|| {
+            seed += 1;
+            let mut rng = seeded_rng(seed);
+            let model = SuccessModel::new(&world, &belief, &mut rng).expect("a sample");
+            let draws =
+                draw_particles(&belief, CAPTURE_POOL - hypotheses.len(), &mut rng).expect("draws");
+            let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
+            let values: Vec<f64> = pool.iter().map(|g| model.capture_value(g)).collect();
+            let best = (0..pool.len())
+                .max_by(|&a, &b| values[a].total_cmp(&values[b]).then(b.cmp(&a)))
+                .expect("a pool");
+            let risk = world.touch_risk(&belief, &mut rng).expect("a draw");
+            black_box(plan_priced(
+                &world,
+                &belief,
+                pool[best],
+                &hypotheses,
+                Some(risk),
+                seed,
+            ))
         });
     });
     group.finish();

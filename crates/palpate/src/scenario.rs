@@ -47,6 +47,28 @@ fn default_retarget_within_m() -> Real {
     0.035
 }
 
+/// The touch-risk term of `regrasp-tr` (docs/information.md): its price
+/// and the belief sample it is read against.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TouchRiskSpec {
+    /// `kappa`: metres of path one expected touch on the approach is worth
+    /// (> 0). Default 2.
+    pub metres_per_touch: Real,
+    /// Particles drawn from the belief by weight for the term (>= 1).
+    /// Default 32.
+    pub particles: usize,
+}
+
+impl Default for TouchRiskSpec {
+    fn default() -> Self {
+        Self {
+            metres_per_touch: 2.0,
+            particles: 32,
+        }
+    }
+}
+
 fn all_strategies() -> Vec<Strategy> {
     Strategy::ALL.to_vec()
 }
@@ -223,8 +245,12 @@ pub struct Scenario {
     /// D-21): within it the object is still between the open fingers.
     #[serde(default = "default_retarget_within_m")]
     pub retarget_within_m: Real,
+    /// `regrasp-tr`'s touch-risk term. Missing: its defaults.
+    #[serde(default)]
+    pub touch_risk: TouchRiskSpec,
     /// The strategies every trial runs, by name (`single`, `regrasp`,
-    /// `regrasp-ig`, `regrasp-es`, `regrasp-esc`, `regrasp-esp`), in the
+    /// `regrasp-ig`, `regrasp-es`, `regrasp-esc`, `regrasp-esp`,
+    /// `regrasp-tr`), in the
     /// report's order; each once, at least one. Missing: all of them. Every
     /// strategy runs from the same belief and random stream, so leaving one
     /// out changes no other's result.
@@ -433,6 +459,15 @@ impl Scenario {
             non_negative(self.retarget_within_m),
             "finite and >= 0",
         );
+        p.check(
+            "touch_risk.metres_per_touch",
+            self.touch_risk.metres_per_touch,
+            positive(self.touch_risk.metres_per_touch),
+            "finite and > 0",
+        );
+        if self.touch_risk.particles == 0 {
+            p.check("touch_risk.particles", 0.0, false, "at least 1");
+        }
         let tables = [
             ("robot.start", &self.robot.start),
             ("grasp.pregrasp", &self.grasp.pregrasp),

@@ -35,7 +35,8 @@ use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
 use palpate_kinematics::{ChainId, RobotParts};
 use palpate_planner::Budget;
 use palpate_planner::reach::{
-    InformationGain, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery, time_parameterise,
+    InformationGain, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery, TouchRisk,
+    time_parameterise,
 };
 use palpate_testbed::{ExecutionReport, GraspReport, Testbed};
 use rand::RngExt;
@@ -96,17 +97,27 @@ pub enum Strategy {
     /// failure (docs/information.md).
     #[serde(rename = "regrasp-esp")]
     ReGraspPaths,
+    /// Beyond the paper: ReGrasp's goal choice before the first touch
+    /// (`p1`) and [`Strategy::ReGraspCapture`]'s after it, with one plan
+    /// per iteration whose A* path term also prices the touch risk: the
+    /// probability, over a draw from the belief, that the robot newly
+    /// touches the object, at the scenario's `touch_risk.metres_per_touch`
+    /// (docs/information.md). One search chooses the approach that
+    /// [`Strategy::ReGraspPaths`] picks from several plans.
+    #[serde(rename = "regrasp-tr")]
+    ReGraspTouchRisk,
 }
 
 impl Strategy {
     /// Every strategy, in the order of the report and the table.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
         Self::Single,
         Self::ReGrasp,
         Self::ReGraspIg,
         Self::ReGraspExpected,
         Self::ReGraspCapture,
         Self::ReGraspPaths,
+        Self::ReGraspTouchRisk,
     ];
 
     /// The name used on the command line and in reports.
@@ -119,6 +130,7 @@ impl Strategy {
             Self::ReGraspExpected => "regrasp-es",
             Self::ReGraspCapture => "regrasp-esc",
             Self::ReGraspPaths => "regrasp-esp",
+            Self::ReGraspTouchRisk => "regrasp-tr",
         }
     }
 
@@ -138,6 +150,7 @@ impl Strategy {
             Self::ReGraspExpected => "ReG+ES",
             Self::ReGraspCapture => "ReG+ESC",
             Self::ReGraspPaths => "ReG+ESP",
+            Self::ReGraspTouchRisk => "ReG+TR",
         }
     }
 
@@ -151,6 +164,7 @@ impl Strategy {
             Self::ReGraspExpected => "ReGrasp+ES",
             Self::ReGraspCapture => "ReGrasp+ESC",
             Self::ReGraspPaths => "ReGrasp+ESP",
+            Self::ReGraspTouchRisk => "ReGrasp+TR",
         }
     }
 }
@@ -463,6 +477,8 @@ struct StrategyRun<'a> {
     next_start: Vec<Real>,
     /// The goal (object pose) of the last executed reach.
     last_goal: Option<Pose>,
+    /// The touch risk the last plan was made with ([`Strategy::ReGraspTouchRisk`]).
+    last_touch_risk: Option<TouchRisk>,
     /// Under `retarget`, after a failed grasp: the withdrawal to the start
     /// not yet made, made by the next iteration unless it re-targets.
     deferred: Option<DeferredWithdrawal>,
@@ -536,6 +552,7 @@ fn run_strategy_traced(
         touched: false,
         next_start: world.start().to_vec(),
         last_goal: None,
+        last_touch_risk: None,
         deferred: None,
         tracker,
         tracer,
@@ -595,12 +612,17 @@ impl<'a> StrategyRun<'a> {
             return Ok(Next::End(StrategyEnd::NoPlan));
         };
         let duration_secs = plan.trajectory.duration_secs();
+        let touch_rise = self.last_touch_risk.as_ref().map(|risk| {
+            self.planner
+                .touch_rise(&plan.path, risk, TOUCH_RISE_SAMPLES)
+        });
         let record_plan = |rec: &mut IterationRecord, approach: &ExecutionReport| {
             rec.plan = Some(PlanRecord {
                 path_length_rad: path_length(&plan.path),
                 duration_secs,
                 executed_secs: approach.stopped_at_secs,
                 deadline_fired: plan.stats.deadline_fired,
+                touch_rise,
             });
             rec.scoring.false_contact = approach.false_contact;
             rec.scoring.missed_chains = chain_names(world.parts(), &approach.missed_chains);
@@ -753,7 +775,10 @@ impl<'a> StrategyRun<'a> {
     ) -> Result<Option<Box<ReachPlan>>, Failure> {
         match self.strategy {
             Strategy::ReGraspCapture | Strategy::ReGraspPaths if self.touched => {
-                self.plan_by_capture(rec, hypotheses, started)
+                self.plan_by_capture(rec, hypotheses, started, CAPTURE_PLANS)
+            }
+            Strategy::ReGraspTouchRisk if self.touched => {
+                self.plan_by_capture(rec, hypotheses, started, 1)
             }
             Strategy::ReGraspPaths => self.plan_paths_to_p1(rec, hypotheses, started),
             _ => self.plan_by_hypotheses(rec, hypotheses, started),
@@ -808,11 +833,14 @@ impl<'a> StrategyRun<'a> {
         others: impl Iterator<Item = Pose>,
     ) -> Result<Option<Box<ReachPlan>>, Failure> {
         let world = self.world;
+        let touch_risk = self.touch_risk()?;
+        self.last_touch_risk.clone_from(&touch_risk);
         let query = ReachQuery {
             information_gain: (self.strategy == Strategy::ReGraspIg).then(|| InformationGain {
                 contact_model: world.contact_model().clone(),
                 sensors: world.sensors().clone(),
             }),
+            touch_risk,
             ..world.reach_query(
                 self.next_start.clone(),
                 goal,
@@ -835,6 +863,18 @@ impl<'a> StrategyRun<'a> {
                 None
             }
         })
+    }
+
+    /// [`Strategy::ReGraspTouchRisk`]'s touch risk against a fresh draw from
+    /// the belief ([`World::touch_risk`]); `None` for the other strategies.
+    fn touch_risk(&mut self) -> Result<Option<TouchRisk>, Failure> {
+        if self.strategy != Strategy::ReGraspTouchRisk {
+            return Ok(None);
+        }
+        self.world
+            .touch_risk(&self.belief, &mut self.rng)
+            .map(Some)
+            .map_err(|e| failure(TrialStep::Plan)(e.to_string()))
     }
 
     /// The goal is the grasp at `p1`. When it cannot be reached (the
@@ -879,14 +919,14 @@ impl<'a> StrategyRun<'a> {
     /// hypotheses, then draws from the belief; a draw is numbered after the
     /// hypotheses) by the probability that a grasp there holds under the
     /// belief ([`SuccessModel::capture_value`]), plans to them in that order
-    /// until [`CAPTURE_PLANS`] plans are made, and keeps the plan of highest
-    /// expected success with that grasp model
-    /// ([`SuccessModel::capture_plan_value`]).
+    /// until `plans` plans are made, and keeps the plan of highest expected
+    /// success with that grasp model ([`SuccessModel::capture_plan_value`]).
     fn plan_by_capture(
         &mut self,
         rec: &mut IterationRecord,
         hypotheses: &[Pose],
         started: Instant,
+        plans: usize,
     ) -> Result<Option<Box<ReachPlan>>, Failure> {
         let model = self.success_model()?;
         let extra = CAPTURE_POOL.saturating_sub(hypotheses.len()).max(1);
@@ -899,7 +939,7 @@ impl<'a> StrategyRun<'a> {
         order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
         let mut planned = Vec::new();
         for i in order {
-            if planned.len() >= CAPTURE_PLANS {
+            if planned.len() >= plans {
                 break;
             }
             if let Some(found) = self.plan_to(rec, pool[i], i + 1, hypotheses.iter().copied())? {
@@ -1198,6 +1238,10 @@ const TRACK_STREAM: u64 = 0x7AC4;
 /// The stream of a strategy's seed the testbed's sensing faults are drawn
 /// from (docs/faults.md): apart from every draw the strategy makes itself.
 const FAULT_STREAM: u64 = 0xFA17;
+
+/// States along a [`Strategy::ReGraspTouchRisk`] plan at which its
+/// recorded touch rise is read (`PlanRecord::touch_rise`).
+const TOUCH_RISE_SAMPLES: usize = 100;
 
 /// Goals [`Strategy::ReGraspCapture`] ranks by their grasp: the
 /// hypotheses, then draws from the belief.

@@ -270,6 +270,13 @@ pub struct PlanRecord {
     /// The planner's wall-clock safety net cut the plan's refinement short
     /// (the plan then depends on the machine's speed).
     pub deadline_fired: bool,
+    /// `regrasp-tr`: the rise of the touched fraction along the planned
+    /// path against the hypotheses it was planned with (the probability
+    /// the plan predicts of touching the object on the way, read at 100
+    /// states; `palpate_planner::reach::ReachPlanner::touch_rise`); absent
+    /// for the other strategies.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub touch_rise: Option<f64>,
 }
 
 /// The withdrawal that ended a re-planned iteration, executed on the

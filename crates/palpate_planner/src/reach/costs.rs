@@ -29,6 +29,10 @@
 //! - `J(x, x')` is [`palpate_observation::ContactModel::information_gain_factor`]
 //!   at `x'` (the paper's `h_t(x, x', p) = h(x', p)`), the pads being the
 //!   world poses of the sensors' links.
+//! - With a touch risk (`regrasp-tr`, beyond the paper) the path term also
+//!   has `kappa max(0, T(x') - T(x))`, `T` the fraction of a belief sample
+//!   the robot touches ([`super::TouchRiskTerm`]): metres of path per
+//!   expected touch, additive, able to pay for a detour.
 //!
 //! Admissibility: `beta d(x', goal)` is a lower bound on the remaining path
 //! cost only when `beta <= alpha zeta J_min` and `rotation_weight_m = 0` (the
@@ -44,6 +48,7 @@ use std::sync::Arc;
 
 use super::params::PlannerParams;
 use super::robot::RobotGeometry;
+use super::touch_risk::{TouchRiskTerm, TouchScratch};
 use crate::objective::Objective;
 use crate::space::euclidean;
 
@@ -77,11 +82,21 @@ pub enum GoalTerm {
     },
 }
 
-/// Per-thread scratch of [`ReachObjective`].
+/// Per-thread scratch of [`ReachObjective`]. A* asks for the costs of one
+/// node's motions to each of its neighbours in turn and then for each
+/// neighbour's heuristic, so the scratch remembers the configuration its
+/// forward kinematics holds and the last motion's start: each motion then
+/// costs one forward kinematics instead of three, with the same values.
 #[derive(Debug, Clone)]
 pub struct CostScratch {
     fk: FkScratch,
+    /// The configuration `fk` holds, when `fk_holds`.
+    fk_of: Vec<Real>,
+    fk_holds: bool,
     pads: Vec<Pose>,
+    touch: TouchScratch,
+    /// The last motion's start: its configuration, palm pose and `T`.
+    from: Option<(Vec<Real>, Pose, Real)>,
 }
 
 /// The objective of eqs. (5) and (6) over full configurations.
@@ -92,6 +107,7 @@ pub struct ReachObjective {
     world_from_goal: Pose,
     goal_term: GoalTerm,
     information: Option<(InformationGain, Arc<[Pose]>)>,
+    touch_risk: Option<Arc<TouchRiskTerm>>,
     /// Per joint: `(lower, 1 / range)`, or `None` for an unbounded joint.
     limits: Vec<Option<(Real, Real)>>,
 }
@@ -122,8 +138,17 @@ impl ReachObjective {
             world_from_goal,
             goal_term,
             information,
+            touch_risk: None,
             limits,
         }
+    }
+
+    /// The objective with the touch-risk path term `kappa max(0, T(x') -
+    /// T(x))` added (see the `touch_risk` module).
+    #[must_use]
+    pub fn with_touch_risk(mut self, term: Option<Arc<TouchRiskTerm>>) -> Self {
+        self.touch_risk = term;
+        self
     }
 
     /// `d_cfg(x)`.
@@ -186,23 +211,58 @@ impl ReachObjective {
     /// J at configuration `q` (1 without the information-gain term, or when
     /// `q` is not a valid configuration vector).
     pub fn information_at(&self, q: &[Real], scratch: &mut CostScratch) -> Real {
+        if !self.kinematics_at(q, scratch) {
+            return 1.0;
+        }
+        self.information_factor(scratch)
+    }
+
+    /// Fills `scratch`'s forward kinematics for `q` unless it already holds
+    /// them; false when `q` is not a valid configuration vector.
+    fn kinematics_at(&self, q: &[Real], scratch: &mut CostScratch) -> bool {
+        if scratch.fk_holds && scratch.fk_of == q {
+            return true;
+        }
+        scratch.fk_holds = false;
+        scratch.fk_of.clear();
         if self
             .geometry
             .model
             .forward_kinematics(q, &mut scratch.fk)
             .is_err()
         {
-            return 1.0;
+            return false;
         }
-        self.information_factor(scratch)
+        scratch.fk_of.extend_from_slice(q);
+        scratch.fk_holds = true;
+        true
+    }
+
+    /// `T(x)` at the configuration `scratch` holds FK for (0 without the
+    /// touch-risk term).
+    fn touched_fraction(&self, scratch: &mut CostScratch) -> Real {
+        self.touch_risk.as_ref().map_or(0.0, |term| {
+            term.touched_fraction(&self.geometry, &scratch.fk, &mut scratch.touch)
+        })
     }
 
     fn palm(&self, q: &[Real], scratch: &mut CostScratch) -> Option<Pose> {
-        self.geometry
-            .model
-            .forward_kinematics(q, &mut scratch.fk)
-            .ok()?;
-        Some(*scratch.fk.world_from_link(self.geometry.palm))
+        self.kinematics_at(q, scratch)
+            .then(|| *scratch.fk.world_from_link(self.geometry.palm))
+    }
+
+    /// The palm pose and `T` at a motion's start `a`, remembered for the
+    /// next motion from it.
+    fn motion_start(&self, a: &[Real], scratch: &mut CostScratch) -> Option<(Pose, Real)> {
+        if let Some((q, palm, touched)) = &scratch.from
+            && q == a
+        {
+            return Some((*palm, *touched));
+        }
+        let palm = self.palm(a, scratch)?;
+        let touched = self.touched_fraction(scratch);
+        scratch.from = Some((a.to_vec(), palm, touched));
+        Some((palm, touched))
     }
 }
 
@@ -216,7 +276,11 @@ impl Objective for ReachObjective {
             .map_or(0, |(g, _)| g.sensors.len());
         CostScratch {
             fk: self.geometry.model.new_scratch(),
+            fk_of: Vec::new(),
+            fk_holds: false,
             pads: vec![Pose::identity(); sensors],
+            touch: TouchScratch::default(),
+            from: None,
         }
     }
 
@@ -226,7 +290,7 @@ impl Objective for ReachObjective {
         if joint_step.is_nan() || joint_step > p.joint_radius_rad {
             return f64::INFINITY;
         }
-        let Some(palm_a) = self.palm(a, scratch) else {
+        let Some((palm_a, touched_a)) = self.motion_start(a, scratch) else {
             return f64::INFINITY;
         };
         let Some(palm_b) = self.palm(b, scratch) else {
@@ -240,7 +304,10 @@ impl Objective for ReachObjective {
         let psi = p.zeta * (linear + p.rotation_weight_m * angular) + (1.0 - p.zeta) * joint_step;
         // FK of `b` is in the scratch: J is read at x'.
         let j = self.information_factor(scratch);
-        p.alpha * j * psi + p.gamma * self.d_cfg(b)
+        let risk = self.touch_risk.as_ref().map_or(0.0, |term| {
+            term.metres_per_touch() * (self.touched_fraction(scratch) - touched_a).max(0.0)
+        });
+        p.alpha * j * psi + p.gamma * self.d_cfg(b) + risk
     }
 
     fn heuristic(&self, state: &[f64], _goal: &[f64], scratch: &mut CostScratch) -> f64 {

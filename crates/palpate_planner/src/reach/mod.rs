@@ -49,6 +49,7 @@ mod params;
 mod robot;
 mod smoothing;
 mod timing;
+mod touch_risk;
 
 pub use collision::{Collision, RobotChecker, RobotScratch, SDF_MARGIN_M};
 pub use costs::{CostScratch, GoalTerm, InformationGain, MIN_VARIANCE, ReachObjective};
@@ -58,6 +59,7 @@ pub use metric::{TubeSpace, WorkspaceBound};
 pub use params::PlannerParams;
 pub use robot::RobotGeometry;
 pub use timing::{MotionLimits, time_parameterise};
+pub use touch_risk::{CoverSphere, TouchRisk, TouchRiskTerm, TouchScratch, sphere_cover};
 
 use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::pose_is_finite;
@@ -113,6 +115,9 @@ pub struct ReachQuery {
     pub covariance_diagonal: [Real; 6],
     /// With `Some`, plan ReGrasp+IG (eq. 6); with `None`, ReGrasp (eq. 5).
     pub information_gain: Option<InformationGain>,
+    /// With `Some`, the path term also prices the touch risk against these
+    /// hypotheses (`regrasp-tr`, [`TouchRiskTerm`]).
+    pub touch_risk: Option<TouchRisk>,
 }
 
 /// Counters and timings of one plan.
@@ -301,6 +306,28 @@ impl ReachPlanner {
             .sum()
     }
 
+    /// The touch risk's rise along `path` at `samples` states spread evenly
+    /// (by joint-space arc length): `sum max(0, T(x_i+1) - T(x_i))`, the
+    /// probability under `risk`'s hypotheses that the path touches the
+    /// object when the touched sets are nested ([`TouchRiskTerm`]), without
+    /// `kappa`.
+    #[must_use]
+    pub fn touch_rise(&self, path: &[Vec<Real>], risk: &TouchRisk, samples: usize) -> Real {
+        let term = TouchRiskTerm::new(&self.geometry, risk.clone());
+        let mut fk = self.geometry.model.new_scratch();
+        let mut scratch = TouchScratch::default();
+        let touched: Vec<Real> = resample(path, samples)
+            .iter()
+            .map(|q| {
+                if self.geometry.model.forward_kinematics(q, &mut fk).is_err() {
+                    return 0.0;
+                }
+                term.touched_fraction(&self.geometry, &fk, &mut scratch)
+            })
+            .collect();
+        touched.windows(2).map(|w| (w[1] - w[0]).max(0.0)).sum()
+    }
+
     /// Plans a reach (see the module documentation). Deterministic for the
     /// state of `rng` (and the planner's roadmap), whatever the number of
     /// threads.
@@ -354,6 +381,12 @@ impl ReachPlanner {
             query.world_from_palm_goal,
             goal_term,
             information,
+        )
+        .with_touch_risk(
+            query
+                .touch_risk
+                .clone()
+                .map(|risk| Arc::new(TouchRiskTerm::new(&self.geometry, risk))),
         );
         let phase = Instant::now();
         let global_path = match self.global_path(
@@ -500,6 +533,18 @@ impl ReachPlanner {
         }
         if let Some(i) = query.hypotheses.iter().position(|p| !pose_is_finite(p)) {
             return bad(format!("hypotheses[{i}] is not finite"));
+        }
+        if let Some(risk) = &query.touch_risk {
+            if !(risk.metres_per_touch.is_finite() && risk.metres_per_touch > 0.0) {
+                return bad("touch_risk.metres_per_touch must be finite and > 0".into());
+            }
+            if let Some(i) = risk
+                .world_from_objects
+                .iter()
+                .position(|p| !pose_is_finite(p))
+            {
+                return bad(format!("touch_risk.world_from_objects[{i}] is not finite"));
+            }
         }
         if let Some(i) = query
             .covariance_diagonal

@@ -154,5 +154,6 @@ pub fn query(justin: &Justin, hypotheses: Vec<Pose>, information_gain: bool) -> 
         covariance_diagonal: covariance(&hypotheses),
         hypotheses,
         information_gain: information_gain.then(|| justin.information.clone()),
+        touch_risk: None,
     }
 }
