@@ -99,7 +99,7 @@ fn the_json_report_round_trips_through_out() {
 
     let csv = std::fs::read_to_string(dir.join("report.csv")).expect("the CSV was written");
     assert_eq!(csv, report.to_csv().expect("CSV"));
-    let strategies = palpate::trial::Strategy::ALL.len();
+    let strategies = report.strategies.len();
     assert_eq!(
         csv.lines().count(),
         1 + 2 * strategies,

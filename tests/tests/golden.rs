@@ -32,12 +32,20 @@ fn golden_path() -> PathBuf {
 
 /// The `--set` overrides of the golden setup: the reduced setup of the
 /// other end-to-end tests (`palpate_tests::reduced_table`) with at most
-/// three iterations, every strategy (the scenario's default), and a
+/// three iterations, every strategy (not only the scenario's four), and a
 /// wall-clock safety net far above a plan's time so that no plan depends on
 /// the machine's speed (the deterministic budgets still bound each plan).
 fn overrides() -> Vec<String> {
     vec![
         "max_iterations=3".into(),
+        format!(
+            "strategies=[{}]",
+            palpate::trial::Strategy::ALL
+                .iter()
+                .map(|s| format!("\"{}\"", s.name()))
+                .collect::<Vec<_>>()
+                .join(",")
+        ),
         format!("belief.particles={REDUCED_PARTICLES}"),
         format!("planner.global_nodes={REDUCED_GLOBAL_NODES}"),
         format!("planner.global_max_nodes={REDUCED_GLOBAL_MAX_NODES}"),

@@ -81,8 +81,10 @@ fn check_run(s: &StrategyRecord, max_iterations: usize) {
 #[test]
 fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     let table = reduced_table(1, MAX_ITERATIONS);
-    let scenario =
+    let mut scenario =
         scenario_from_table(&table, &reference_scenario_path()).unwrap_or_else(|e| panic!("{e}"));
+    // Every strategy, not only the shipped scenario's four.
+    scenario.strategies = Strategy::ALL.to_vec();
     let spec = scenario.trials[0];
     let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
     let seed = 5;
