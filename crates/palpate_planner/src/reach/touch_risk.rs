@@ -66,14 +66,20 @@ pub fn sphere_cover(shape: &SharedShape, bounding_radius: Real) -> Vec<CoverSphe
     }
     if let Some(cuboid) = shape.as_cuboid() {
         let h = cuboid.half_extents;
-        return box_cover([h.x, h.y, h.z], h.min_element(), |_| true);
+        let r = h.min_element();
+        let [xs, ys, zs] = [h.x, h.y, h.z].map(|half| axis_positions(half, r));
+        return grid_cover([&xs, &ys, &zs], r, |_| true);
     }
     if let Some(cylinder) = shape.as_cylinder() {
         // Parry's cylinder stands on its y axis.
         let (r, hh) = (cylinder.radius, cylinder.half_height);
         let thickness = r.min(hh);
         let inner = r - thickness;
-        return box_cover([r, hh, r], thickness, |c| {
+        // Centred on the axis: a lattice that straddled it could miss the
+        // disc of centres altogether when that disc is thinner than a step.
+        let across = centred_positions(inner, thickness);
+        let along = axis_positions(hh, thickness);
+        return grid_cover([&across, &along, &across], thickness, |c| {
             (c.x * c.x + c.z * c.z).sqrt() <= inner + 1e-12
         });
     }
@@ -97,24 +103,40 @@ pub fn sphere_cover(shape: &SharedShape, bounding_radius: Real) -> Vec<CoverSphe
     }]
 }
 
-/// Balls of radius `r` centred on a grid over the box `[-h, h]` shrunk by
-/// `r`, at most `r` apart per axis, keeping the centres `keep` accepts.
-fn box_cover(h: [Real; 3], r: Real, keep: impl Fn(&Point3<Real>) -> bool) -> Vec<CoverSphere> {
-    let axis = |half: Real| -> Vec<Real> {
-        let span = (half - r).max(0.0);
-        let steps = ((2.0 * span / r).ceil() as usize).max(1);
-        if span == 0.0 {
-            return vec![0.0];
-        }
-        (0..=steps)
-            .map(|i| -span + 2.0 * span * i as Real / steps as Real)
-            .collect()
-    };
-    let (xs, ys, zs) = (axis(h[0]), axis(h[1]), axis(h[2]));
+/// Positions along an axis of half-length `half` for balls of radius `r`:
+/// from `-(half - r)` to `half - r`, at most `r` apart.
+fn axis_positions(half: Real, r: Real) -> Vec<Real> {
+    let span = (half - r).max(0.0);
+    if span == 0.0 {
+        return vec![0.0];
+    }
+    let steps = ((2.0 * span / r).ceil() as usize).max(1);
+    (0..=steps)
+        .map(|i| -span + 2.0 * span * i as Real / steps as Real)
+        .collect()
+}
+
+/// Positions from `-extent` to `extent` at most `r` apart, 0 among them.
+fn centred_positions(extent: Real, r: Real) -> Vec<Real> {
+    let n = (extent / r).ceil() as i64;
+    if n <= 0 {
+        return vec![0.0];
+    }
+    let step = extent / n as Real;
+    (-n..=n).map(|k| k as Real * step).collect()
+}
+
+/// Balls of radius `r` centred on the grid of the three axes' positions,
+/// keeping the centres `keep` accepts.
+fn grid_cover(
+    [xs, ys, zs]: [&[Real]; 3],
+    r: Real,
+    keep: impl Fn(&Point3<Real>) -> bool,
+) -> Vec<CoverSphere> {
     let mut cover = Vec::new();
-    for &x in &xs {
-        for &y in &ys {
-            for &z in &zs {
+    for &x in xs {
+        for &y in ys {
+            for &z in zs {
                 let centre = Point3::new(x, y, z);
                 if keep(&centre) {
                     cover.push(CoverSphere { centre, radius: r });
@@ -323,6 +345,23 @@ mod tests {
         assert!(inside_all(&cover, &disc));
         assert!(covers(&cover, Point3::new(0.1, 0.0, 0.0)));
         assert!(covers(&cover, Point3::new(0.0, 0.0, -0.1)));
+        // A disc of centres thinner than a step (the Barrett-like palm,
+        // radius 5 cm, 8 cm long): every point within sqrt(3) radii.
+        for (half_height, radius) in [(0.04, 0.05), (0.075, 0.08), (0.075, 0.12)] {
+            let palm = SharedShape::new(Cylinder::new(half_height, radius));
+            let cover = sphere_cover(&palm, 0.1);
+            assert!(!cover.is_empty() && inside_all(&cover, &palm));
+            for i in 0..=20 {
+                for j in 0..=8 {
+                    let angle = std::f64::consts::TAU * j as f64 / 8.0;
+                    let y = -half_height + 2.0 * half_height * i as f64 / 20.0;
+                    for rho in [0.0, 0.5 * radius, radius] {
+                        let p = Point3::new(rho * angle.cos(), y, rho * angle.sin());
+                        assert!(covers(&cover, p), "{p:?} of r {radius} h {half_height}");
+                    }
+                }
+            }
+        }
         let capsule = SharedShape::new(Capsule::new_y(0.05, 0.01));
         let cover = sphere_cover(&capsule, 0.06);
         for y in [-0.06, -0.03, 0.0, 0.04, 0.06] {
