@@ -123,7 +123,13 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     check_run(record.strategy("regrasp-esp").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-tr").expect("ran"), MAX_ITERATIONS);
     // regrasp-tr plans once per iteration and records the touch probability
-    // its plan predicts; no other strategy does.
+    // its plan predicts; no other strategy does. Its first goal is p1, as
+    // ReGrasp's, unless p1 was refused.
+    let tr = record.strategy("regrasp-tr").expect("ran");
+    let first = &tr.iterations[0];
+    if first.refusals.is_empty() {
+        assert_eq!(first.goal_hypothesis, Some(1));
+    }
     for s in &record.strategies {
         for plan in s.iterations.iter().filter_map(|it| it.plan.as_ref()) {
             let rise = plan.touch_rise;

@@ -31,7 +31,7 @@ use palpate::trial::{CAPTURE_PLANS, CAPTURE_POOL, initial_belief};
 use palpate::world::World;
 use palpate_belief::Belief;
 use palpate_geometry::math::Pose;
-use palpate_geometry::rng::seeded_rng;
+use palpate_geometry::rng::{SeededRng, seeded_rng};
 use palpate_planner::reach::{ReachOutcome, ReachPlan, ReachQuery, TouchRisk};
 
 fn plan(
@@ -67,6 +67,23 @@ fn plan_priced(
         Ok(ReachOutcome::Planned(found)) => Some(found),
         _ => None,
     }
+}
+
+/// The capture pool (the hypotheses, then draws from the belief) and its
+/// order by capture value, best first (equal values keep pool order), as
+/// `palpate::trial` ranks it.
+fn ranked_pool(
+    model: &SuccessModel<'_>,
+    belief: &Belief,
+    hypotheses: &[Pose],
+    rng: &mut SeededRng,
+) -> (Vec<Pose>, Vec<usize>) {
+    let draws = draw_particles(belief, CAPTURE_POOL - hypotheses.len(), rng).expect("draws");
+    let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
+    let values: Vec<f64> = pool.iter().map(|g| model.capture_value(g)).collect();
+    let mut order: Vec<usize> = (0..pool.len()).collect();
+    order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
+    (pool, order)
 }
 
 fn goal_choice(c: &mut Criterion) {
@@ -107,12 +124,7 @@ fn goal_choice(c: &mut Criterion) {
             seed += 1;
             let mut rng = seeded_rng(seed);
             let model = SuccessModel::new(&world, &belief, &mut rng).expect("a sample");
-            let draws =
-                draw_particles(&belief, CAPTURE_POOL - hypotheses.len(), &mut rng).expect("draws");
-            let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
-            let values: Vec<f64> = pool.iter().map(|g| model.capture_value(g)).collect();
-            let mut order: Vec<usize> = (0..pool.len()).collect();
-            order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
+            let (pool, order) = ranked_pool(&model, &belief, &hypotheses, &mut rng);
             let mut plans = Vec::new();
             for &i in &order {
                 if plans.len() >= CAPTURE_PLANS {
@@ -165,13 +177,8 @@ fn goal_choice(c: &mut Criterion) {
             seed += 1;
             let mut rng = seeded_rng(seed);
             let model = SuccessModel::new(&world, &belief, &mut rng).expect("a sample");
-            let draws =
-                draw_particles(&belief, CAPTURE_POOL - hypotheses.len(), &mut rng).expect("draws");
-            let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
-            let values: Vec<f64> = pool.iter().map(|g| model.capture_value(g)).collect();
-            let best = (0..pool.len())
-                .max_by(|&a, &b| values[a].total_cmp(&values[b]).then(b.cmp(&a)))
-                .expect("a pool");
+            let (pool, order) = ranked_pool(&model, &belief, &hypotheses, &mut rng);
+            let best = order[0];
             let risk = world.touch_risk(&belief, &mut rng).expect("a draw");
             black_box(plan_priced(
                 &world,

@@ -36,13 +36,7 @@ fn planner() -> ReachPlanner {
 }
 
 fn plan(planner: &mut ReachPlanner, query: &ReachQuery, seed: u64) -> ReachPlan {
-    match planner
-        .plan(query, &scenario().environment, &mut seeded_rng(seed))
-        .unwrap()
-    {
-        ReachOutcome::Planned(plan) => *plan,
-        other => panic!("no plan: {other:?}"),
-    }
+    common::planned(planner, query, &scenario().environment, seed)
 }
 
 fn nominal_query(information_gain: bool) -> ReachQuery {

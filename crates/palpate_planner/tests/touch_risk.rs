@@ -10,8 +10,8 @@ use palpate_geometry::math::{Pose, Translation3};
 use palpate_geometry::rng::seeded_rng;
 use palpate_planner::ValidityChecker;
 use palpate_planner::reach::{
-    Collision, PlannerParams, ReachError, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery,
-    RobotGeometry, TouchRisk, TouchRiskTerm, TouchScratch,
+    Collision, PlannerParams, ReachError, ReachPlan, ReachPlanner, ReachQuery, RobotGeometry,
+    TouchRisk, TouchRiskTerm, TouchScratch,
 };
 use std::sync::OnceLock;
 
@@ -26,13 +26,7 @@ fn planner() -> ReachPlanner {
 }
 
 fn plan(planner: &mut ReachPlanner, query: &ReachQuery, seed: u64) -> ReachPlan {
-    match planner
-        .plan(query, &scenario().environment, &mut seeded_rng(seed))
-        .unwrap()
-    {
-        ReachOutcome::Planned(plan) => *plan,
-        other => panic!("no plan: {other:?}"),
-    }
+    common::planned(planner, query, &scenario().environment, seed)
 }
 
 fn risk(hypotheses: Vec<Pose>, metres_per_touch: f64) -> TouchRisk {

@@ -6,9 +6,12 @@
 
 use palpate_geometry::math::{Pose, Vector3, pose_from_xyz_rpy};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
+use palpate_geometry::rng::seeded_rng;
 use palpate_kinematics::{ChainSpec, Model, RobotParts};
 use palpate_observation::{ContactModel, ObservationParams, Sensor, SensorLinks};
-use palpate_planner::reach::{Environment, HandGoal, InformationGain, ReachQuery};
+use palpate_planner::reach::{
+    Environment, HandGoal, InformationGain, ReachOutcome, ReachPlan, ReachPlanner, ReachQuery,
+};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -155,5 +158,22 @@ pub fn query(justin: &Justin, hypotheses: Vec<Pose>, information_gain: bool) -> 
         hypotheses,
         information_gain: information_gain.then(|| justin.information.clone()),
         touch_risk: None,
+    }
+}
+
+/// The plan `planner` makes for `query` in `environment` from `seed`;
+/// panics (the test fails) when it answers anything but a plan.
+pub fn planned(
+    planner: &mut ReachPlanner,
+    query: &ReachQuery,
+    environment: &Environment,
+    seed: u64,
+) -> ReachPlan {
+    match planner
+        .plan(query, environment, &mut seeded_rng(seed))
+        .unwrap()
+    {
+        ReachOutcome::Planned(plan) => *plan,
+        other => panic!("no plan: {other:?}"),
     }
 }
