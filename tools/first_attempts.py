@@ -10,6 +10,9 @@ strategy:
 - for `regrasp-tr`, the touch probability its first plans predicted
   (`plan.touch_rise`) against the share that touched, overall and by bins
   of the prediction;
+- which chains the first attempts' touches on the approach were sensed on,
+  and how far into the planned trajectory they stopped it (mean fraction
+  of its duration);
 - the mean simulated execution time per run (`simulated_secs`) and its
   paired difference to ReGrasp's over every trial, with a 95% bootstrap
   interval (10,000 resamples, seeded: the same figures on every run).
@@ -55,6 +58,19 @@ def main(path):
             counts[kind] = counts.get(kind, 0) + 1
         shown = ", ".join(f"{kind} {n}" for kind, n in sorted(counts.items()))
         print(f"{name}: first attempts: {shown}")
+        chains, stopped = {}, []
+        for run in runs:
+            if first_outcome(run) != "contact_on_approach":
+                continue
+            first = run["iterations"][0]
+            key = "+".join(sorted(first["outcome"].get("object_chains", []))) or "environment"
+            chains[key] = chains.get(key, 0) + 1
+            plan = first.get("plan")
+            if plan and plan["duration_secs"] > 0:
+                stopped.append(plan["executed_secs"] / plan["duration_secs"])
+        if chains:
+            shown = ", ".join(f"{c} {n}" for c, n in sorted(chains.items(), key=lambda x: -x[1]))
+            print(f"  touched with: {shown}; stopped at {sum(stopped) / max(len(stopped), 1):.2f} of the trajectory")
         predicted = [
             (run["iterations"][0]["plan"]["touch_rise"], first_outcome(run) == "contact_on_approach")
             for run in runs
