@@ -250,10 +250,9 @@ pub struct Scenario {
     pub touch_risk: TouchRiskSpec,
     /// The strategies every trial runs, by name (`single`, `regrasp`,
     /// `regrasp-ig`, `regrasp-es`, `regrasp-esc`, `regrasp-esp`,
-    /// `regrasp-tr`), in the
-    /// report's order; each once, at least one. Missing: all of them. Every
-    /// strategy runs from the same belief and random stream, so leaving one
-    /// out changes no other's result.
+    /// `regrasp-tr`), in the report's order; each once, at least one.
+    /// Missing: all of them. Every strategy runs from the same belief and
+    /// random stream, so leaving one out changes no other's result.
     #[serde(default = "all_strategies")]
     pub strategies: Vec<Strategy>,
     /// Re-capture the scene after each withdrawal and move the belief by

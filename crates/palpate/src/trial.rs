@@ -477,8 +477,6 @@ struct StrategyRun<'a> {
     next_start: Vec<Real>,
     /// The goal (object pose) of the last executed reach.
     last_goal: Option<Pose>,
-    /// The touch risk the last plan was made with ([`Strategy::ReGraspTouchRisk`]).
-    last_touch_risk: Option<TouchRisk>,
     /// Under `retarget`, after a failed grasp: the withdrawal to the start
     /// not yet made, made by the next iteration unless it re-targets.
     deferred: Option<DeferredWithdrawal>,
@@ -552,7 +550,6 @@ fn run_strategy_traced(
         touched: false,
         next_start: world.start().to_vec(),
         last_goal: None,
-        last_touch_risk: None,
         deferred: None,
         tracker,
         tracer,
@@ -612,17 +609,13 @@ impl<'a> StrategyRun<'a> {
             return Ok(Next::End(StrategyEnd::NoPlan));
         };
         let duration_secs = plan.trajectory.duration_secs();
-        let touch_rise = self.last_touch_risk.as_ref().map(|risk| {
-            self.planner
-                .touch_rise(&plan.path, risk, TOUCH_RISE_SAMPLES)
-        });
         let record_plan = |rec: &mut IterationRecord, approach: &ExecutionReport| {
             rec.plan = Some(PlanRecord {
                 path_length_rad: path_length(&plan.path),
                 duration_secs,
                 executed_secs: approach.stopped_at_secs,
                 deadline_fired: plan.stats.deadline_fired,
-                touch_rise,
+                touch_rise: plan.stats.touch_rise,
             });
             rec.scoring.false_contact = approach.false_contact;
             rec.scoring.missed_chains = chain_names(world.parts(), &approach.missed_chains);
@@ -834,7 +827,6 @@ impl<'a> StrategyRun<'a> {
     ) -> Result<Option<Box<ReachPlan>>, Failure> {
         let world = self.world;
         let touch_risk = self.touch_risk()?;
-        self.last_touch_risk.clone_from(&touch_risk);
         let query = ReachQuery {
             information_gain: (self.strategy == Strategy::ReGraspIg).then(|| InformationGain {
                 contact_model: world.contact_model().clone(),
@@ -1238,10 +1230,6 @@ const TRACK_STREAM: u64 = 0x7AC4;
 /// The stream of a strategy's seed the testbed's sensing faults are drawn
 /// from (docs/faults.md): apart from every draw the strategy makes itself.
 const FAULT_STREAM: u64 = 0xFA17;
-
-/// States along a [`Strategy::ReGraspTouchRisk`] plan at which its
-/// recorded touch rise is read (`PlanRecord::touch_rise`).
-const TOUCH_RISE_SAMPLES: usize = 100;
 
 /// Goals [`Strategy::ReGraspCapture`] ranks by their grasp: the
 /// hypotheses, then draws from the belief.

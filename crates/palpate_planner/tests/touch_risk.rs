@@ -11,7 +11,7 @@ use palpate_geometry::rng::seeded_rng;
 use palpate_planner::ValidityChecker;
 use palpate_planner::reach::{
     Collision, PlannerParams, ReachError, ReachPlan, ReachPlanner, ReachQuery, RobotGeometry,
-    TouchRisk, TouchRiskTerm, TouchScratch,
+    TOUCH_RISE_SAMPLES, TouchRisk, TouchRiskTerm, TouchScratch,
 };
 use std::sync::OnceLock;
 
@@ -56,11 +56,8 @@ fn the_touched_fraction_agrees_with_the_exact_check_at_the_pregrasp() {
         checker.first_collision(&goal, &mut scratch)
     };
     let fraction = |hypotheses: Vec<Pose>| {
-        TouchRiskTerm::new(&geometry, risk(hypotheses, 1.0)).touched_fraction(
-            &geometry,
-            &fk,
-            &mut TouchScratch::default(),
-        )
+        TouchRiskTerm::new(&geometry, risk(hypotheses, 1.0))
+            .touched_fraction(&fk, &mut TouchScratch::default())
     };
     assert_eq!(exact(p1), None);
     assert_eq!(fraction(vec![p1]), 0.0);
@@ -108,6 +105,12 @@ fn pricing_the_touch_risk_rises_less_into_the_hypotheses() {
                 .iter()
                 .all(|q| checker.is_valid(q, &mut scratch))
         );
+        // The plan reports the rise it predicts; a plain plan has none.
+        assert_eq!(
+            priced.stats.touch_rise,
+            Some(priced_planner.touch_rise(&priced.path, &against, TOUCH_RISE_SAMPLES))
+        );
+        assert_eq!(plain.stats.touch_rise, None);
         plain_rise += priced_planner.touch_rise(&plain.path, &against, 200);
         priced_rise += priced_planner.touch_rise(&priced.path, &against, 200);
     }

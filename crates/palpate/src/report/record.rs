@@ -273,7 +273,7 @@ pub struct PlanRecord {
     /// `regrasp-tr`: the rise of the touched fraction along the planned
     /// path against the hypotheses it was planned with (the probability
     /// the plan predicts of touching the object on the way, read at 100
-    /// states; `palpate_planner::reach::ReachPlanner::touch_rise`); absent
+    /// states; `palpate_planner::reach::ReachStats::touch_rise`); absent
     /// for the other strategies.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub touch_rise: Option<f64>,

@@ -242,7 +242,7 @@ impl ReachObjective {
     /// touch-risk term).
     fn touched_fraction(&self, scratch: &mut CostScratch) -> Real {
         self.touch_risk.as_ref().map_or(0.0, |term| {
-            term.touched_fraction(&self.geometry, &scratch.fk, &mut scratch.touch)
+            term.touched_fraction(&scratch.fk, &mut scratch.touch)
         })
     }
 

@@ -146,7 +146,14 @@ pub struct ReachStats {
     /// passes short (a pass stopped, or the remaining ones skipped): the plan
     /// is still valid, but which path it holds depends on the machine.
     pub deadline_fired: bool,
+    /// With a touch risk: the rise of its touched fraction along the plan's
+    /// path, read at [`TOUCH_RISE_SAMPLES`] states (the probability the plan
+    /// predicts of touching the object on the way; [`ReachPlanner::touch_rise`]).
+    pub touch_rise: Option<Real>,
 }
+
+/// States along a plan's path at which [`ReachStats::touch_rise`] is read.
+pub const TOUCH_RISE_SAMPLES: usize = 100;
 
 /// A planned reach.
 #[derive(Debug, Clone, PartialEq)]
@@ -313,7 +320,15 @@ impl ReachPlanner {
     /// `kappa`.
     #[must_use]
     pub fn touch_rise(&self, path: &[Vec<Real>], risk: &TouchRisk, samples: usize) -> Real {
-        let term = TouchRiskTerm::new(&self.geometry, risk.clone());
+        self.rise_along(
+            &TouchRiskTerm::new(&self.geometry, risk.clone()),
+            path,
+            samples,
+        )
+    }
+
+    /// [`Self::touch_rise`] for a term already made for this robot.
+    fn rise_along(&self, term: &TouchRiskTerm, path: &[Vec<Real>], samples: usize) -> Real {
         let mut fk = self.geometry.model.new_scratch();
         let mut scratch = TouchScratch::default();
         let touched: Vec<Real> = resample(path, samples)
@@ -322,7 +337,7 @@ impl ReachPlanner {
                 if self.geometry.model.forward_kinematics(q, &mut fk).is_err() {
                     return 0.0;
                 }
-                term.touched_fraction(&self.geometry, &fk, &mut scratch)
+                term.touched_fraction(&fk, &mut scratch)
             })
             .collect();
         touched.windows(2).map(|w| (w[1] - w[0]).max(0.0)).sum()
@@ -375,6 +390,10 @@ impl ReachPlanner {
         } else {
             GoalTerm::Se3
         };
+        let touch_term = query
+            .touch_risk
+            .clone()
+            .map(|risk| Arc::new(TouchRiskTerm::new(&self.geometry, risk)));
         let objective = ReachObjective::new(
             self.geometry.clone(),
             self.params.clone(),
@@ -382,12 +401,7 @@ impl ReachPlanner {
             goal_term,
             information,
         )
-        .with_touch_risk(
-            query
-                .touch_risk
-                .clone()
-                .map(|risk| Arc::new(TouchRiskTerm::new(&self.geometry, risk))),
-        );
+        .with_touch_risk(touch_term.clone());
         let phase = Instant::now();
         let global_path = match self.global_path(
             &query.start,
@@ -431,6 +445,9 @@ impl ReachPlanner {
         );
         stats.costs[2] = cost;
         stats.phase_secs[3] = phase.elapsed().as_secs_f64();
+        stats.touch_rise = touch_term
+            .as_deref()
+            .map(|term| self.rise_along(term, &path, TOUCH_RISE_SAMPLES));
 
         // 5. Timing.
         let trajectory = time_parameterise(

@@ -23,7 +23,7 @@
 use palpate_geometry::convert::point_from_glam;
 use palpate_geometry::math::{Point3, Pose, Real, Vector3};
 use palpate_geometry::object_model::ObjectModel;
-use palpate_kinematics::FkScratch;
+use palpate_kinematics::{FkScratch, LinkId};
 use parry3d_f64::shape::SharedShape;
 use std::sync::Arc;
 
@@ -147,10 +147,12 @@ fn grid_cover(
     cover
 }
 
-/// One primitive's cover and the ball enclosing it (for a cheap rejection).
+/// One primitive's link and frame, its cover and the ball enclosing it
+/// (for a cheap rejection).
 #[derive(Debug, Clone)]
 struct CoveredShape {
-    shape: usize,
+    link: LinkId,
+    link_from_shape: Pose,
     balls: Vec<CoverSphere>,
     enclosing_radius: Real,
 }
@@ -169,8 +171,8 @@ pub struct TouchRiskTerm {
 }
 
 /// Per-thread scratch of [`TouchRiskTerm::touched_fraction`]: the world
-/// poses of the primitives near the hypotheses, with their index in
-/// `TouchRiskTerm::covered`.
+/// poses of the primitives near the hypotheses, with their index in the
+/// term's covered primitives.
 #[derive(Debug, Clone, Default)]
 pub struct TouchScratch {
     shapes: Vec<(Pose, usize)>,
@@ -200,15 +202,15 @@ impl TouchRiskTerm {
         let covered = geometry
             .shapes
             .iter()
-            .enumerate()
-            .map(|(shape, s)| {
+            .map(|s| {
                 let balls = sphere_cover(&s.shape, s.radius);
                 let enclosing_radius = balls
                     .iter()
                     .map(|b| b.centre.coords.norm() + b.radius)
                     .fold(0.0, Real::max);
                 CoveredShape {
-                    shape,
+                    link: s.link,
+                    link_from_shape: s.link_from_shape,
                     balls,
                     enclosing_radius,
                 }
@@ -229,21 +231,15 @@ impl TouchRiskTerm {
         self.risk.metres_per_touch
     }
 
-    /// `T(x)` for the configuration whose forward kinematics `fk` holds,
-    /// with `geometry` the robot the term was made for.
-    pub fn touched_fraction(
-        &self,
-        geometry: &RobotGeometry,
-        fk: &FkScratch,
-        scratch: &mut TouchScratch,
-    ) -> Real {
+    /// `T(x)` for the configuration whose forward kinematics `fk` holds (of
+    /// the robot the term was made for).
+    pub fn touched_fraction(&self, fk: &FkScratch, scratch: &mut TouchScratch) -> Real {
         if self.hypotheses.is_empty() {
             return 0.0;
         }
         scratch.shapes.clear();
         for (k, c) in self.covered.iter().enumerate() {
-            let s = &geometry.shapes[c.shape];
-            let world_from_shape = fk.world_from_link(s.link) * s.link_from_shape;
+            let world_from_shape = fk.world_from_link(c.link) * c.link_from_shape;
             let origin = Point3::from(world_from_shape.translation.vector);
             if (origin - self.cloud_centre).norm() <= self.cloud_radius + c.enclosing_radius {
                 scratch.shapes.push((world_from_shape, k));
