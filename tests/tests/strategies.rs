@@ -202,11 +202,13 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     let again = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(again.without_timings(), record.clone().without_timings());
 
-    // A scenario naming one strategy runs that one alone, and its record is
-    // the one it has among all: every strategy starts from the same belief
-    // and random stream.
+    // A scenario naming strategies without ReGrasp runs each alone, and its
+    // record is the one it has among all: every strategy starts from the
+    // same belief and random stream. Among all, the single attempt's record
+    // was taken from ReGrasp's run; alone, single runs on its own testbed,
+    // and the two agree (end, quality and simulated time included).
     let mut scenario = world.scenario().clone();
-    scenario.strategies = vec![Strategy::ReGraspExpected];
+    scenario.strategies = vec![Strategy::Single, Strategy::ReGraspExpected];
     let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
     let alone = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
     let names: Vec<&str> = alone
@@ -214,12 +216,16 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
         .iter()
         .map(|s| s.strategy.as_str())
         .collect();
-    assert_eq!(names, ["regrasp-es"]);
+    assert_eq!(names, ["single", "regrasp-es"]);
     let among_all = record.without_timings();
-    assert_eq!(
-        alone.without_timings().strategies[0],
-        *among_all.strategy("regrasp-es").expect("ran")
-    );
+    let alone = alone.without_timings();
+    for (i, name) in ["single", "regrasp-es"].iter().enumerate() {
+        assert_eq!(
+            alone.strategies[i],
+            *among_all.strategy(name).expect("ran"),
+            "{name}"
+        );
+    }
 }
 
 /// An iteration with its wall-clock times zeroed.

@@ -321,15 +321,20 @@ pub fn run_trial_traced(
             .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))))
     });
     let mut trace = traced.then(|| TrialTrace::new(world, index + 1, seed));
-    let (mut record, belief, truth, tracker) = match setup {
-        Ok((setup, belief, truth, cloud, tracker)) => {
+    let (mut record, prepared) = match setup {
+        Ok(prepared) => {
             if let Some(trace) = &mut trace {
-                trace.cloud = cloud.points.iter().map(|p| p.coords.into()).collect();
+                trace.cloud = prepared
+                    .cloud
+                    .points
+                    .iter()
+                    .map(|p| p.coords.into())
+                    .collect();
                 trace.scoring = Some(TraceScoring {
-                    true_pose: TracePose::of(&truth),
+                    true_pose: TracePose::of(&prepared.truth),
                 });
             }
-            (record(setup, setup_secs), belief, truth, tracker)
+            (record(prepared.setup.clone(), setup_secs), prepared)
         }
         Err(f) => {
             for &strategy in &scenario.strategies {
@@ -341,36 +346,38 @@ pub fn run_trial_traced(
 
     // Every strategy starts from the same belief and the same random stream,
     // so the single attempt is exactly ReGrasp's first iteration and the
-    // re-planning strategies differ only by how they plan.
-    let strategy_seed = derive_seed(trial_seed, 1);
+    // re-planning strategies differ only by how they plan. When both run,
+    // ReGrasp's run gives the single attempt's record and trace too: the
+    // same values, one run fewer.
+    let start = StrategyStart {
+        belief: prepared.belief,
+        mode: Some(prepared.mode),
+        seed: derive_seed(trial_seed, 1),
+        truth: prepared.truth,
+        tracker: prepared.tracker,
+    };
+    let traced = trace.is_some();
+    let shares_single = scenario.strategies.contains(&Strategy::Single)
+        && scenario.strategies.contains(&Strategy::ReGrasp);
+    let mut regrasp_run: Option<StrategyResult> = None;
+    let mut single_run: Option<StrategyResult> = None;
     for &strategy in &scenario.strategies {
-        let tracer = trace
-            .is_some()
-            .then(|| StrategyTracer::new(world, strategy.name()));
-        let (run, strategy_trace) = catch_unwind(AssertUnwindSafe(|| {
-            run_strategy_traced(
-                world,
-                belief.clone(),
-                strategy,
-                strategy_seed,
-                &truth,
-                tracker.clone(),
-                tracer,
-            )
-        }))
-        .unwrap_or_else(|p| {
-            let record = StrategyRecord {
-                strategy: strategy.name().into(),
-                end: StrategyEnd::Failed,
-                success: false,
-                quality: 0.0,
-                simulated_secs: 0.0,
-                iterations: vec![failed_iteration(failure(TrialStep::Internal)(
-                    panic_detail(p.as_ref()),
-                ))],
-            };
-            (record, None)
-        });
+        let shared = shares_single && matches!(strategy, Strategy::Single | Strategy::ReGrasp);
+        if shared && regrasp_run.is_none() && single_run.is_none() {
+            let run = run_caught(world, &start, Strategy::ReGrasp, traced, true);
+            single_run = run.single_from_first();
+            regrasp_run = Some(run);
+        }
+        let taken = match strategy {
+            Strategy::Single if shared => single_run.take(),
+            Strategy::ReGrasp if shared => regrasp_run.take(),
+            _ => None,
+        };
+        let StrategyResult {
+            record: run,
+            trace: strategy_trace,
+            ..
+        } = taken.unwrap_or_else(|| run_caught(world, &start, strategy, traced, false));
         if let Some(trace) = &mut trace {
             trace
                 .strategies
@@ -385,14 +392,130 @@ pub fn run_trial_traced(
     Ok((record, trace))
 }
 
-/// The capture and fit every strategy shares; returns the setup record, the
-/// belief, the true pose (for scoring), the cloud (for the trace) and, when
-/// the scenario tracks the object, the tracker every strategy starts from.
-fn setup(
+/// What every strategy of a trial starts from.
+struct StrategyStart {
+    belief: Belief,
+    /// The belief's density maximum, when known.
+    mode: Option<Pose>,
+    /// The seed of every strategy's random stream.
+    seed: u64,
+    truth: Pose,
+    tracker: Option<ObjectTracker>,
+}
+
+/// A strategy's record and trace (when traced).
+struct StrategyResult {
+    record: StrategyRecord,
+    trace: Option<StrategyTrace>,
+    /// Where the run stood after its first iteration, when asked to keep it.
+    first: Option<FirstIteration>,
+}
+
+/// How a run would have ended had it stopped after its first iteration.
+#[derive(Debug, Clone, Copy)]
+struct FirstIteration {
+    end: StrategyEnd,
+    quality: Real,
+    simulated_secs: Real,
+}
+
+impl StrategyResult {
+    /// The single attempt's result, from a ReGrasp run that kept its first
+    /// iteration: that iteration, and the end, quality and simulated time
+    /// the run had after it. `None` when the run did not keep them (a panic
+    /// ended it).
+    fn single_from_first(&self) -> Option<Self> {
+        let first = self.first?;
+        let end = first.end;
+        let record = StrategyRecord {
+            strategy: Strategy::Single.name().into(),
+            end,
+            success: end == StrategyEnd::Grasped,
+            quality: first.quality,
+            simulated_secs: first.simulated_secs,
+            iterations: self
+                .record
+                .iterations
+                .first()
+                .cloned()
+                .into_iter()
+                .collect(),
+        };
+        let trace = self.trace.as_ref().map(|t| StrategyTrace {
+            strategy: record.strategy.clone(),
+            iterations: t.iterations.iter().take(1).cloned().collect(),
+        });
+        Some(Self {
+            record,
+            trace,
+            first: None,
+        })
+    }
+}
+
+/// [`run_strategy_traced`] from `start`, a panic caught into a failed
+/// record; with `keep_first`, where the run stood after its first iteration.
+fn run_caught(
     world: &World,
-    index: usize,
-    trial_seed: u64,
-) -> Result<(Setup, Belief, Pose, PointCloud, Option<ObjectTracker>), Failure> {
+    start: &StrategyStart,
+    strategy: Strategy,
+    traced: bool,
+    keep_first: bool,
+) -> StrategyResult {
+    let tracer = traced.then(|| StrategyTracer::new(world, strategy.name()));
+    let (record, trace, first) = catch_unwind(AssertUnwindSafe(|| {
+        run_strategy_traced(
+            world,
+            StrategyStart {
+                belief: start.belief.clone(),
+                tracker: start.tracker.clone(),
+                ..*start
+            },
+            strategy,
+            tracer,
+            keep_first,
+        )
+    }))
+    .unwrap_or_else(|p| {
+        let record = StrategyRecord {
+            strategy: strategy.name().into(),
+            end: StrategyEnd::Failed,
+            success: false,
+            quality: 0.0,
+            simulated_secs: 0.0,
+            iterations: vec![failed_iteration(failure(TrialStep::Internal)(
+                panic_detail(p.as_ref()),
+            ))],
+        };
+        (record, None, None)
+    });
+    StrategyResult {
+        record,
+        trace,
+        first,
+    }
+}
+
+/// What the setup gives every strategy of a trial.
+struct Prepared {
+    /// The setup's record.
+    setup: Setup,
+    /// The initial belief.
+    belief: Belief,
+    /// Its density maximum, `p1` of every strategy's first iteration
+    /// (computed once: the mean shift over every particle is not cheap).
+    mode: Pose,
+    /// The true pose, for scoring.
+    truth: Pose,
+    /// The cloud, for the trace.
+    cloud: PointCloud,
+    /// When the scenario tracks the object, the tracker every strategy
+    /// starts from.
+    tracker: Option<ObjectTracker>,
+}
+
+/// The capture and fit every strategy shares.
+fn setup(world: &World, index: usize, trial_seed: u64) -> Result<Prepared, Failure> {
     let scenario = world.scenario();
     let mut rng = seeded_rng(derive_seed(trial_seed, 0));
     let testbed = world
@@ -424,7 +547,14 @@ fn setup(
     } else {
         None
     };
-    Ok((setup, belief, truth, cloud, tracker))
+    Ok(Prepared {
+        setup,
+        belief,
+        mode: p1,
+        truth,
+        cloud,
+        tracker,
+    })
 }
 
 /// What `work` returns and its wall-clock seconds (the records' timings).
@@ -469,6 +599,9 @@ struct StrategyRun<'a> {
     planner: ReachPlanner,
     rng: SeededRng,
     truth: Pose,
+    /// The density maximum of `belief` while it is the trial's initial
+    /// belief (taken by the first iteration).
+    known_mode: Option<Pose>,
     quality: Real,
     /// The belief has been updated with a tactile observation.
     touched: bool,
@@ -496,19 +629,37 @@ pub fn run_strategy(
     seed: u64,
     truth: &Pose,
 ) -> StrategyRecord {
-    run_strategy_traced(world, belief, strategy, seed, truth, None, None).0
+    let start = StrategyStart {
+        belief,
+        mode: None,
+        seed,
+        truth: *truth,
+        tracker: None,
+    };
+    run_strategy_traced(world, start, strategy, None, false).0
 }
 
-/// [`run_strategy`], recording the run with `tracer` when given.
+/// [`run_strategy`] from `start`, recording the run with `tracer` when
+/// given; with `keep_first`, also where the run stood after its first
+/// iteration (what the single attempt would have ended with).
 fn run_strategy_traced(
     world: &World,
-    belief: Belief,
+    start: StrategyStart,
     strategy: Strategy,
-    seed: u64,
-    truth: &Pose,
-    tracker: Option<ObjectTracker>,
     tracer: Option<StrategyTracer>,
-) -> (StrategyRecord, Option<StrategyTrace>) {
+    keep_first: bool,
+) -> (
+    StrategyRecord,
+    Option<StrategyTrace>,
+    Option<FirstIteration>,
+) {
+    let StrategyStart {
+        belief,
+        mode,
+        seed,
+        truth,
+        tracker,
+    } = start;
     let mut record = StrategyRecord {
         strategy: strategy.name().into(),
         end: StrategyEnd::OutOfIterations,
@@ -532,7 +683,7 @@ fn run_strategy_traced(
         Err(f) => {
             record.end = StrategyEnd::Failed;
             record.iterations.push(failed_iteration(f));
-            return (record, tracer.map(StrategyTracer::finish));
+            return (record, tracer.map(StrategyTracer::finish), None);
         }
     };
     testbed.seed_faults(derive_seed(seed, FAULT_STREAM));
@@ -545,7 +696,8 @@ fn run_strategy_traced(
         testbed,
         planner,
         rng: seeded_rng(seed),
-        truth: *truth,
+        truth,
+        known_mode: mode,
         quality: 0.0,
         touched: false,
         next_start: world.start().to_vec(),
@@ -558,6 +710,7 @@ fn run_strategy_traced(
         Strategy::Single => 1,
         _ => scenario.max_iterations,
     };
+    let mut first = None;
     while record.iterations.len() < max_iterations {
         // Overwritten by `iterate` or by its failure below.
         let mut iteration = failed_iteration(failure(TrialStep::Internal)("unfinished".into()));
@@ -575,7 +728,18 @@ fn run_strategy_traced(
             tracer.end(&run.belief, &iteration);
         }
         record.iterations.push(iteration);
-        if let Next::End(end) = next {
+        let ended = match next {
+            Next::End(end) => Some(end),
+            Next::Replan => None,
+        };
+        if keep_first && record.iterations.len() == 1 {
+            first = Some(FirstIteration {
+                end: ended.unwrap_or(StrategyEnd::OutOfIterations),
+                quality: run.quality,
+                simulated_secs: run.testbed.time_secs() - clock_started,
+            });
+        }
+        if let Some(end) = ended {
             record.end = end;
             break;
         }
@@ -583,7 +747,7 @@ fn run_strategy_traced(
     record.success = record.end == StrategyEnd::Grasped;
     record.quality = run.quality;
     record.simulated_secs = run.testbed.time_secs() - clock_started;
-    (record, run.tracer.map(StrategyTracer::finish))
+    (record, run.tracer.map(StrategyTracer::finish), first)
 }
 
 impl<'a> StrategyRun<'a> {
@@ -592,9 +756,11 @@ impl<'a> StrategyRun<'a> {
     fn iterate(&mut self, rec: &mut IterationRecord) -> Result<Next, Failure> {
         let world = self.world;
         let scenario = world.scenario();
-        let hypotheses =
-            self.belief
-                .hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut self.rng);
+        let k = scenario.belief.hypotheses;
+        let hypotheses = match self.known_mode.take() {
+            Some(p1) => self.belief.hypotheses_after(p1, k, &mut self.rng),
+            None => self.belief.hypotheses(k, &scenario.belief, &mut self.rng),
+        };
         if let Some(tracer) = &mut self.tracer {
             tracer.begin(&self.belief, &hypotheses);
         }

@@ -121,8 +121,20 @@ impl Belief {
         if k == 0 {
             return Vec::new();
         }
+        self.hypotheses_after(self.density_maximum(params), k, rng)
+    }
+
+    /// [`Belief::hypotheses`] with `p1` given: `p1` (which should be this
+    /// belief's [`Belief::density_maximum`], computed once by a caller that
+    /// needs it several times), then `p2..pk` drawn by weight from the same
+    /// random stream as `hypotheses` draws them. Returns `k` poses (none for
+    /// `k = 0`).
+    pub fn hypotheses_after<R: Rng + ?Sized>(&self, p1: Pose, k: usize, rng: &mut R) -> Vec<Pose> {
+        if k == 0 {
+            return Vec::new();
+        }
         let mut out = Vec::with_capacity(k);
-        out.push(self.density_maximum(params));
+        out.push(p1);
         let mut cumulative = Vec::with_capacity(self.len());
         let mut total = 0.0;
         for w in self.normalized_weights() {
@@ -182,5 +194,21 @@ mod tests {
         }
         let again = belief.hypotheses(5, &BeliefParams::default(), &mut seeded_rng(1));
         assert_eq!(hyps, again);
+    }
+
+    #[test]
+    fn hypotheses_after_the_mode_equal_hypotheses() {
+        let (belief, _, _) = bimodal();
+        let params = BeliefParams::default();
+        let p1 = belief.density_maximum(&params);
+        for k in [0, 1, 5] {
+            let (mut a, mut b) = (seeded_rng(7), seeded_rng(7));
+            assert_eq!(
+                belief.hypotheses(k, &params, &mut a),
+                belief.hypotheses_after(p1, k, &mut b)
+            );
+            // The streams are left in the same state too.
+            assert_eq!(a.random::<u64>(), b.random::<u64>());
+        }
     }
 }

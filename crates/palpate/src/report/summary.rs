@@ -161,13 +161,20 @@ pub struct PhaseSecs {
 }
 
 impl PhaseSecs {
-    /// The totals of `trials`.
+    /// The totals of `trials`. A trial that ran ReGrasp gave the single
+    /// attempt ReGrasp's first iteration (`palpate::trial`): its times are
+    /// counted once, under ReGrasp.
     #[must_use]
     pub fn of(trials: &[TrialRecord]) -> Self {
         let mut total = Self::default();
         for t in trials {
             total.setup += t.setup_secs;
-            for i in t.strategies.iter().flat_map(|s| &s.iterations) {
+            let shared = t.strategy("regrasp").is_some();
+            let counted = t
+                .strategies
+                .iter()
+                .filter(|s| !(shared && s.strategy == "single"));
+            for i in counted.flat_map(|s| &s.iterations) {
                 total.plan += i.plan_secs;
                 total.execute += i.timing.execute_secs;
                 total.update += i.timing.update_secs;

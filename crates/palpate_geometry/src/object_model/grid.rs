@@ -263,9 +263,18 @@ impl SdfGrid {
     fn corners(&self, base: usize) -> [Real; 8] {
         let sy = self.dims[0];
         let sz = self.dims[0] * self.dims[1];
-        // One slice so the compiler checks the bound once.
-        let cell = &self.values[base..=base + sz + sy + 1];
-        [0, 1, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1].map(|o| Real::from(cell[o]))
+        // The cell's four x-edges, each a pair of adjacent values: four
+        // bound checks, and plain loads the compiler inlines (an array
+        // `map` over eight offsets was left as a call in the hot loops).
+        let edge = |start: usize| -> [Real; 2] {
+            let pair = &self.values[start..start + 2];
+            [Real::from(pair[0]), Real::from(pair[1])]
+        };
+        let [a, b] = edge(base);
+        let [c, d] = edge(base + sy);
+        let [e, f] = edge(base + sz);
+        let [g, h] = edge(base + sz + sy);
+        [a, b, c, d, e, f, g, h]
     }
 
     /// Trilinear signed distance, or `None` outside the grid.
