@@ -357,6 +357,25 @@ impl ReachPlanner {
         environment: &Environment,
         rng: &mut SeededRng,
     ) -> Result<ReachOutcome, ReachError> {
+        // A plan starts hundreds of small parallel tasks (each expansion's
+        // edge costs, each batch of checks). From a thread outside rayon's
+        // pool every one of them is handed to the pool and waited for, a
+        // pair of context switches each; from inside the pool it is pushed
+        // on the thread's own queue. So a caller outside the pool (a
+        // program's main thread) enters it once, for the whole plan.
+        if rayon::current_thread_index().is_none() {
+            return rayon::scope(|_| self.plan_in_pool(query, environment, rng));
+        }
+        self.plan_in_pool(query, environment, rng)
+    }
+
+    /// [`Self::plan`], on a thread of rayon's pool.
+    fn plan_in_pool(
+        &mut self,
+        query: &ReachQuery,
+        environment: &Environment,
+        rng: &mut SeededRng,
+    ) -> Result<ReachOutcome, ReachError> {
         let started = Instant::now();
         // Budgets bound the work deterministically; the deadline is only a
         // safety net against pathological inputs, reported when it fires.
