@@ -22,7 +22,9 @@
 //!   touch) starts from the same roadmap. [`Prm::set_validity_checker`]
 //!   swaps the environment (e.g. the object moved to a new most-likely pose):
 //!   the samples stay, their validity is re-checked, the motion cache is
-//!   dropped.
+//!   dropped. Each node expanded since keeps the list of its nearest
+//!   samples, valid or not, so that later searches under other checkers
+//!   read its neighbours from the list instead of the kd-tree.
 //!
 //! Determinism: samples are drawn from the caller's generator in sequence,
 //! and every parallel task is a pure function of its inputs whose results are
@@ -103,6 +105,21 @@ pub struct Prm<S, V, M, O> {
     /// The valid samples in a kd-tree, when the space is Euclidean (rebuilt
     /// whenever the samples or their validity change).
     index: Option<KdTree>,
+    /// Every sample in a kd-tree, when the space is Euclidean (rebuilt when
+    /// samples are added, kept when the validity changes).
+    all_index: Option<KdTree>,
+    /// Per expanded sample node: its [`NEARBY_PER_NEIGHBOUR`] x k nearest
+    /// samples, valid or not, in (distance, id) order, and whether they are
+    /// every sample within reach. Its k nearest valid samples under any
+    /// checker are the first k valid of them (when there are k), so a
+    /// re-plan against a new environment (`set_validity_checker`) reads its
+    /// neighbours from here instead of searching the tree. Cleared when
+    /// samples are added. Kept only once the checker has been replaced:
+    /// a roadmap searched under one checker alone (a local pass) gains
+    /// nothing from lists twice as long as it needs.
+    nearby: HashMap<usize, (Vec<usize>, bool)>,
+    /// The checker has been replaced since the samples were drawn.
+    rechecked: bool,
     query: Option<[Vec<f64>; 2]>,
     /// k-nearest lists of expanded nodes (cleared when the roadmap grows).
     neighbours: HashMap<usize, Vec<usize>>,
@@ -133,6 +150,9 @@ where
             samples: Vec::new(),
             valid: Vec::new(),
             index: None,
+            all_index: None,
+            nearby: HashMap::new(),
+            rechecked: false,
             query: None,
             neighbours: HashMap::new(),
             reverse: HashMap::new(),
@@ -209,6 +229,7 @@ where
     /// are dropped.
     pub fn set_validity_checker(&mut self, checker: V) {
         self.checker = checker;
+        self.rechecked = true;
         self.clear_query();
         self.motions.clear();
         self.valid = self.check_states(&self.samples);
@@ -231,6 +252,21 @@ where
         });
     }
 
+    /// Rebuilds the kd-tree of every sample and forgets the nearby lists
+    /// (Euclidean spaces only).
+    fn rebuild_all_index(&mut self) {
+        self.nearby.clear();
+        self.all_index = self.space.is_euclidean().then(|| {
+            KdTree::new(
+                self.space.dimension(),
+                self.samples
+                    .iter()
+                    .enumerate()
+                    .map(|(i, state)| (i + FIRST_SAMPLE, state.as_slice())),
+            )
+        });
+    }
+
     /// Draws `count` more samples from the space and checks their validity in
     /// parallel. Invalid samples are kept (they are re-checked when the
     /// environment changes) but never connected.
@@ -248,6 +284,7 @@ where
         self.samples.extend(fresh);
         self.valid.extend(valid);
         self.rebuild_index();
+        self.rebuild_all_index();
         self.neighbours.clear();
         self.link_query();
     }
@@ -260,6 +297,7 @@ where
         self.samples.extend(states);
         self.valid.extend(valid);
         self.rebuild_index();
+        self.rebuild_all_index();
         self.neighbours.clear();
         self.link_query();
     }
@@ -296,7 +334,7 @@ where
     /// The `k` nearest valid nodes to `state` (query nodes included), within
     /// the maximum edge distance, ties broken by id. The kd-tree, when the
     /// space has one, gives the same nodes in the same order as the scan.
-    fn nearest(&self, state: &[f64], exclude: usize) -> Vec<usize> {
+    fn nearest(&mut self, state: &[f64], exclude: usize) -> Vec<usize> {
         let query_ids = if self.query.is_some() {
             START..FIRST_SAMPLE
         } else {
@@ -309,7 +347,22 @@ where
             .map(|id| (self.space.distance(state, self.state(id)), id))
             .filter(|&(d, _)| d <= max_distance)
             .collect();
-        if let Some(index) = &self.index {
+        // A sample node's neighbours come from its nearby list when it has
+        // k valid samples (or every sample within reach); the query nodes'
+        // states change with each query, so they always search.
+        let from_nearby = if self.rechecked && exclude >= FIRST_SAMPLE {
+            self.nearby_valid(exclude, state, k)
+        } else {
+            None
+        };
+        if let Some(valid) = from_nearby {
+            let space = &self.space;
+            candidates.extend(
+                valid
+                    .into_iter()
+                    .map(|id| (space.distance(state, self.state(id)), id)),
+            );
+        } else if let Some(index) = &self.index {
             let distance = |a: &[f64], b: &[f64]| self.space.distance(a, b);
             index.nearest(state, k, max_distance, exclude, distance, &mut candidates);
         } else {
@@ -337,6 +390,37 @@ where
         candidates.into_iter().map(|(_, id)| id).collect()
     }
 
+    /// The first `k` valid samples of sample node `node`'s nearby list
+    /// (made on first use), or `None` when the list holds fewer and is not
+    /// every sample within reach (or the space has no kd-tree).
+    fn nearby_valid(&mut self, node: usize, state: &[f64], k: usize) -> Option<Vec<usize>> {
+        if !self.nearby.contains_key(&node) {
+            let index = self.all_index.as_ref()?;
+            let wanted = k.saturating_mul(NEARBY_PER_NEIGHBOUR);
+            let mut found = Vec::with_capacity(wanted);
+            let space = &self.space;
+            index.nearest(
+                state,
+                wanted,
+                self.params.max_edge_distance,
+                node,
+                |a, b| space.distance(a, b),
+                &mut found,
+            );
+            let complete = found.len() < wanted;
+            let ids = found.into_iter().map(|(_, id)| id).collect();
+            self.nearby.insert(node, (ids, complete));
+        }
+        let (ids, complete) = &self.nearby[&node];
+        let valid: Vec<usize> = ids
+            .iter()
+            .copied()
+            .filter(|&id| self.valid[id - FIRST_SAMPLE])
+            .take(k)
+            .collect();
+        (valid.len() == k || *complete).then_some(valid)
+    }
+
     /// Records, for the query nodes, which roadmap nodes they would connect
     /// to, so that those nodes offer the query node as a successor too.
     fn link_query(&mut self) {
@@ -345,7 +429,8 @@ where
             return;
         }
         for q in [START, GOAL] {
-            for id in self.nearest(self.state(q), q) {
+            let state = self.state(q).to_vec();
+            for id in self.nearest(&state, q) {
                 self.reverse.entry(id).or_default().push(q);
             }
         }
@@ -356,7 +441,8 @@ where
     /// to be invalid are left out. Also records the heuristic of each.
     fn expand(&mut self, node: usize, heuristics: &mut HashMap<usize, f64>) -> Vec<(usize, f64)> {
         if !self.neighbours.contains_key(&node) {
-            let mut list = self.nearest(self.state(node), node);
+            let state = self.state(node).to_vec();
+            let mut list = self.nearest(&state, node);
             if let Some(extra) = self.reverse.get(&node) {
                 list.extend(extra.iter().copied().filter(|&q| q != node));
             }
@@ -458,6 +544,11 @@ where
                 .is_valid(state, &mut self.checker.new_scratch())
     }
 }
+
+/// A nearby list holds this many times `k` samples: enough that `k` of
+/// them are valid unless most of a node's surroundings collide (then the
+/// tree of valid samples is searched).
+const NEARBY_PER_NEIGHBOUR: usize = 2;
 
 /// The cache key of the motion between nodes `a` and `b`, either way.
 fn motion_key(a: usize, b: usize) -> (usize, usize) {

@@ -329,3 +329,42 @@ fn roadmap_is_reused_across_queries() {
     assert_eq!(prm.cached_motions(), 0);
     assert!(prm.valid_len() < samples);
 }
+
+/// After a new checker, a node's neighbours come from the lists of nearby
+/// samples it kept (`Prm::set_validity_checker`); the search must be the
+/// one a roadmap of the same samples built under that checker makes.
+#[test]
+fn a_rechecked_roadmap_searches_as_a_fresh_one_with_the_same_samples() {
+    // One wall with a gap in the middle.
+    let gap = Map {
+        walls: vec![[0.0, 0.45, 0.48, 0.52], [0.55, 1.0, 0.48, 0.52]],
+    };
+    let fresh_prm = |map: Map| {
+        let motion = DiscreteMotionValidator::new(unit_square(), RESOLUTION);
+        Prm::new(unit_square(), map, motion, PathLength, K10)
+    };
+    let mut rechecked = fresh_prm(Map::maze());
+    let first = solve(
+        &mut rechecked,
+        &problem([0.1, 0.05], [0.1, 0.95]),
+        &mut seeded_rng(7),
+    );
+    assert!(matches!(first, PlanOutcome::Found { .. }), "{first:?}");
+    let expansions_before = rechecked.stats().expansions;
+    rechecked.set_validity_checker(gap.clone());
+    // The same samples, drawn from the same stream, under the new map only.
+    let mut fresh = fresh_prm(gap.clone());
+    fresh.grow_roadmap(rechecked.roadmap_len(), &mut seeded_rng(7));
+    let query = problem([0.2, 0.1], [0.8, 0.9]);
+    let a = solve(&mut rechecked, &query, &mut seeded_rng(9));
+    let b = solve(&mut fresh, &query, &mut seeded_rng(9));
+    let PlanOutcome::Found { path, .. } = &a else {
+        panic!("{a:?}");
+    };
+    assert_densely_free(&gap, path);
+    assert_eq!(a, b);
+    assert_eq!(
+        rechecked.stats().expansions - expansions_before,
+        fresh.stats().expansions
+    );
+}

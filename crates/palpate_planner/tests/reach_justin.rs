@@ -239,6 +239,8 @@ fn planning_is_deterministic_for_a_seed() {
         .build()
         .unwrap();
     let a = one_thread.install(|| plan(&mut planner(), &query, 7));
+    // From the test's own thread, outside any pool: `plan` enters the
+    // global pool once for the whole plan. The same plan either way.
     let b = plan(&mut planner(), &query, 7);
     assert_eq!(a.path, b.path);
     assert_eq!(a.trajectory, b.trajectory);
