@@ -44,7 +44,9 @@ use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::metrics::{pose_distance, quaternion_distance, translation_distance};
 use palpate_kinematics::FkScratch;
 use palpate_observation::{ContactModel, SensorLinks};
-use std::sync::Arc;
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+use std::sync::{Arc, Mutex};
 
 use super::params::PlannerParams;
 use super::robot::RobotGeometry;
@@ -82,11 +84,10 @@ pub enum GoalTerm {
     },
 }
 
-/// Per-thread scratch of [`ReachObjective`]. A* asks for the costs of one
-/// node's motions to each of its neighbours in turn and then for each
-/// neighbour's heuristic, so the scratch remembers the configuration its
-/// forward kinematics holds and the last motion's start: each motion then
-/// costs one forward kinematics instead of three, with the same values.
+/// Per-thread scratch of [`ReachObjective`]: forward kinematics, and the
+/// configuration they hold (the node cache computes each node's terms
+/// once; this spares the FK when the same configuration is asked again
+/// before it is cached, e.g. J right after its palm pose).
 #[derive(Debug, Clone)]
 pub struct CostScratch {
     fk: FkScratch,
@@ -95,8 +96,51 @@ pub struct CostScratch {
     fk_holds: bool,
     pads: Vec<Pose>,
     touch: TouchScratch,
-    /// The last motion's start: its configuration, palm pose and `T`.
-    from: Option<(Vec<Real>, Pose, Real)>,
+}
+
+/// What the path and goal terms read of one configuration: its palm pose,
+/// J there and `T` there.
+#[derive(Debug, Clone, Copy)]
+struct NodeTerms {
+    palm: Pose,
+    information: Real,
+    touched: Real,
+}
+
+/// Node terms by configuration (its bits), shared by every clone of one
+/// objective: a roadmap node is the end of a motion from each neighbour
+/// that A* expands, and its FK, J and `T` (the costly part of a motion's
+/// cost, and the same numbers every time) are computed once. `None` marks
+/// a configuration the kinematics refused. At most [`NODE_CACHE_ENTRIES`]
+/// are kept (the smoother's intermediate states are seldom met twice).
+#[derive(Debug, Default)]
+struct NodeCache(Mutex<HashMap<Vec<u64>, Option<NodeTerms>, BuildHasherDefault<BitsHasher>>>);
+
+/// Entries a [`NodeCache`] keeps: a plan at the authors' sizes meets some
+/// 10,000 roadmap nodes.
+const NODE_CACHE_ENTRIES: usize = 1 << 16;
+
+/// A fast hash of configuration bits (FxHash's multiply-rotate): the keys
+/// are no adversary's.
+#[derive(Debug, Default)]
+struct BitsHasher(u64);
+
+impl Hasher for BitsHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 /// The objective of eqs. (5) and (6) over full configurations.
@@ -110,6 +154,9 @@ pub struct ReachObjective {
     touch_risk: Option<Arc<TouchRiskTerm>>,
     /// Per joint: `(lower, 1 / range)`, or `None` for an unbounded joint.
     limits: Vec<Option<(Real, Real)>>,
+    /// The node terms computed so far (fresh for each objective: J depends
+    /// on its hypotheses, `T` on its touch risk).
+    nodes: Arc<NodeCache>,
 }
 
 impl ReachObjective {
@@ -140,6 +187,7 @@ impl ReachObjective {
             information,
             touch_risk: None,
             limits,
+            nodes: Arc::default(),
         }
     }
 
@@ -148,6 +196,7 @@ impl ReachObjective {
     #[must_use]
     pub fn with_touch_risk(mut self, term: Option<Arc<TouchRiskTerm>>) -> Self {
         self.touch_risk = term;
+        self.nodes = Arc::default();
         self
     }
 
@@ -251,18 +300,37 @@ impl ReachObjective {
             .then(|| *scratch.fk.world_from_link(self.geometry.palm))
     }
 
-    /// The palm pose and `T` at a motion's start `a`, remembered for the
-    /// next motion from it.
-    fn motion_start(&self, a: &[Real], scratch: &mut CostScratch) -> Option<(Pose, Real)> {
-        if let Some((q, palm, touched)) = &scratch.from
-            && q == a
-        {
-            return Some((*palm, *touched));
+    /// The palm pose, J and `T` at `q`, from the node cache or computed
+    /// (and cached); `None` when `q` is not a valid configuration vector.
+    fn node_terms(&self, q: &[Real], scratch: &mut CostScratch) -> Option<NodeTerms> {
+        let key: Vec<u64> = q.iter().map(|v| v.to_bits()).collect();
+        if let Some(&terms) = self.lock_nodes().get(&key) {
+            return terms;
         }
-        let palm = self.palm(a, scratch)?;
-        let touched = self.touched_fraction(scratch);
-        scratch.from = Some((a.to_vec(), palm, touched));
-        Some((palm, touched))
+        let terms = self.palm(q, scratch).map(|palm| NodeTerms {
+            palm,
+            information: self.information_factor(scratch),
+            touched: self.touched_fraction(scratch),
+        });
+        let mut nodes = self.lock_nodes();
+        if nodes.len() < NODE_CACHE_ENTRIES {
+            nodes.insert(key, terms);
+        }
+        terms
+    }
+
+    /// The node cache, whatever a panicking thread left in it (its entries
+    /// are complete values or absent).
+    fn lock_nodes(
+        &self,
+    ) -> std::sync::MutexGuard<
+        '_,
+        HashMap<Vec<u64>, Option<NodeTerms>, BuildHasherDefault<BitsHasher>>,
+    > {
+        self.nodes
+            .0
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 }
 
@@ -280,7 +348,6 @@ impl Objective for ReachObjective {
             fk_holds: false,
             pads: vec![Pose::identity(); sensors],
             touch: TouchScratch::default(),
-            from: None,
         }
     }
 
@@ -290,29 +357,29 @@ impl Objective for ReachObjective {
         if joint_step.is_nan() || joint_step > p.joint_radius_rad {
             return f64::INFINITY;
         }
-        let Some((palm_a, touched_a)) = self.motion_start(a, scratch) else {
+        let Some(start) = self.node_terms(a, scratch) else {
             return f64::INFINITY;
         };
-        let Some(palm_b) = self.palm(b, scratch) else {
+        let Some(end) = self.node_terms(b, scratch) else {
             return f64::INFINITY;
         };
-        let linear = translation_distance(&palm_a, &palm_b);
-        let angular = quaternion_distance(&palm_a.rotation, &palm_b.rotation);
+        let linear = translation_distance(&start.palm, &end.palm);
+        let angular = quaternion_distance(&start.palm.rotation, &end.palm.rotation);
         if linear > p.palm_radius_m || angular > p.palm_radius_angular * p.palm_radius_angular {
             return f64::INFINITY;
         }
         let psi = p.zeta * (linear + p.rotation_weight_m * angular) + (1.0 - p.zeta) * joint_step;
-        // FK of `b` is in the scratch: J is read at x'.
-        let j = self.information_factor(scratch);
+        // J is read at x'.
+        let j = end.information;
         let risk = self.touch_risk.as_ref().map_or(0.0, |term| {
-            term.metres_per_touch() * (self.touched_fraction(scratch) - touched_a).max(0.0)
+            term.metres_per_touch() * (end.touched - start.touched).max(0.0)
         });
         p.alpha * j * psi + p.gamma * self.d_cfg(b) + risk
     }
 
     fn heuristic(&self, state: &[f64], _goal: &[f64], scratch: &mut CostScratch) -> f64 {
-        match self.palm(state, scratch) {
-            Some(palm) => self.params.beta * self.goal_distance(&palm),
+        match self.node_terms(state, scratch) {
+            Some(terms) => self.params.beta * self.goal_distance(&terms.palm),
             None => f64::INFINITY,
         }
     }
