@@ -321,20 +321,29 @@ pub fn run_trial_traced(
             .unwrap_or_else(|p| Err(failure(TrialStep::Internal)(panic_detail(p.as_ref()))))
     });
     let mut trace = traced.then(|| TrialTrace::new(world, index + 1, seed));
-    let (mut record, prepared) = match setup {
-        Ok(prepared) => {
+    let (mut record, start) = match setup {
+        Ok(Prepared {
+            setup,
+            belief,
+            mode,
+            truth,
+            cloud,
+            tracker,
+        }) => {
             if let Some(trace) = &mut trace {
-                trace.cloud = prepared
-                    .cloud
-                    .points
-                    .iter()
-                    .map(|p| p.coords.into())
-                    .collect();
+                trace.cloud = cloud.points.iter().map(|p| p.coords.into()).collect();
                 trace.scoring = Some(TraceScoring {
-                    true_pose: TracePose::of(&prepared.truth),
+                    true_pose: TracePose::of(&truth),
                 });
             }
-            (record(prepared.setup.clone(), setup_secs), prepared)
+            let start = StrategyStart {
+                belief,
+                mode: Some(mode),
+                seed: derive_seed(trial_seed, 1),
+                truth,
+                tracker,
+            };
+            (record(setup, setup_secs), start)
         }
         Err(f) => {
             for &strategy in &scenario.strategies {
@@ -348,25 +357,21 @@ pub fn run_trial_traced(
     // so the single attempt is exactly ReGrasp's first iteration and the
     // re-planning strategies differ only by how they plan. When both run,
     // ReGrasp's run gives the single attempt's record and trace too: the
-    // same values, one run fewer.
-    let start = StrategyStart {
-        belief: prepared.belief,
-        mode: Some(prepared.mode),
-        seed: derive_seed(trial_seed, 1),
-        truth: prepared.truth,
-        tracker: prepared.tracker,
-    };
+    // same values, one run fewer (single runs on its own only when
+    // ReGrasp's run ended in a panic before keeping its first iteration).
     let traced = trace.is_some();
     let shares_single = scenario.strategies.contains(&Strategy::Single)
         && scenario.strategies.contains(&Strategy::ReGrasp);
+    let mut regrasp_ran = false;
     let mut regrasp_run: Option<StrategyResult> = None;
     let mut single_run: Option<StrategyResult> = None;
     for &strategy in &scenario.strategies {
         let shared = shares_single && matches!(strategy, Strategy::Single | Strategy::ReGrasp);
-        if shared && regrasp_run.is_none() && single_run.is_none() {
+        if shared && !regrasp_ran {
             let run = run_caught(world, &start, Strategy::ReGrasp, traced, true);
             single_run = run.single_from_first();
             regrasp_run = Some(run);
+            regrasp_ran = true;
         }
         let taken = match strategy {
             Strategy::Single if shared => single_run.take(),
