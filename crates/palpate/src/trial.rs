@@ -359,23 +359,22 @@ pub fn run_trial_traced(
     // ReGrasp's run gives the single attempt's record and trace too: the
     // same values, one run fewer (single runs on its own only when
     // ReGrasp's run ended in a panic before keeping its first iteration).
+    // ReGrasp runs first then, whatever the list's order: the runs are
+    // independent, and the records keep the list's order.
     let traced = trace.is_some();
     let shares_single = scenario.strategies.contains(&Strategy::Single)
         && scenario.strategies.contains(&Strategy::ReGrasp);
-    let mut regrasp_ran = false;
-    let mut regrasp_run: Option<StrategyResult> = None;
-    let mut single_run: Option<StrategyResult> = None;
+    let (mut regrasp_run, mut single_run) = if shares_single {
+        let run = run_caught(world, &start, Strategy::ReGrasp, traced, true);
+        let single = run.single_from_first();
+        (Some(run), single)
+    } else {
+        (None, None)
+    };
     for &strategy in &scenario.strategies {
-        let shared = shares_single && matches!(strategy, Strategy::Single | Strategy::ReGrasp);
-        if shared && !regrasp_ran {
-            let run = run_caught(world, &start, Strategy::ReGrasp, traced, true);
-            single_run = run.single_from_first();
-            regrasp_run = Some(run);
-            regrasp_ran = true;
-        }
         let taken = match strategy {
-            Strategy::Single if shared => single_run.take(),
-            Strategy::ReGrasp if shared => regrasp_run.take(),
+            Strategy::Single => single_run.take(),
+            Strategy::ReGrasp => regrasp_run.take(),
             _ => None,
         };
         let StrategyResult {

@@ -105,19 +105,20 @@ pub struct Prm<S, V, M, O> {
     /// The valid samples in a kd-tree, when the space is Euclidean (rebuilt
     /// whenever the samples or their validity change).
     index: Option<KdTree>,
-    /// Every sample in a kd-tree, when the space is Euclidean (rebuilt when
-    /// samples are added, kept when the validity changes).
+    /// Every sample in a kd-tree, for the nearby lists: built when the first
+    /// list is made (a roadmap never re-checked needs none), dropped when
+    /// samples are added, kept when the validity changes.
     all_index: Option<KdTree>,
     /// Per expanded sample node: its [`NEARBY_PER_NEIGHBOUR`] x k nearest
-    /// samples, valid or not, in (distance, id) order, and whether they are
-    /// every sample within reach. Its k nearest valid samples under any
+    /// samples, valid or not, as `(distance, id)` in that order, and whether
+    /// they are every sample within reach. Its k nearest valid samples under any
     /// checker are the first k valid of them (when there are k), so a
     /// re-plan against a new environment (`set_validity_checker`) reads its
     /// neighbours from here instead of searching the tree. Cleared when
     /// samples are added. Kept only once the checker has been replaced:
     /// a roadmap searched under one checker alone (a local pass) gains
     /// nothing from lists twice as long as it needs.
-    nearby: HashMap<usize, (Vec<usize>, bool)>,
+    nearby: HashMap<usize, (Vec<(f64, usize)>, bool)>,
     /// The checker has been replaced since the samples were drawn.
     rechecked: bool,
     query: Option<[Vec<f64>; 2]>,
@@ -252,19 +253,11 @@ where
         });
     }
 
-    /// Rebuilds the kd-tree of every sample and forgets the nearby lists
-    /// (Euclidean spaces only).
-    fn rebuild_all_index(&mut self) {
+    /// Forgets the nearby lists and the tree they are made from: samples
+    /// were added.
+    fn forget_nearby(&mut self) {
         self.nearby.clear();
-        self.all_index = self.space.is_euclidean().then(|| {
-            KdTree::new(
-                self.space.dimension(),
-                self.samples
-                    .iter()
-                    .enumerate()
-                    .map(|(i, state)| (i + FIRST_SAMPLE, state.as_slice())),
-            )
-        });
+        self.all_index = None;
     }
 
     /// Draws `count` more samples from the space and checks their validity in
@@ -284,7 +277,7 @@ where
         self.samples.extend(fresh);
         self.valid.extend(valid);
         self.rebuild_index();
-        self.rebuild_all_index();
+        self.forget_nearby();
         self.neighbours.clear();
         self.link_query();
     }
@@ -297,7 +290,7 @@ where
         self.samples.extend(states);
         self.valid.extend(valid);
         self.rebuild_index();
-        self.rebuild_all_index();
+        self.forget_nearby();
         self.neighbours.clear();
         self.link_query();
     }
@@ -356,12 +349,7 @@ where
             None
         };
         if let Some(valid) = from_nearby {
-            let space = &self.space;
-            candidates.extend(
-                valid
-                    .into_iter()
-                    .map(|id| (space.distance(state, self.state(id)), id)),
-            );
+            candidates.extend(valid);
         } else if let Some(index) = &self.index {
             let distance = |a: &[f64], b: &[f64]| self.space.distance(a, b);
             index.nearest(state, k, max_distance, exclude, distance, &mut candidates);
@@ -391,10 +379,20 @@ where
     }
 
     /// The first `k` valid samples of sample node `node`'s nearby list
-    /// (made on first use), or `None` when the list holds fewer and is not
-    /// every sample within reach (or the space has no kd-tree).
-    fn nearby_valid(&mut self, node: usize, state: &[f64], k: usize) -> Option<Vec<usize>> {
+    /// (made on first use) with their distances, or `None` when the list
+    /// holds fewer and is not every sample within reach (or the space has
+    /// no kd-tree).
+    fn nearby_valid(&mut self, node: usize, state: &[f64], k: usize) -> Option<Vec<(f64, usize)>> {
         if !self.nearby.contains_key(&node) {
+            if self.all_index.is_none() && self.space.is_euclidean() {
+                self.all_index = Some(KdTree::new(
+                    self.space.dimension(),
+                    self.samples
+                        .iter()
+                        .enumerate()
+                        .map(|(i, state)| (i + FIRST_SAMPLE, state.as_slice())),
+                ));
+            }
             let index = self.all_index.as_ref()?;
             let wanted = k.saturating_mul(NEARBY_PER_NEIGHBOUR);
             let mut found = Vec::with_capacity(wanted);
@@ -408,14 +406,13 @@ where
                 &mut found,
             );
             let complete = found.len() < wanted;
-            let ids = found.into_iter().map(|(_, id)| id).collect();
-            self.nearby.insert(node, (ids, complete));
+            self.nearby.insert(node, (found, complete));
         }
-        let (ids, complete) = &self.nearby[&node];
-        let valid: Vec<usize> = ids
+        let (found, complete) = &self.nearby[&node];
+        let valid: Vec<(f64, usize)> = found
             .iter()
             .copied()
-            .filter(|&id| self.valid[id - FIRST_SAMPLE])
+            .filter(|&(_, id)| self.valid[id - FIRST_SAMPLE])
             .take(k)
             .collect();
         (valid.len() == k || *complete).then_some(valid)

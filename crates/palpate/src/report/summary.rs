@@ -17,6 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use super::record::TrialRecord;
 use super::variant_name;
+use crate::trial::Strategy;
 
 /// Confidence of every interval in the summary.
 pub const CONFIDENCE: f64 = 0.95;
@@ -169,11 +170,11 @@ impl PhaseSecs {
         let mut total = Self::default();
         for t in trials {
             total.setup += t.setup_secs;
-            let shared = t.strategy("regrasp").is_some();
+            let shared = t.strategy(Strategy::ReGrasp.name()).is_some();
             let counted = t
                 .strategies
                 .iter()
-                .filter(|s| !(shared && s.strategy == "single"));
+                .filter(|s| !(shared && s.strategy == Strategy::Single.name()));
             for i in counted.flat_map(|s| &s.iterations) {
                 total.plan += i.plan_secs;
                 total.execute += i.timing.execute_secs;

@@ -84,18 +84,16 @@ pub enum GoalTerm {
     },
 }
 
-/// Per-thread scratch of [`ReachObjective`]: forward kinematics, and the
-/// configuration they hold (the node cache computes each node's terms
-/// once; this spares the FK when the same configuration is asked again
-/// before it is cached, e.g. J right after its palm pose).
+/// Per-thread scratch of [`ReachObjective`]: forward kinematics, the pads'
+/// poses, the touch risk's buffers and the node cache's lookup key.
 #[derive(Debug, Clone)]
 pub struct CostScratch {
     fk: FkScratch,
-    /// The configuration `fk` holds, when `fk_holds`.
-    fk_of: Vec<Real>,
-    fk_holds: bool,
     pads: Vec<Pose>,
     touch: TouchScratch,
+    /// The bits of the configuration last looked up in the node cache (one
+    /// buffer, so that a lookup allocates nothing).
+    key: Vec<u64>,
 }
 
 /// What the path and goal terms read of one configuration: its palm pose,
@@ -266,25 +264,13 @@ impl ReachObjective {
         self.information_factor(scratch)
     }
 
-    /// Fills `scratch`'s forward kinematics for `q` unless it already holds
-    /// them; false when `q` is not a valid configuration vector.
+    /// Fills `scratch`'s forward kinematics for `q`; false when `q` is not a
+    /// valid configuration vector.
     fn kinematics_at(&self, q: &[Real], scratch: &mut CostScratch) -> bool {
-        if scratch.fk_holds && scratch.fk_of == q {
-            return true;
-        }
-        scratch.fk_holds = false;
-        scratch.fk_of.clear();
-        if self
-            .geometry
+        self.geometry
             .model
             .forward_kinematics(q, &mut scratch.fk)
-            .is_err()
-        {
-            return false;
-        }
-        scratch.fk_of.extend_from_slice(q);
-        scratch.fk_holds = true;
-        true
+            .is_ok()
     }
 
     /// `T(x)` at the configuration `scratch` holds FK for (0 without the
@@ -303,8 +289,9 @@ impl ReachObjective {
     /// The palm pose, J and `T` at `q`, from the node cache or computed
     /// (and cached); `None` when `q` is not a valid configuration vector.
     fn node_terms(&self, q: &[Real], scratch: &mut CostScratch) -> Option<NodeTerms> {
-        let key: Vec<u64> = q.iter().map(|v| v.to_bits()).collect();
-        if let Some(&terms) = self.lock_nodes().get(&key) {
+        scratch.key.clear();
+        scratch.key.extend(q.iter().map(|v| v.to_bits()));
+        if let Some(&terms) = self.lock_nodes().get(scratch.key.as_slice()) {
             return terms;
         }
         let terms = self.palm(q, scratch).map(|palm| NodeTerms {
@@ -314,7 +301,7 @@ impl ReachObjective {
         });
         let mut nodes = self.lock_nodes();
         if nodes.len() < NODE_CACHE_ENTRIES {
-            nodes.insert(key, terms);
+            nodes.insert(scratch.key.clone(), terms);
         }
         terms
     }
@@ -344,10 +331,9 @@ impl Objective for ReachObjective {
             .map_or(0, |(g, _)| g.sensors.len());
         CostScratch {
             fk: self.geometry.model.new_scratch(),
-            fk_of: Vec::new(),
-            fk_holds: false,
             pads: vec![Pose::identity(); sensors],
             touch: TouchScratch::default(),
+            key: Vec::new(),
         }
     }
 
