@@ -2,21 +2,27 @@
 //! primitive against the table box and the object at `p1`, and the
 //! self-collision pairs.
 //!
-//! Each test has a cheap rejection first (the primitive's enclosing ball
+//! Each test has cheap rejections first (the primitive's enclosing ball
 //! against the table box, against the object's bounding ball, and against
-//! the object's signed-distance grid) and an exact parry intersection test
-//! only when that fails. The grid's distance carries interpolation error, so
-//! the rejection keeps a margin of [`SDF_MARGIN_M`].
+//! the object's signed-distance grid; for the table and for self-collision
+//! pairs then the separating axes of [`super::separation`]) and an exact
+//! parry intersection test only when those fail. The grid's distance
+//! carries interpolation error, so its rejection keeps a margin of
+//! [`SDF_MARGIN_M`]; the separating axes are exact and change no answer.
 
 use palpate_geometry::convert::{pose_to_glam, vec_to_glam};
-use palpate_geometry::math::{Point3, Pose, Real};
+use palpate_geometry::math::{Matrix3, Point3, Pose, Real};
 use palpate_kinematics::FkScratch;
+use parry3d_f64::bounding_volume::BoundingVolume;
+use parry3d_f64::math::{Matrix as GlamMatrix, Pose as GlamPose};
+use parry3d_f64::partitioning::BvhNode;
 use parry3d_f64::query::intersection_test;
 use parry3d_f64::shape::Cuboid;
 use std::sync::Arc;
 
 use super::environment::Environment;
 use super::robot::RobotGeometry;
+use super::separation::{Extent, Placed, apart, box_apart, triangle_apart};
 use crate::validity::ValidityChecker;
 
 /// Allowance for the signed-distance grid's interpolation error (m) in the
@@ -24,12 +30,28 @@ use crate::validity::ValidityChecker;
 /// unless the grid says it is clear by more than this.
 pub const SDF_MARGIN_M: Real = 0.003;
 
-/// Per-thread scratch of [`RobotChecker`]: forward kinematics and the world
-/// pose of every collision primitive.
+/// Per-thread scratch of [`RobotChecker`]: forward kinematics, the world
+/// pose of every collision primitive and, once a separation test has needed
+/// it, the rotation matrix of that pose.
 #[derive(Debug, Clone)]
 pub struct RobotScratch {
     pub(crate) fk: FkScratch,
     shape_poses: Vec<Pose>,
+    shape_rotations: Vec<Option<Matrix3<Real>>>,
+}
+
+impl RobotScratch {
+    /// Primitive `index` of the pose last computed, for the separation tests.
+    fn placed<'a>(&mut self, geometry: &'a RobotGeometry, index: usize) -> Placed<'a> {
+        let pose = &self.shape_poses[index];
+        let rotation = *self.shape_rotations[index]
+            .get_or_insert_with(|| pose.rotation.to_rotation_matrix().into_inner());
+        Placed {
+            extent: &geometry.shapes[index].extent,
+            rotation,
+            centre: pose.translation.vector,
+        }
+    }
 }
 
 /// The validity checker of full robot configurations (see the module doc).
@@ -38,6 +60,8 @@ pub struct RobotChecker {
     geometry: Arc<RobotGeometry>,
     environment: Environment,
     table: Cuboid,
+    table_extent: Extent,
+    table_rotation: Matrix3<Real>,
     object_from_world: Pose,
 }
 
@@ -46,11 +70,19 @@ impl RobotChecker {
     #[must_use]
     pub fn new(geometry: Arc<RobotGeometry>, environment: Environment) -> Self {
         let table = Cuboid::new(vec_to_glam(&environment.table_half_extents));
+        let table_extent = Extent::Cuboid(environment.table_half_extents);
+        let table_rotation = environment
+            .world_from_table
+            .rotation
+            .to_rotation_matrix()
+            .into_inner();
         let object_from_world = environment.world_from_object.inverse();
         Self {
             geometry,
             environment,
             table,
+            table_extent,
+            table_rotation,
             object_from_world,
         }
     }
@@ -61,7 +93,8 @@ impl RobotChecker {
         &self.environment
     }
 
-    fn hits_table(&self, world_from_shape: &Pose, index: usize) -> bool {
+    fn hits_table(&self, scratch: &mut RobotScratch, index: usize) -> bool {
+        let world_from_shape = &scratch.shape_poses[index];
         let shape = &self.geometry.shapes[index];
         let centre = self
             .environment
@@ -72,12 +105,20 @@ impl RobotChecker {
         if outside.norm() > shape.radius {
             return false;
         }
+        let table = Placed {
+            extent: &self.table_extent,
+            rotation: self.table_rotation,
+            centre: self.environment.world_from_table.translation.vector,
+        };
+        if apart(&table, &scratch.placed(&self.geometry, index)) {
+            return false;
+        }
         // An unsupported pair is reported as a collision: never claim free
         // what was not checked.
         intersection_test(
             &pose_to_glam(&self.environment.world_from_table),
             &self.table,
-            &pose_to_glam(world_from_shape),
+            &pose_to_glam(&scratch.shape_poses[index]),
             shape.shape.as_ref(),
         )
         .map_or(true, |hit| hit.intersecting)
@@ -99,21 +140,65 @@ impl RobotChecker {
         if distance < 0.0 {
             return true; // The primitive's centre is inside the object.
         }
-        intersection_test(
-            &pose_to_glam(&self.environment.world_from_object),
-            object.trimesh(),
-            &pose_to_glam(world_from_shape),
-            shape.shape.as_ref(),
-        )
-        .map_or(true, |hit| hit.intersecting)
+        self.hits_object_mesh(world_from_shape, index)
     }
 
-    fn hits_self(&self, poses: &[Pose], a: usize, b: usize) -> bool {
+    /// parry's intersection test of primitive `index` with the object's
+    /// triangle mesh, with separating-axis rejections of the hierarchy's
+    /// boxes and of each triangle before its test: the triangles tested are
+    /// among parry's own (those whose box meets the primitive's box in the
+    /// object frame), the ones skipped are provably apart, and each is
+    /// tested as parry tests it, so the answer is parry's.
+    fn hits_object_mesh(&self, world_from_shape: &Pose, index: usize) -> bool {
+        let shape = &self.geometry.shapes[index];
+        let trimesh = self.environment.object.trimesh();
+        let object_from_shape = pose_to_glam(&self.environment.world_from_object)
+            .inv_mul(&pose_to_glam(world_from_shape));
+        let rotation = GlamMatrix::from_quat(object_from_shape.rotation);
+        let aabb = shape.shape.compute_aabb(&object_from_shape);
+        trimesh
+            .bvh()
+            .leaves(|node: &BvhNode| {
+                node.aabb().intersects(&aabb)
+                    && !box_apart(
+                        node.mins(),
+                        node.maxs(),
+                        &shape.extent,
+                        &rotation,
+                        object_from_shape.translation,
+                    )
+            })
+            .any(|part| {
+                let triangle = trimesh.triangle(part);
+                !triangle_apart(
+                    &triangle,
+                    &shape.extent,
+                    &rotation,
+                    object_from_shape.translation,
+                ) && intersection_test(
+                    &GlamPose::IDENTITY,
+                    &triangle,
+                    &object_from_shape,
+                    shape.shape.as_ref(),
+                )
+                // An unsupported pair is a collision, as in parry's own
+                // mesh test.
+                .map_or(true, |hit| hit.intersecting)
+            })
+    }
+
+    fn hits_self(&self, scratch: &mut RobotScratch, a: usize, b: usize) -> bool {
         let (sa, sb) = (&self.geometry.shapes[a], &self.geometry.shapes[b]);
+        let poses = &scratch.shape_poses;
         let gap = (poses[a].translation.vector - poses[b].translation.vector).norm();
         if gap > sa.radius + sb.radius {
             return false;
         }
+        let placed_a = scratch.placed(&self.geometry, a);
+        if apart(&placed_a, &scratch.placed(&self.geometry, b)) {
+            return false;
+        }
+        let poses = &scratch.shape_poses;
         intersection_test(
             &pose_to_glam(&poses[a]),
             sa.shape.as_ref(),
@@ -148,10 +233,11 @@ impl RobotChecker {
         {
             return Some(Hit::Limits);
         }
+        scratch.shape_rotations.fill(None);
         for (i, shape) in self.geometry.shapes.iter().enumerate() {
             let pose = scratch.fk.world_from_link(shape.link) * shape.link_from_shape;
             scratch.shape_poses[i] = pose;
-            if self.hits_table(&pose, i) {
+            if self.hits_table(scratch, i) {
                 return Some(Hit::Table(i));
             }
             if self.hits_object(&pose, i) {
@@ -161,7 +247,7 @@ impl RobotChecker {
         self.geometry
             .self_pairs
             .iter()
-            .find(|&&(a, b)| self.hits_self(&scratch.shape_poses, a, b))
+            .find(|&&(a, b)| self.hits_self(scratch, a, b))
             .map(|&(a, b)| Hit::SelfCollision(a, b))
     }
 }
@@ -217,6 +303,7 @@ impl ValidityChecker for RobotChecker {
         RobotScratch {
             fk: self.geometry.model.new_scratch(),
             shape_poses: vec![Pose::identity(); self.geometry.shapes.len()],
+            shape_rotations: vec![None; self.geometry.shapes.len()],
         }
     }
 

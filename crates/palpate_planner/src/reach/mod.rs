@@ -47,6 +47,7 @@ mod lift;
 mod metric;
 mod params;
 mod robot;
+mod separation;
 mod smoothing;
 mod timing;
 mod touch_risk;

@@ -8,6 +8,7 @@ use parry3d_f64::shape::SharedShape;
 use std::sync::Arc;
 
 use super::ReachError;
+use super::separation::Extent;
 
 /// One collision primitive of one link.
 #[derive(Clone)]
@@ -19,6 +20,8 @@ pub(crate) struct RobotShape {
     pub(crate) shape: SharedShape,
     /// Radius of a ball about the shape frame's origin enclosing the shape.
     pub(crate) radius: Real,
+    /// Its extent along any direction, for the separating-axis rejections.
+    pub(crate) extent: Extent,
 }
 
 /// Everything about the robot that does not change between queries.
@@ -78,6 +81,7 @@ impl RobotGeometry {
                 shapes.push(RobotShape {
                     link,
                     link_from_shape: s.link_from_shape * s.shape_from_parry,
+                    extent: Extent::of(&s.shape, s.bounding_radius),
                     shape: s.shape,
                     radius: s.bounding_radius,
                 });
