@@ -4,17 +4,18 @@
 //!
 //! Each test has cheap rejections first (the primitive's enclosing ball
 //! against the table box, against the object's bounding ball, and against
-//! the object's signed-distance grid; for the table and for self-collision
-//! pairs then the separating axes of [`super::separation`]) and an exact
-//! parry intersection test only when those fail. The grid's distance
-//! carries interpolation error, so its rejection keeps a margin of
+//! the object's signed-distance grid; then the separating axes of
+//! [`super::separation`], against the table, between self-collision pairs,
+//! and on the object mesh's hierarchy and triangles) and an exact parry
+//! intersection test only when those fail. The grid's distance carries
+//! interpolation error, so its rejection keeps a margin of
 //! [`SDF_MARGIN_M`]; the separating axes are exact and change no answer.
 
-use palpate_geometry::convert::{pose_to_glam, vec_to_glam};
-use palpate_geometry::math::{Matrix3, Point3, Pose, Real};
+use palpate_geometry::convert::{pose_to_glam, rotation_to_glam, vec_to_glam};
+use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_kinematics::FkScratch;
 use parry3d_f64::bounding_volume::BoundingVolume;
-use parry3d_f64::math::{Matrix as GlamMatrix, Pose as GlamPose};
+use parry3d_f64::math::{Matrix as GlamMatrix, Pose as GlamPose, Vector as GlamVec};
 use parry3d_f64::partitioning::BvhNode;
 use parry3d_f64::query::intersection_test;
 use parry3d_f64::shape::Cuboid;
@@ -37,7 +38,7 @@ pub const SDF_MARGIN_M: Real = 0.003;
 pub struct RobotScratch {
     pub(crate) fk: FkScratch,
     shape_poses: Vec<Pose>,
-    shape_rotations: Vec<Option<Matrix3<Real>>>,
+    shape_rotations: Vec<Option<GlamMatrix>>,
 }
 
 impl RobotScratch {
@@ -45,11 +46,11 @@ impl RobotScratch {
     fn placed<'a>(&mut self, geometry: &'a RobotGeometry, index: usize) -> Placed<'a> {
         let pose = &self.shape_poses[index];
         let rotation = *self.shape_rotations[index]
-            .get_or_insert_with(|| pose.rotation.to_rotation_matrix().into_inner());
+            .get_or_insert_with(|| GlamMatrix::from_quat(rotation_to_glam(&pose.rotation)));
         Placed {
             extent: &geometry.shapes[index].extent,
             rotation,
-            centre: pose.translation.vector,
+            centre: vec_to_glam(&pose.translation.vector),
         }
     }
 }
@@ -61,7 +62,10 @@ pub struct RobotChecker {
     environment: Environment,
     table: Cuboid,
     table_extent: Extent,
-    table_rotation: Matrix3<Real>,
+    /// The table's rotation and centre in the world, for the separation
+    /// tests.
+    table_rotation: GlamMatrix,
+    table_centre: GlamVec,
     object_from_world: Pose,
 }
 
@@ -70,12 +74,10 @@ impl RobotChecker {
     #[must_use]
     pub fn new(geometry: Arc<RobotGeometry>, environment: Environment) -> Self {
         let table = Cuboid::new(vec_to_glam(&environment.table_half_extents));
-        let table_extent = Extent::Cuboid(environment.table_half_extents);
-        let table_rotation = environment
-            .world_from_table
-            .rotation
-            .to_rotation_matrix()
-            .into_inner();
+        let table_extent = Extent::Cuboid(table.half_extents);
+        let table_rotation =
+            GlamMatrix::from_quat(rotation_to_glam(&environment.world_from_table.rotation));
+        let table_centre = vec_to_glam(&environment.world_from_table.translation.vector);
         let object_from_world = environment.world_from_object.inverse();
         Self {
             geometry,
@@ -83,6 +85,7 @@ impl RobotChecker {
             table,
             table_extent,
             table_rotation,
+            table_centre,
             object_from_world,
         }
     }
@@ -108,7 +111,7 @@ impl RobotChecker {
         let table = Placed {
             extent: &self.table_extent,
             rotation: self.table_rotation,
-            centre: self.environment.world_from_table.translation.vector,
+            centre: self.table_centre,
         };
         if apart(&table, &scratch.placed(&self.geometry, index)) {
             return false;

@@ -2,25 +2,33 @@
 //! exact tests: two convex shapes whose projections on some axis are
 //! disjoint do not intersect.
 //!
-//! Measured at the authors' roadmap sizes, one configuration check sent
-//! about 1.1 primitives to an exact test against the table and 0.85 pairs to
-//! an exact self-collision test past the enclosing-ball rejection, and 94-96%
-//! of those tests found the shapes apart: a link's enclosing ball is far
-//! larger than the link (a 0.2 m forearm cylinder of radius 0.06 m has a ball
-//! of radius 0.117 m). The extent of a ball, a cuboid or a cylinder along a
-//! direction is exact and costs a few products, so a check first tries the
-//! axes that usually separate (the table's faces, the line between two
-//! shapes' centres, a cuboid's own faces) and calls parry only when none
-//! does.
+//! Counted at the authors' roadmap sizes, past the enclosing-ball
+//! rejections one configuration check sent about 1.1 primitives to an exact
+//! test against the table and 0.85 pairs to an exact self-collision test,
+//! and 94-96% of those found the shapes apart; one check in 20 sent a
+//! primitive to the mug's mesh test, which ran GJK on some 130 triangles.
+//! A link's enclosing ball (and its box in the mug's frame) is far larger
+//! than the link: a 0.2 m forearm cylinder of radius 0.06 m has a ball of
+//! radius 0.117 m. The extent of a ball, a cuboid or a cylinder along a
+//! direction is exact and costs a few products, so the checker first tries
+//! the axes that usually separate and calls parry only when none does:
+//!
+//! - between two primitives ([`apart`], the table being a cuboid): the line
+//!   between their origins and each one's [fixed axes](fixed_axes_separate);
+//! - between a primitive and a box of the mug's hierarchy ([`box_apart`])
+//!   or one of its triangles ([`triangle_apart`], also along the triangle's
+//!   normal): the primitive's fixed axes and its
+//!   [axis toward the target](toward_axis_separates).
 //!
 //! The rejection never changes an answer: an axis is taken as separating only
 //! when the gap along it exceeds [`SEPARATION_SLACK_M`], far above the
 //! tolerance of parry's GJK and SAT, so parry would have found the shapes
 //! apart too.
 
-use palpate_geometry::math::{Matrix3, Real, Vector3};
 use parry3d_f64::math::{Matrix as GlamMatrix, Vector as GlamVec};
 use parry3d_f64::shape::{SharedShape, Triangle};
+
+use palpate_geometry::math::Real;
 
 /// Smallest gap (m) along an axis taken as a separation: 1 um, many orders
 /// above the rounding of the projections (about 1e-16 m at the robot's
@@ -36,7 +44,7 @@ pub(crate) enum Extent {
     /// A ball of this radius about the origin.
     Ball(Real),
     /// A cuboid of these half-extents along the frame's axes.
-    Cuboid(Vector3<Real>),
+    Cuboid(GlamVec),
     /// A solid cylinder about the frame's y axis (parry's convention).
     Cylinder { radius: Real, half_height: Real },
     /// Any other shape, by the radius of a ball about the origin enclosing it.
@@ -50,8 +58,7 @@ impl Extent {
         if let Some(ball) = shape.as_ball() {
             Self::Ball(ball.radius)
         } else if let Some(cuboid) = shape.as_cuboid() {
-            let h = cuboid.half_extents;
-            Self::Cuboid(Vector3::new(h.x, h.y, h.z))
+            Self::Cuboid(cuboid.half_extents)
         } else if let Some(cylinder) = shape.as_cylinder() {
             Self::Cylinder {
                 radius: cylinder.radius,
@@ -66,71 +73,71 @@ impl Extent {
     /// shape's frame: its support distance from the frame's origin, which
     /// is the same both ways for these origin-symmetric shapes.
     #[inline]
-    pub(crate) fn along(&self, n: &Vector3<Real>) -> Real {
+    pub(crate) fn along(&self, n: GlamVec) -> Real {
         match *self {
             Self::Ball(r) | Self::Enclosing(r) => r,
-            Self::Cuboid(h) => h.x * n.x.abs() + h.y * n.y.abs() + h.z * n.z.abs(),
+            Self::Cuboid(h) => h.dot(n.abs()),
             Self::Cylinder {
                 radius,
                 half_height,
             } => half_height * n.y.abs() + radius * (1.0 - n.y * n.y).max(0.0).sqrt(),
         }
     }
+
+    /// Half-width along the unit direction `n` given in the frame that
+    /// `rotation` maps the shape's frame into (a ball's without the
+    /// rotation).
+    #[inline]
+    fn along_rotated(&self, rotation: &GlamMatrix, n: GlamVec) -> Real {
+        match *self {
+            Self::Ball(r) | Self::Enclosing(r) => r,
+            extent => extent.along(rotation.transpose() * n),
+        }
+    }
 }
 
-/// A primitive placed in the world: its extent, the rotation of its frame
-/// and the position of its origin.
+/// A primitive placed in some frame: its extent, the rotation of its own
+/// frame and the position of its origin.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Placed<'a> {
     pub(crate) extent: &'a Extent,
-    pub(crate) rotation: Matrix3<Real>,
-    pub(crate) centre: Vector3<Real>,
+    pub(crate) rotation: GlamMatrix,
+    pub(crate) centre: GlamVec,
 }
 
 impl Placed<'_> {
-    /// Half-width along the unit world direction `n`.
+    /// Its interval along the unit direction `n`, relative to `origin`.
     #[inline]
-    fn along_world(&self, n: &Vector3<Real>) -> Real {
-        match *self.extent {
-            Extent::Ball(r) | Extent::Enclosing(r) => r,
-            extent => extent.along(&self.rotation.tr_mul(n)),
-        }
+    fn interval(&self, origin: GlamVec, n: GlamVec) -> (Real, Real) {
+        let at = n.dot(self.centre - origin);
+        let half = self.extent.along_rotated(&self.rotation, n);
+        (at - half, at + half)
     }
 }
 
 /// True when `a` and `b` are provably apart: separated along the line
-/// between their origins or along a face normal of either (when a cuboid).
-/// `false` says nothing: the shapes may or may not intersect.
+/// between their origins or along a fixed axis of either. `false` says
+/// nothing: the shapes may or may not intersect.
 #[must_use]
 pub(crate) fn apart(a: &Placed<'_>, b: &Placed<'_>) -> bool {
     let offset = b.centre - a.centre;
-    let gap = offset.norm();
+    let gap = offset.length();
     if gap > 0.0 {
         let n = offset / gap;
-        if gap - a.along_world(&n) - b.along_world(&n) > SEPARATION_SLACK_M {
+        let reach = a.extent.along_rotated(&a.rotation, n) + b.extent.along_rotated(&b.rotation, n);
+        if gap - reach > SEPARATION_SLACK_M {
             return true;
         }
     }
-    face_normals_separate(a, b, &offset) || face_normals_separate(b, a, &offset)
-}
-
-/// Whether a face normal of `faces` (when a cuboid) separates it from
-/// `other`; `offset` joins the two origins (its sign does not matter).
-fn face_normals_separate(faces: &Placed<'_>, other: &Placed<'_>, offset: &Vector3<Real>) -> bool {
-    let Extent::Cuboid(half) = *faces.extent else {
-        return false;
-    };
-    (0..3).any(|j| {
-        let axis: Vector3<Real> = faces.rotation.column(j).into_owned();
-        axis.dot(offset).abs() - half[j] - other.along_world(&axis) > SEPARATION_SLACK_M
-    })
+    fixed_axes_separate(a.extent, &a.rotation, |n| b.interval(a.centre, n))
+        || fixed_axes_separate(b.extent, &b.rotation, |n| a.interval(b.centre, n))
 }
 
 /// True when the triangle (in some frame) is provably apart from a
 /// primitive of extent `extent` whose frame has rotation `rotation` and
 /// origin `centre` in that frame: separated along the triangle's normal or
-/// along one of the primitive's own axes ([`own_axes_separate`]). `false`
-/// says nothing.
+/// along the primitive's fixed axes or its axis toward the triangle's
+/// centroid. `false` says nothing.
 #[must_use]
 pub(crate) fn triangle_apart(
     triangle: &Triangle,
@@ -147,16 +154,16 @@ pub(crate) fn triangle_apart(
     let length = normal.length();
     if length > 0.0 {
         let n = normal / length;
-        let local = rotation.transpose() * n;
-        let half_width = extent.along(&Vector3::new(local.x, local.y, local.z));
-        if n.dot(a).abs() - half_width > SEPARATION_SLACK_M {
+        if n.dot(a).abs() - extent.along_rotated(rotation, n) > SEPARATION_SLACK_M {
             return true;
         }
     }
-    own_axes_separate(extent, rotation, (a + b + c) / 3.0, |axis| {
+    let interval = |axis: GlamVec| {
         let (pa, pb, pc) = (axis.dot(a), axis.dot(b), axis.dot(c));
         (pa.min(pb).min(pc), pa.max(pb).max(pc))
-    })
+    };
+    fixed_axes_separate(extent, rotation, interval)
+        || toward_axis_separates(extent, rotation, (a + b + c) / 3.0, interval)
 }
 
 /// True when the box `[mins, maxs]` (in some frame) is provably apart from
@@ -172,44 +179,61 @@ pub(crate) fn box_apart(
 ) -> bool {
     let middle = (mins + maxs) * 0.5 - centre;
     let half = (maxs - mins) * 0.5;
-    own_axes_separate(extent, rotation, middle, |axis| {
+    let interval = |axis: GlamVec| {
         let at = axis.dot(middle);
         let reach = half.dot(axis.abs());
         (at - reach, at + reach)
-    })
+    };
+    fixed_axes_separate(extent, rotation, interval)
+        || toward_axis_separates(extent, rotation, middle, interval)
 }
 
-/// Whether an axis of the primitive separates it from a target whose
-/// interval along a unit axis `interval` gives (relative to the
-/// primitive's origin), `toward` being a point of the target: a cuboid's
-/// face normals; a cylinder's axis and the direction across its axis
-/// toward the target; a ball's direction toward the target.
-fn own_axes_separate(
+/// Whether the target's interval along the unit `axis` (relative to the
+/// primitive's origin) lies beyond the primitive's `[-half, half]`.
+#[inline]
+fn beyond(interval: impl Fn(GlamVec) -> (Real, Real), axis: GlamVec, half: Real) -> bool {
+    let (lo, hi) = interval(axis);
+    lo > half + SEPARATION_SLACK_M || hi < -half - SEPARATION_SLACK_M
+}
+
+/// Whether one of the primitive's fixed axes separates it from a target
+/// whose interval along a unit axis `interval` gives (relative to the
+/// primitive's origin): a cuboid's face normals, a cylinder's axis (a ball
+/// has none).
+fn fixed_axes_separate(
+    extent: &Extent,
+    rotation: &GlamMatrix,
+    interval: impl Fn(GlamVec) -> (Real, Real),
+) -> bool {
+    match *extent {
+        Extent::Cuboid(half) => (0..3).any(|j| beyond(&interval, rotation.col(j), half[j])),
+        Extent::Cylinder { half_height, .. } => beyond(&interval, rotation.col(1), half_height),
+        Extent::Ball(_) | Extent::Enclosing(_) => false,
+    }
+}
+
+/// Whether the primitive's axis toward `toward` (a point of the target,
+/// relative to the primitive's origin) separates it from the target, as in
+/// [`fixed_axes_separate`]: for a cylinder the direction across its axis
+/// toward the point, for a ball the direction to it (a cuboid's faces are
+/// its only axes).
+fn toward_axis_separates(
     extent: &Extent,
     rotation: &GlamMatrix,
     toward: GlamVec,
     interval: impl Fn(GlamVec) -> (Real, Real),
 ) -> bool {
-    let separates = |axis: GlamVec, half: Real| {
-        let (lo, hi) = interval(axis);
-        lo > half + SEPARATION_SLACK_M || hi < -half - SEPARATION_SLACK_M
-    };
     match *extent {
-        Extent::Cuboid(half) => (0..3).any(|j| separates(rotation.col(j), half[j])),
-        Extent::Cylinder {
-            radius,
-            half_height,
-        } => {
+        Extent::Cylinder { radius, .. } => {
             let axis = rotation.col(1);
-            let across = toward - axis * axis.dot(toward);
-            separates(axis, half_height)
-                || across
-                    .try_normalize()
-                    .is_some_and(|across| separates(across, radius))
+            (toward - axis * axis.dot(toward))
+                .try_normalize()
+                .is_some_and(|across| beyond(&interval, across, radius))
         }
         Extent::Ball(radius) | Extent::Enclosing(radius) => toward
             .try_normalize()
-            .is_some_and(|direction| separates(direction, radius)),
+            .is_some_and(|direction| beyond(&interval, direction, radius)),
+        Extent::Cuboid(_) => false,
     }
 }
 
@@ -217,10 +241,15 @@ fn own_axes_separate(
 mod tests {
     use super::*;
     use palpate_geometry::convert::pose_to_glam;
-    use palpate_geometry::math::Pose;
-    use palpate_geometry::rng::seeded_rng;
+    use palpate_geometry::math::{Pose, Vector3};
+    use palpate_geometry::rng::{SeededRng, seeded_rng};
+    use parry3d_f64::math::Pose as GlamPose;
     use parry3d_f64::query::intersection_test;
+    use parry3d_f64::shape::Cuboid;
     use rand::RngExt;
+
+    /// Random cases each test draws.
+    const CASES: usize = 20_000;
 
     fn shapes() -> Vec<SharedShape> {
         vec![
@@ -231,7 +260,7 @@ mod tests {
         ]
     }
 
-    fn random_pose(rng: &mut impl RngExt) -> Pose {
+    fn random_pose(rng: &mut SeededRng) -> GlamPose {
         let axis = Vector3::new(
             rng.random_range(-1.0..1.0),
             rng.random_range(-1.0..1.0),
@@ -242,13 +271,39 @@ mod tests {
             rng.random_range(-0.2..0.2),
             rng.random_range(-0.2..0.2),
         );
-        Pose::new(t, axis * rng.random_range(0.0..3.0))
+        pose_to_glam(&Pose::new(t, axis * rng.random_range(0.0..3.0)))
     }
 
-    /// The rejection never contradicts parry: over random pairs of every
-    /// kind, a pair found apart is one parry finds apart, and a fair share
-    /// of parry's apart pairs are found (the test would pass vacuously
-    /// otherwise).
+    fn random_point(rng: &mut SeededRng) -> GlamVec {
+        GlamVec::new(
+            rng.random_range(-0.15..0.15),
+            rng.random_range(-0.15..0.15),
+            rng.random_range(-0.15..0.15),
+        )
+    }
+
+    /// Draws [`CASES`] cases from `seed`, each `case` answering whether
+    /// parry finds its shapes intersecting and whether the rejection found
+    /// them apart; asserts that no case is both (the rejection never
+    /// contradicts parry) and that the rejection finds more than `share` of
+    /// the cases parry finds apart (else the first assertion would hold
+    /// vacuously), of which there must be more than a quarter.
+    fn agrees_with_parry(seed: u64, share: f64, case: impl Fn(&mut SeededRng) -> (bool, bool)) {
+        let mut rng = seeded_rng(seed);
+        let (mut apart_for_parry, mut found) = (0, 0);
+        for k in 0..CASES {
+            let (hit, rejected) = case(&mut rng);
+            assert!(!(rejected && hit), "case {k} of seed {seed}");
+            apart_for_parry += usize::from(!hit);
+            found += usize::from(rejected);
+        }
+        assert!(apart_for_parry > CASES / 4, "{apart_for_parry}");
+        assert!(
+            found as f64 > share * apart_for_parry as f64,
+            "{found} of {apart_for_parry}"
+        );
+    }
+
     #[test]
     fn a_pair_found_apart_is_apart_for_parry() {
         let shapes = shapes();
@@ -256,118 +311,61 @@ mod tests {
             let aabb = s.compute_local_aabb();
             aabb.maxs.length().max(aabb.mins.length())
         };
-        let mut rng = seeded_rng(5);
-        let (mut apart_for_parry, mut found) = (0, 0);
-        for _ in 0..20_000 {
+        agrees_with_parry(5, 0.7, |rng| {
             let (i, j) = (rng.random_range(0..4), rng.random_range(0..4));
-            let (pa, pb) = (random_pose(&mut rng), random_pose(&mut rng));
+            let (pa, pb) = (random_pose(rng), random_pose(rng));
             let (ea, eb) = (
                 Extent::of(&shapes[i], radius(&shapes[i])),
                 Extent::of(&shapes[j], radius(&shapes[j])),
             );
-            let (ra, rb) = (
-                pa.rotation.to_rotation_matrix().into_inner(),
-                pb.rotation.to_rotation_matrix().into_inner(),
-            );
-            let a = Placed {
-                extent: &ea,
-                rotation: ra,
-                centre: pa.translation.vector,
+            let placed = |extent, pose: &GlamPose| Placed {
+                extent,
+                rotation: GlamMatrix::from_quat(pose.rotation),
+                centre: pose.translation,
             };
-            let b = Placed {
-                extent: &eb,
-                rotation: rb,
-                centre: pb.translation.vector,
-            };
-            let hit = intersection_test(
-                &pose_to_glam(&pa),
-                shapes[i].as_ref(),
-                &pose_to_glam(&pb),
-                shapes[j].as_ref(),
-            )
-            .unwrap()
-            .intersecting;
-            let rejected = apart(&a, &b);
-            assert!(!(rejected && hit), "pair {i}-{j} at {pa} / {pb}");
-            apart_for_parry += usize::from(!hit);
-            found += usize::from(rejected);
-        }
-        assert!(apart_for_parry > 5_000, "{apart_for_parry}");
-        assert!(
-            found * 10 > apart_for_parry * 7,
-            "{found} of {apart_for_parry}"
-        );
+            let hit = intersection_test(&pa, shapes[i].as_ref(), &pb, shapes[j].as_ref())
+                .unwrap()
+                .intersecting;
+            (hit, apart(&placed(&ea, &pa), &placed(&eb, &pb)))
+        });
     }
 
-    /// The triangle rejection never contradicts parry either, and finds
-    /// most of the triangles parry finds apart.
     #[test]
     fn a_triangle_found_apart_is_apart_for_parry() {
         let shapes = shapes();
-        let mut rng = seeded_rng(6);
-        let (mut apart_for_parry, mut found) = (0, 0);
-        for _ in 0..20_000 {
+        agrees_with_parry(6, 0.5, |rng| {
             let i = rng.random_range(0..3);
-            let pose = pose_to_glam(&random_pose(&mut rng));
-            let mut corner = || {
-                GlamVec::new(
-                    rng.random_range(-0.15..0.15),
-                    rng.random_range(-0.15..0.15),
-                    rng.random_range(-0.15..0.15),
-                )
-            };
-            let triangle = Triangle::new(corner(), corner(), corner());
+            let pose = random_pose(rng);
+            let triangle = Triangle::new(random_point(rng), random_point(rng), random_point(rng));
             let extent = Extent::of(&shapes[i], 1.0);
             let rotation = GlamMatrix::from_quat(pose.rotation);
-            let hit = intersection_test(
-                &parry3d_f64::math::Pose::IDENTITY,
-                &triangle,
-                &pose,
-                shapes[i].as_ref(),
-            )
-            .unwrap()
-            .intersecting;
+            let hit = intersection_test(&GlamPose::IDENTITY, &triangle, &pose, shapes[i].as_ref())
+                .unwrap()
+                .intersecting;
             let rejected = triangle_apart(&triangle, &extent, &rotation, pose.translation);
-            assert!(!(rejected && hit), "shape {i} at {pose:?}, {triangle:?}");
-            apart_for_parry += usize::from(!hit);
-            found += usize::from(rejected);
-        }
-        assert!(apart_for_parry > 5_000, "{apart_for_parry}");
-        assert!(found * 2 > apart_for_parry, "{found} of {apart_for_parry}");
+            (hit, rejected)
+        });
     }
 
-    /// A box found apart is apart for parry (then so is all it holds), and
-    /// most boxes parry finds apart are found.
+    /// A box found apart is apart for parry: then so is all it holds.
     #[test]
     fn a_box_found_apart_is_apart_for_parry() {
         let shapes = shapes();
-        let mut rng = seeded_rng(7);
-        let (mut apart_for_parry, mut found) = (0, 0);
-        for _ in 0..20_000 {
+        agrees_with_parry(7, 0.5, |rng| {
             let i = rng.random_range(0..3);
-            let pose = pose_to_glam(&random_pose(&mut rng));
-            let mut coordinate = || rng.random_range(-0.15..0.15);
-            let (x, y, z) = (coordinate(), coordinate(), coordinate());
-            let mins = GlamVec::new(x, y, z);
-            let maxs =
-                mins + GlamVec::new(coordinate().abs(), coordinate().abs(), coordinate().abs());
-            let cuboid = parry3d_f64::shape::Cuboid::new((maxs - mins) * 0.5);
-            let box_pose = parry3d_f64::math::Pose::from_translation((mins + maxs) * 0.5);
+            let pose = random_pose(rng);
+            let mins = random_point(rng);
+            let maxs = mins + random_point(rng).abs();
+            let cuboid = Cuboid::new((maxs - mins) * 0.5);
+            let box_pose = GlamPose::from_translation((mins + maxs) * 0.5);
             let extent = Extent::of(&shapes[i], 1.0);
             let rotation = GlamMatrix::from_quat(pose.rotation);
             let hit = intersection_test(&box_pose, &cuboid, &pose, shapes[i].as_ref())
                 .unwrap()
                 .intersecting;
             let rejected = box_apart(mins, maxs, &extent, &rotation, pose.translation);
-            assert!(
-                !(rejected && hit),
-                "shape {i} at {pose:?}, box {mins} {maxs}"
-            );
-            apart_for_parry += usize::from(!hit);
-            found += usize::from(rejected);
-        }
-        assert!(apart_for_parry > 5_000, "{apart_for_parry}");
-        assert!(found * 2 > apart_for_parry, "{found} of {apart_for_parry}");
+            (hit, rejected)
+        });
     }
 
     /// The extents are the shapes' support distances: a cuboid's along a
@@ -375,14 +373,14 @@ mod tests {
     /// height and across it its radius.
     #[test]
     fn extents_are_support_distances() {
-        let cuboid = Extent::Cuboid(Vector3::new(0.3, 0.2, 0.1));
-        let half: Vector3<Real> = Vector3::new(0.3, 0.2, 0.1);
-        assert!((cuboid.along(&half.normalize()) - half.norm()).abs() < 1e-15);
+        let half = GlamVec::new(0.3, 0.2, 0.1);
+        let cuboid = Extent::Cuboid(half);
+        assert!((cuboid.along(half.normalize()) - half.length()).abs() < 1e-15);
         let cylinder = Extent::Cylinder {
             radius: 0.05,
             half_height: 0.2,
         };
-        assert_eq!(cylinder.along(&Vector3::y()), 0.2);
-        assert_eq!(cylinder.along(&-Vector3::x()), 0.05);
+        assert_eq!(cylinder.along(GlamVec::Y), 0.2);
+        assert_eq!(cylinder.along(-GlamVec::X), 0.05);
     }
 }
