@@ -55,6 +55,7 @@
 
 mod icp;
 mod neighbours;
+mod pair_votes;
 mod params;
 mod ppf;
 mod scene;
@@ -76,6 +77,7 @@ use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
 
 use icp::{IcpResult, IcpSettings, refine};
+use pair_votes::PairVotes;
 use ppf::{Candidate, PpfModel, Quantiser, VoteScratch, cluster_poses};
 use surface::{Oriented, voxel_subsample};
 
@@ -241,6 +243,18 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
     };
 
     let full_fits = n_particles.min(params.max_full_fits);
+    let subset_size = params.scene_subset_points.min(sampled.len());
+    let pair_votes_cast = full_fits * params.reference_points.min(subset_size) * subset_size;
+    let pair_votes = PairVotes::pays(sampled.len(), pair_votes_cast)
+        .then(|| {
+            PairVotes::new(
+                ppf_model,
+                &sampled,
+                params.spread_votes,
+                pair_votes::MAX_CELLS,
+            )
+        })
+        .flatten();
     let fit_seed = derive_seed(base, 2);
     let fits: Vec<Option<IcpResult>> = (0..full_fits)
         .into_par_iter()
@@ -249,6 +263,7 @@ pub fn fit_particles<M: SurfaceModel + ?Sized>(
             let fit = FitContext {
                 model,
                 ppf: ppf_model,
+                pair_votes: pair_votes.as_ref(),
                 sampled: &sampled,
                 scene_points,
                 context: &context,
@@ -493,6 +508,8 @@ fn sample_model<M: SurfaceModel + ?Sized>(
 struct FitContext<'a, M: SurfaceModel + ?Sized> {
     model: &'a M,
     ppf: &'a PpfModel,
+    /// The votes of `sampled`'s pairs, when building them paid.
+    pair_votes: Option<&'a PairVotes>,
     sampled: &'a [Oriented],
     scene_points: &'a [Oriented],
     context: &'a [Point3<Real>],
@@ -506,11 +523,23 @@ impl<M: SurfaceModel + ?Sized> FitContext<'_, M> {
     /// One full fit: vote on a random subset, cluster, refine the best
     /// clusters, keep the best-explaining one if it explains enough.
     fn full_fit(&self, scratch: &mut VoteScratch, rng: &mut SeededRng) -> Option<IcpResult> {
-        let subset = random_subset(self.sampled, self.params.scene_subset_points, rng);
+        let subset = random_indices(self.sampled.len(), self.params.scene_subset_points, rng);
         let references = self.params.reference_points.min(subset.len());
-        let candidates: Vec<Candidate> = subset[..references]
-            .iter()
-            .filter_map(|r| self.ppf.vote(r, &subset, self.params.spread_votes, scratch))
+        let votes: Vec<(Pose, u32)> = match self.pair_votes {
+            Some(table) => subset[..references]
+                .iter()
+                .filter_map(|&r| table.vote(self.ppf, self.sampled, r, &subset, scratch))
+                .collect(),
+            None => {
+                let points: Vec<Oriented> = subset.iter().map(|&i| self.sampled[i]).collect();
+                points[..references]
+                    .iter()
+                    .filter_map(|r| self.ppf.vote(r, &points, self.params.spread_votes, scratch))
+                    .collect()
+            }
+        };
+        let candidates: Vec<Candidate> = votes
+            .into_iter()
             .map(|(pose, votes)| Candidate { pose, votes })
             .collect();
         let clusters = cluster_poses(
@@ -579,13 +608,22 @@ fn context_points(scene: &scene::Scene, eye: &Point3<Real>, radius: Real) -> Vec
 /// `count` distinct elements drawn uniformly (all of them, shuffled, when
 /// there are fewer), by a partial Fisher-Yates shuffle.
 fn random_subset<T: Copy>(items: &[T], count: usize, rng: &mut SeededRng) -> Vec<T> {
-    let mut order: Vec<usize> = (0..items.len()).collect();
-    let count = count.min(items.len());
+    random_indices(items.len(), count, rng)
+        .into_iter()
+        .map(|i| items[i])
+        .collect()
+}
+
+/// The indices of [`random_subset`]'s elements, drawn the same way.
+fn random_indices(len: usize, count: usize, rng: &mut SeededRng) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..len).collect();
+    let count = count.min(len);
     for k in 0..count {
-        let pick = rng.random_range(k..items.len());
+        let pick = rng.random_range(k..len);
         order.swap(k, pick);
     }
-    order[..count].iter().map(|&i| items[i]).collect()
+    order.truncate(count);
+    order
 }
 
 /// `pose` moved by a normal translation and world-frame rotation.

@@ -161,7 +161,7 @@ fn feature(a: &Oriented, b: &Oriented) -> Option<[Real; 4]> {
 
 /// The transform taking an oriented point to the origin with its normal on
 /// +x (`canonical_from_frame`).
-fn canonical(o: &Oriented) -> Pose {
+pub(crate) fn canonical(o: &Oriented) -> Pose {
     let rotation =
         UnitQuaternion::rotation_between(&o.normal, &Vector3::x()).unwrap_or_else(|| {
             // Antiparallel: any half turn about an axis normal to x.
@@ -266,30 +266,62 @@ impl PpfModel {
         spread: bool,
         scratch: &mut VoteScratch,
     ) -> Option<(Pose, u32)> {
-        let q = &self.quantiser;
-        let cells = self.canonical.len() * q.alpha_bins;
-        scratch.accumulator.clear();
-        scratch.accumulator.resize(cells, 0);
         let scene_frame = canonical(reference);
-        let max_length = (q.distance_bins - 1) as Real * q.distance_step;
+        let VoteScratch { accumulator, keys } = scratch;
+        self.clear(accumulator);
         for other in others {
-            let Some(f) = feature(reference, other) else {
-                continue;
-            };
-            if f[0] > max_length {
-                continue;
-            }
-            let scene_phase = phase(&scene_frame, &other.point);
-            q.keys_near(&f, spread, &mut scratch.keys);
-            for &key in &scratch.keys {
-                for entry in self.entries_of(key) {
-                    let bin = q.alpha_bin(Real::from(entry.phase) - scene_phase);
-                    scratch.accumulator[entry.reference as usize * q.alpha_bins + bin] += 1;
-                }
+            self.for_each_vote(reference, &scene_frame, other, spread, keys, |cell| {
+                accumulator[cell] += 1;
+            });
+        }
+        self.winner(accumulator, &scene_frame)
+    }
+
+    /// An accumulator of zero votes in every (model reference point,
+    /// alpha) cell.
+    pub(crate) fn clear(&self, accumulator: &mut Vec<u32>) {
+        accumulator.clear();
+        accumulator.resize(self.canonical.len() * self.quantiser.alpha_bins, 0);
+    }
+
+    /// Calls `vote` with the accumulator cell of every vote the pair
+    /// (`reference`, `other`) casts; `scene_frame` is
+    /// `canonical(reference)` and `keys` a buffer. A pair longer than the
+    /// model, or of coincident points, casts none.
+    #[inline]
+    pub(crate) fn for_each_vote(
+        &self,
+        reference: &Oriented,
+        scene_frame: &Pose,
+        other: &Oriented,
+        spread: bool,
+        keys: &mut Vec<usize>,
+        mut vote: impl FnMut(usize),
+    ) {
+        let q = &self.quantiser;
+        let max_length = (q.distance_bins - 1) as Real * q.distance_step;
+        let Some(f) = feature(reference, other) else {
+            return;
+        };
+        if f[0] > max_length {
+            return;
+        }
+        let scene_phase = phase(scene_frame, &other.point);
+        q.keys_near(&f, spread, keys);
+        for &key in keys.iter() {
+            for entry in self.entries_of(key) {
+                let bin = q.alpha_bin(Real::from(entry.phase) - scene_phase);
+                vote(entry.reference as usize * q.alpha_bins + bin);
             }
         }
-        let (cell, &votes) = scratch
-            .accumulator
+    }
+
+    /// The pose `world_from_object` of the cell with the most votes (the
+    /// lowest such cell), with its votes; `None` when there are none.
+    /// `scene_frame` is the reference's `canonical`.
+    pub(crate) fn winner(&self, accumulator: &[u32], scene_frame: &Pose) -> Option<(Pose, u32)> {
+        let q = &self.quantiser;
+        let (cell, &votes) = accumulator
             .iter()
             .enumerate()
             .max_by_key(|&(i, v)| (*v, usize::MAX - i))?;
@@ -311,8 +343,8 @@ impl PpfModel {
 /// Per-thread buffers of the voting, reused across reference points.
 #[derive(Default)]
 pub(crate) struct VoteScratch {
-    accumulator: Vec<u32>,
-    keys: Vec<usize>,
+    pub(crate) accumulator: Vec<u32>,
+    pub(crate) keys: Vec<usize>,
 }
 
 /// A pose hypothesis with its votes.
