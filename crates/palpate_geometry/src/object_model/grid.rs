@@ -249,10 +249,13 @@ impl SdfGrid {
         let mut frac = [0.0; 3];
         let mut stride = 1;
         for a in 0..3 {
-            // Clamp so that the far face uses the last cell.
-            let i = (u[a] as usize).min(self.dims[a] - 2);
+            // Clamp so that the far face uses the last cell. Through `i64`:
+            // `u` lies in [0, dims - 1] here, where it converts to the same
+            // integer as to `usize` and back to the same float, in one
+            // instruction each instead of the unsigned range's several.
+            let i = (u[a] as i64).min(self.dims[a] as i64 - 2);
             frac[a] = u[a] - i as Real;
-            base += i * stride;
+            base += i as usize * stride;
             stride *= self.dims[a];
         }
         Some((base, frac))
