@@ -3,8 +3,9 @@
 //!
 //! Each full fit votes with a dozen reference points against a random
 //! subset of the subsampled scene, and on a mug seen at the reference
-//! setup that scene holds 95-120 points for a subset of 100: the 200 fits
-//! of a call vote the same ~12,000 ordered pairs about 20 times each. What
+//! setup that scene holds ~107 points (95-120) for a subset of 100: the
+//! 200 fits of a call vote the same ~11,000 ordered pairs about 20 times
+//! each. What
 //! a pair votes for (its accumulator cells) depends on the pair alone, so
 //! [`PairVotes`] computes each pair's cells once and a fit adds them up.
 //! The counts, and so the winner, are those of [`PpfModel::vote`]: the

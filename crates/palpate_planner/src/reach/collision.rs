@@ -15,7 +15,7 @@ use palpate_geometry::convert::{pose_to_glam, rotation_to_glam, vec_to_glam};
 use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_kinematics::FkScratch;
 use parry3d_f64::bounding_volume::BoundingVolume;
-use parry3d_f64::math::{Matrix as GlamMatrix, Pose as GlamPose, Vector as GlamVec};
+use parry3d_f64::math::{Matrix as GlamMatrix, Pose as GlamPose};
 use parry3d_f64::partitioning::BvhNode;
 use parry3d_f64::query::intersection_test;
 use parry3d_f64::shape::Cuboid;
@@ -43,12 +43,12 @@ pub struct RobotScratch {
 
 impl RobotScratch {
     /// Primitive `index` of the pose last computed, for the separation tests.
-    fn placed<'a>(&mut self, geometry: &'a RobotGeometry, index: usize) -> Placed<'a> {
+    fn placed(&mut self, geometry: &RobotGeometry, index: usize) -> Placed {
         let pose = &self.shape_poses[index];
         let rotation = *self.shape_rotations[index]
             .get_or_insert_with(|| GlamMatrix::from_quat(rotation_to_glam(&pose.rotation)));
         Placed {
-            extent: &geometry.shapes[index].extent,
+            extent: geometry.shapes[index].extent,
             rotation,
             centre: vec_to_glam(&pose.translation.vector),
         }
@@ -61,11 +61,8 @@ pub struct RobotChecker {
     geometry: Arc<RobotGeometry>,
     environment: Environment,
     table: Cuboid,
-    table_extent: Extent,
-    /// The table's rotation and centre in the world, for the separation
-    /// tests.
-    table_rotation: GlamMatrix,
-    table_centre: GlamVec,
+    /// The table in the world, for the separation tests.
+    table_placed: Placed,
     object_from_world: Pose,
 }
 
@@ -74,18 +71,16 @@ impl RobotChecker {
     #[must_use]
     pub fn new(geometry: Arc<RobotGeometry>, environment: Environment) -> Self {
         let table = Cuboid::new(vec_to_glam(&environment.table_half_extents));
-        let table_extent = Extent::Cuboid(table.half_extents);
-        let table_rotation =
-            GlamMatrix::from_quat(rotation_to_glam(&environment.world_from_table.rotation));
-        let table_centre = vec_to_glam(&environment.world_from_table.translation.vector);
+        let table_placed = Placed::at(
+            Extent::Cuboid(table.half_extents),
+            &pose_to_glam(&environment.world_from_table),
+        );
         let object_from_world = environment.world_from_object.inverse();
         Self {
             geometry,
             environment,
             table,
-            table_extent,
-            table_rotation,
-            table_centre,
+            table_placed,
             object_from_world,
         }
     }
@@ -108,12 +103,7 @@ impl RobotChecker {
         if outside.norm() > shape.radius {
             return false;
         }
-        let table = Placed {
-            extent: &self.table_extent,
-            rotation: self.table_rotation,
-            centre: self.table_centre,
-        };
-        if apart(&table, &scratch.placed(&self.geometry, index)) {
+        if apart(&self.table_placed, &scratch.placed(&self.geometry, index)) {
             return false;
         }
         // An unsupported pair is reported as a collision: never claim free
@@ -157,36 +147,25 @@ impl RobotChecker {
         let trimesh = self.environment.object.trimesh();
         let object_from_shape = pose_to_glam(&self.environment.world_from_object)
             .inv_mul(&pose_to_glam(world_from_shape));
-        let rotation = GlamMatrix::from_quat(object_from_shape.rotation);
+        let placed = Placed::at(shape.extent, &object_from_shape);
         let aabb = shape.shape.compute_aabb(&object_from_shape);
         trimesh
             .bvh()
             .leaves(|node: &BvhNode| {
-                node.aabb().intersects(&aabb)
-                    && !box_apart(
-                        node.mins(),
-                        node.maxs(),
-                        &shape.extent,
-                        &rotation,
-                        object_from_shape.translation,
-                    )
+                node.aabb().intersects(&aabb) && !box_apart(node.mins(), node.maxs(), &placed)
             })
             .any(|part| {
                 let triangle = trimesh.triangle(part);
-                !triangle_apart(
-                    &triangle,
-                    &shape.extent,
-                    &rotation,
-                    object_from_shape.translation,
-                ) && intersection_test(
-                    &GlamPose::IDENTITY,
-                    &triangle,
-                    &object_from_shape,
-                    shape.shape.as_ref(),
-                )
-                // An unsupported pair is a collision, as in parry's own
-                // mesh test.
-                .map_or(true, |hit| hit.intersecting)
+                !triangle_apart(&triangle, &placed)
+                    && intersection_test(
+                        &GlamPose::IDENTITY,
+                        &triangle,
+                        &object_from_shape,
+                        shape.shape.as_ref(),
+                    )
+                    // An unsupported pair is a collision, as in parry's own
+                    // mesh test.
+                    .map_or(true, |hit| hit.intersecting)
             })
     }
 

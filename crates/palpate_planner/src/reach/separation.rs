@@ -25,7 +25,7 @@
 //! tolerance of parry's GJK and SAT, so parry would have found the shapes
 //! apart too.
 
-use parry3d_f64::math::{Matrix as GlamMatrix, Vector as GlamVec};
+use parry3d_f64::math::{Matrix as GlamMatrix, Pose as GlamPose, Vector as GlamVec};
 use parry3d_f64::shape::{SharedShape, Triangle};
 
 use palpate_geometry::math::Real;
@@ -99,13 +99,22 @@ impl Extent {
 /// A primitive placed in some frame: its extent, the rotation of its own
 /// frame and the position of its origin.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Placed<'a> {
-    pub(crate) extent: &'a Extent,
+pub(crate) struct Placed {
+    pub(crate) extent: Extent,
     pub(crate) rotation: GlamMatrix,
     pub(crate) centre: GlamVec,
 }
 
-impl Placed<'_> {
+impl Placed {
+    /// `extent` with its frame at `pose`.
+    pub(crate) fn at(extent: Extent, pose: &GlamPose) -> Self {
+        Self {
+            extent,
+            rotation: GlamMatrix::from_quat(pose.rotation),
+            centre: pose.translation,
+        }
+    }
+
     /// Its interval along the unit direction `n`, relative to `origin`.
     #[inline]
     fn interval(&self, origin: GlamVec, n: GlamVec) -> (Real, Real) {
@@ -119,7 +128,7 @@ impl Placed<'_> {
 /// between their origins or along a fixed axis of either. `false` says
 /// nothing: the shapes may or may not intersect.
 #[must_use]
-pub(crate) fn apart(a: &Placed<'_>, b: &Placed<'_>) -> bool {
+pub(crate) fn apart(a: &Placed, b: &Placed) -> bool {
     let offset = b.centre - a.centre;
     let gap = offset.length();
     if gap > 0.0 {
@@ -129,22 +138,22 @@ pub(crate) fn apart(a: &Placed<'_>, b: &Placed<'_>) -> bool {
             return true;
         }
     }
-    fixed_axes_separate(a.extent, &a.rotation, |n| b.interval(a.centre, n))
-        || fixed_axes_separate(b.extent, &b.rotation, |n| a.interval(b.centre, n))
+    fixed_axes_separate(&a.extent, &a.rotation, |n| b.interval(a.centre, n))
+        || fixed_axes_separate(&b.extent, &b.rotation, |n| a.interval(b.centre, n))
 }
 
-/// True when the triangle (in some frame) is provably apart from a
-/// primitive of extent `extent` whose frame has rotation `rotation` and
-/// origin `centre` in that frame: separated along the triangle's normal or
-/// along the primitive's fixed axes or its axis toward the triangle's
-/// centroid. `false` says nothing.
+/// True when the triangle is provably apart from the primitive `placed`
+/// in the triangle's frame: separated along the triangle's normal or along
+/// the primitive's fixed axes or its axis toward the triangle's centroid.
+/// `false` says nothing.
 #[must_use]
-pub(crate) fn triangle_apart(
-    triangle: &Triangle,
-    extent: &Extent,
-    rotation: &GlamMatrix,
-    centre: GlamVec,
-) -> bool {
+pub(crate) fn triangle_apart(triangle: &Triangle, placed: &Placed) -> bool {
+    let Placed {
+        extent,
+        rotation,
+        centre,
+    } = placed;
+    let centre = *centre;
     let (a, b, c) = (
         triangle.a - centre,
         triangle.b - centre,
@@ -166,17 +175,16 @@ pub(crate) fn triangle_apart(
         || toward_axis_separates(extent, rotation, (a + b + c) / 3.0, interval)
 }
 
-/// True when the box `[mins, maxs]` (in some frame) is provably apart from
-/// the primitive placed as in [`triangle_apart`]: then so is everything
-/// inside the box. `false` says nothing.
+/// True when the box `[mins, maxs]` is provably apart from the primitive
+/// `placed` in the box's frame: then so is everything inside the box.
+/// `false` says nothing.
 #[must_use]
-pub(crate) fn box_apart(
-    mins: GlamVec,
-    maxs: GlamVec,
-    extent: &Extent,
-    rotation: &GlamMatrix,
-    centre: GlamVec,
-) -> bool {
+pub(crate) fn box_apart(mins: GlamVec, maxs: GlamVec, placed: &Placed) -> bool {
+    let Placed {
+        extent,
+        rotation,
+        centre,
+    } = placed;
     let middle = (mins + maxs) * 0.5 - centre;
     let half = (maxs - mins) * 0.5;
     let interval = |axis: GlamVec| {
@@ -243,7 +251,6 @@ mod tests {
     use palpate_geometry::convert::pose_to_glam;
     use palpate_geometry::math::{Pose, Vector3};
     use palpate_geometry::rng::{SeededRng, seeded_rng};
-    use parry3d_f64::math::Pose as GlamPose;
     use parry3d_f64::query::intersection_test;
     use parry3d_f64::shape::Cuboid;
     use rand::RngExt;
@@ -272,6 +279,17 @@ mod tests {
             rng.random_range(-0.2..0.2),
         );
         pose_to_glam(&Pose::new(t, axis * rng.random_range(0.0..3.0)))
+    }
+
+    /// One of the first three `shapes` (not the table-sized cuboid) at a
+    /// random pose, and its placement for the rejections.
+    fn random_primitive<'a>(
+        shapes: &'a [SharedShape],
+        rng: &mut SeededRng,
+    ) -> (&'a SharedShape, GlamPose, Placed) {
+        let shape = &shapes[rng.random_range(0..3)];
+        let pose = random_pose(rng);
+        (shape, pose, Placed::at(Extent::of(shape, 1.0), &pose))
     }
 
     fn random_point(rng: &mut SeededRng) -> GlamVec {
@@ -318,15 +336,10 @@ mod tests {
                 Extent::of(&shapes[i], radius(&shapes[i])),
                 Extent::of(&shapes[j], radius(&shapes[j])),
             );
-            let placed = |extent, pose: &GlamPose| Placed {
-                extent,
-                rotation: GlamMatrix::from_quat(pose.rotation),
-                centre: pose.translation,
-            };
             let hit = intersection_test(&pa, shapes[i].as_ref(), &pb, shapes[j].as_ref())
                 .unwrap()
                 .intersecting;
-            (hit, apart(&placed(&ea, &pa), &placed(&eb, &pb)))
+            (hit, apart(&Placed::at(ea, &pa), &Placed::at(eb, &pb)))
         });
     }
 
@@ -334,16 +347,12 @@ mod tests {
     fn a_triangle_found_apart_is_apart_for_parry() {
         let shapes = shapes();
         agrees_with_parry(6, 0.5, |rng| {
-            let i = rng.random_range(0..3);
-            let pose = random_pose(rng);
+            let (shape, pose, placed) = random_primitive(&shapes, rng);
             let triangle = Triangle::new(random_point(rng), random_point(rng), random_point(rng));
-            let extent = Extent::of(&shapes[i], 1.0);
-            let rotation = GlamMatrix::from_quat(pose.rotation);
-            let hit = intersection_test(&GlamPose::IDENTITY, &triangle, &pose, shapes[i].as_ref())
+            let hit = intersection_test(&GlamPose::IDENTITY, &triangle, &pose, shape.as_ref())
                 .unwrap()
                 .intersecting;
-            let rejected = triangle_apart(&triangle, &extent, &rotation, pose.translation);
-            (hit, rejected)
+            (hit, triangle_apart(&triangle, &placed))
         });
     }
 
@@ -352,19 +361,15 @@ mod tests {
     fn a_box_found_apart_is_apart_for_parry() {
         let shapes = shapes();
         agrees_with_parry(7, 0.5, |rng| {
-            let i = rng.random_range(0..3);
-            let pose = random_pose(rng);
+            let (shape, pose, placed) = random_primitive(&shapes, rng);
             let mins = random_point(rng);
             let maxs = mins + random_point(rng).abs();
             let cuboid = Cuboid::new((maxs - mins) * 0.5);
             let box_pose = GlamPose::from_translation((mins + maxs) * 0.5);
-            let extent = Extent::of(&shapes[i], 1.0);
-            let rotation = GlamMatrix::from_quat(pose.rotation);
-            let hit = intersection_test(&box_pose, &cuboid, &pose, shapes[i].as_ref())
+            let hit = intersection_test(&box_pose, &cuboid, &pose, shape.as_ref())
                 .unwrap()
                 .intersecting;
-            let rejected = box_apart(mins, maxs, &extent, &rotation, pose.translation);
-            (hit, rejected)
+            (hit, box_apart(mins, maxs, &placed))
         });
     }
 
