@@ -150,3 +150,14 @@ pub fn write_scenario(table: &toml::Table, dir: &Path, name: &str) -> PathBuf {
     std::fs::write(&path, table.to_string()).expect("the scenario can be written");
     path
 }
+
+/// The scenario's strategies, resolved among the shipped ones.
+///
+/// # Panics
+/// When the scenario names a strategy that is not shipped.
+#[must_use]
+pub fn scenario_strategies(scenario: &Scenario) -> Vec<palpate::strategies::StrategySpec> {
+    palpate::strategies::Registry::shipped()
+        .resolve(scenario)
+        .unwrap_or_else(|e| panic!("{e}"))
+}

@@ -6,9 +6,9 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use palpate::cli::Outcome;
-use palpate::cli::trials::{TrialsArgs, run};
 use palpate::scenario::ScenarioOverride;
+use palpate_cli::Outcome;
+use palpate_cli::trials::{TrialsArgs, run};
 use palpate_tests::{reference_table, set, write_scenario};
 
 fn scenario_in(name: &str, table: &toml::Table) -> PathBuf {
@@ -27,7 +27,7 @@ fn overrides(sets: &[&str]) -> Vec<ScenarioOverride> {
 
 /// `palpate check`'s report, which must find problems (exit 1).
 fn check_problems(path: &Path, sets: &[&str]) -> String {
-    let (report, outcome) = palpate::cli::check::run(path, &overrides(sets)).expect("check runs");
+    let (report, outcome) = palpate_cli::check::run(path, &overrides(sets)).expect("check runs");
     assert_eq!(outcome, Outcome::ProblemsFound, "{report}");
     report
 }
@@ -186,6 +186,6 @@ fn check_lists_every_value_problem_not_only_the_first() {
 #[test]
 fn the_reference_scenario_still_passes_check() {
     let path = palpate_tests::reference_scenario_path();
-    let (report, outcome) = palpate::cli::check::run(&path, &[]).expect("check runs");
+    let (report, outcome) = palpate_cli::check::run(&path, &[]).expect("check runs");
     assert_eq!(outcome, Outcome::Ok, "{report}");
 }

@@ -11,7 +11,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use palpate::cli::trials::{TrialsArgs, prepare, run};
+use palpate_cli::trials::{TrialsArgs, prepare, run};
 use palpate_tests::{reference_table, set, write_scenario};
 
 fn test_dir(name: &str) -> PathBuf {

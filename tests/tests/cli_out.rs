@@ -13,11 +13,11 @@
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
-use palpate::cli::Outcome;
-use palpate::cli::trials::{TrialsArgs, run};
 use palpate::report::{SCHEMA_VERSION, TrialRecord, TrialsReport};
 use palpate::trial::run_trial;
 use palpate::world::World;
+use palpate_cli::Outcome;
+use palpate_cli::trials::{TrialsArgs, run};
 use palpate_tests::{reduced_table, scenario_from_table, write_scenario};
 
 #[test]
@@ -123,7 +123,13 @@ fn the_json_report_round_trips_through_out() {
     )
     .unwrap_or_else(|e| panic!("{e}"));
     for record in report.trials {
-        let alone = run_trial(&world, record.index - 1, 11).unwrap_or_else(|e| panic!("{e}"));
+        let alone = run_trial(
+            &world,
+            &palpate_tests::scenario_strategies(world.scenario()),
+            record.index - 1,
+            11,
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(alone.without_timings(), record.without_timings());
     }
 }

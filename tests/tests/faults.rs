@@ -8,10 +8,11 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use palpate::cli::compare::{CompareArgs, run as compare};
-use palpate::cli::trials::{TrialsArgs, run};
+use palpate::records::Tracking;
 use palpate::report::{IterationOutcome, TrialsReport};
-use palpate::tracking::{MIN_TRACKED_TRANSLATION_M, Tracking};
+use palpate::tracking::MIN_TRACKED_TRANSLATION_M;
+use palpate_cli::compare::{CompareArgs, run as compare};
+use palpate_cli::trials::{TrialsArgs, run};
 use palpate_tests::{reduced_table, set, write_scenario};
 
 fn test_dir(name: &str) -> PathBuf {

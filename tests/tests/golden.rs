@@ -10,8 +10,8 @@
 
 use std::path::PathBuf;
 
-use palpate::cli::trial::{TrialArgs, run};
 use palpate::report::TrialRecord;
+use palpate_cli::trial::{TrialArgs, run};
 use palpate_tests::{
     REDUCED_GLOBAL_MAX_NODES, REDUCED_GLOBAL_NODES, REDUCED_LOCAL_NODES, REDUCED_PARTICLES,
     reference_scenario_path,
@@ -32,7 +32,7 @@ fn golden_path() -> PathBuf {
 
 /// The `--set` overrides of the golden setup: the reduced setup of the
 /// other end-to-end tests (`palpate_tests::reduced_table`) with at most
-/// three iterations, every strategy (not only the scenario's four), and a
+/// three iterations, every shipped strategy, and a
 /// wall-clock safety net far above a plan's time so that no plan depends on
 /// the machine's speed (the deterministic budgets still bound each plan).
 fn overrides() -> Vec<String> {
@@ -40,9 +40,9 @@ fn overrides() -> Vec<String> {
         "max_iterations=3".into(),
         format!(
             "strategies=[{}]",
-            palpate::trial::Strategy::ALL
-                .iter()
-                .map(|s| format!("\"{}\"", s.name()))
+            palpate::strategies::Registry::shipped()
+                .names()
+                .map(|s| format!("\"{s}\""))
                 .collect::<Vec<_>>()
                 .join(",")
         ),

@@ -46,8 +46,15 @@ fn a_trace_becomes_a_recording_rerun_reads_back() {
         scenario_from_table(&table, &scenario).unwrap_or_else(|e| panic!("{e}")),
     )
     .unwrap_or_else(|e| panic!("{e}"));
-    let (_, trace) =
-        run_trial_traced(&world, 0, 11, &|_| {}, true).unwrap_or_else(|e| panic!("{e}"));
+    let (_, trace) = run_trial_traced(
+        &world,
+        &palpate_tests::scenario_strategies(world.scenario()),
+        0,
+        11,
+        &|_| {},
+        true,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     let trace = trace.expect("a traced trial has a trace");
     let trace_path = dir.join("trial-1.trace.json");
     trace.write(&trace_path).unwrap_or_else(|e| panic!("{e}"));

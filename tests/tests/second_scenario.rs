@@ -5,19 +5,20 @@
 //! closure at the fingertips), and one trial of it runs every strategy end
 //! to end on the reduced setup (`palpate_tests::reduced_table_of`).
 
-use palpate::cli::Outcome;
 use palpate::report::{Setup, StrategyEnd};
 use palpate::scenario::Scenario;
 use palpate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
-use palpate::trial::{Strategy, run_trial};
+use palpate::strategies::Registry;
+use palpate::trial::run_trial;
 use palpate::world::World;
+use palpate_cli::Outcome;
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
 use palpate_tests::{reduced_table_of, scenario_from_table, second_scenario_path};
 
 #[test]
 fn the_second_scenario_passes_check() {
     let path = second_scenario_path();
-    let (report, outcome) = palpate::cli::check::run(&path, &[]).expect("check runs");
+    let (report, outcome) = palpate_cli::check::run(&path, &[]).expect("check runs");
     assert_eq!(outcome, Outcome::Ok, "{report}");
     assert!(
         report.contains("ok: the grasp is real and reachable"),
@@ -71,8 +72,14 @@ fn one_reduced_trial_of_the_second_scenario_runs_every_strategy() {
     let path = second_scenario_path();
     let table = reduced_table_of(&path, 1, 3);
     let scenario = scenario_from_table(&table, &path).unwrap_or_else(|e| panic!("{e}"));
+    let registry = Registry::shipped();
+    let mut scenario = scenario;
+    scenario.strategies = registry.names().map(str::to_owned).collect();
+    let strategies = registry
+        .resolve(&scenario)
+        .unwrap_or_else(|e| panic!("{e}"));
     let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
-    let record = run_trial(&world, 0, 7).unwrap_or_else(|e| panic!("{e}"));
+    let record = run_trial(&world, &strategies, 0, 7).unwrap_or_else(|e| panic!("{e}"));
     let Setup::Fitted { cloud_points, .. } = record.setup else {
         panic!("setup failed: {:?}", record.setup);
     };
@@ -82,7 +89,7 @@ fn one_reduced_trial_of_the_second_scenario_runs_every_strategy() {
         .iter()
         .map(|s| s.strategy.as_str())
         .collect();
-    let expected: Vec<&str> = Strategy::ALL.iter().map(|s| s.name()).collect();
+    let expected: Vec<&str> = registry.names().collect();
     assert_eq!(names, expected);
     for s in &record.strategies {
         let n = s.iteration_count();

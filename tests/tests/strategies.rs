@@ -1,11 +1,12 @@
-//! One end-to-end trial of each strategy (single, ReGrasp, ReGrasp+IG and
-//! the four beyond the paper) on the reduced setup
+//! One end-to-end trial of each shipped strategy (single, ReGrasp,
+//! ReGrasp+IG and ReGrasp+TR beyond the paper) on the reduced setup
 //! (`palpate_tests::reduced_table`): the typed records are internally
 //! consistent and the same seed gives the same record twice (everything
 //! but the plan times, which are wall-clock measurements).
 
 use palpate::report::{IterationOutcome, Setup, StrategyEnd, StrategyRecord, TrialRecord};
-use palpate::trial::{Strategy, run_trial};
+use palpate::strategies::Registry;
+use palpate::trial::run_trial;
 use palpate::world::World;
 use palpate_tests::{reduced_table, reference_scenario_path, scenario_from_table};
 
@@ -83,12 +84,17 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     let table = reduced_table(1, MAX_ITERATIONS);
     let mut scenario =
         scenario_from_table(&table, &reference_scenario_path()).unwrap_or_else(|e| panic!("{e}"));
-    // Every strategy, not only the shipped scenario's four.
-    scenario.strategies = Strategy::ALL.to_vec();
+    // Every shipped strategy.
+    let registry = Registry::shipped();
+    scenario.strategies = registry.names().map(str::to_owned).collect();
+    let strategies = registry
+        .resolve(&scenario)
+        .unwrap_or_else(|e| panic!("{e}"));
     let spec = scenario.trials[0];
     let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
     let seed = 5;
-    let record: TrialRecord = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
+    let record: TrialRecord =
+        run_trial(&world, &strategies, 0, seed).unwrap_or_else(|e| panic!("{e}"));
 
     assert_eq!(record.index, 1);
     assert_eq!(record.seed, spec.seed);
@@ -112,15 +118,12 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
         .iter()
         .map(|s| s.strategy.as_str())
         .collect();
-    let expected: Vec<&str> = Strategy::ALL.iter().map(|s| s.name()).collect();
+    let expected: Vec<&str> = registry.names().collect();
     assert_eq!(names, expected);
     let single = record.strategy("single").expect("single ran");
     check_run(single, 1);
     check_run(record.strategy("regrasp").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-ig").expect("ran"), MAX_ITERATIONS);
-    check_run(record.strategy("regrasp-es").expect("ran"), MAX_ITERATIONS);
-    check_run(record.strategy("regrasp-esc").expect("ran"), MAX_ITERATIONS);
-    check_run(record.strategy("regrasp-esp").expect("ran"), MAX_ITERATIONS);
     check_run(record.strategy("regrasp-tr").expect("ran"), MAX_ITERATIONS);
     // regrasp-tr plans once per iteration and records the touch probability
     // its plan predicts; no other strategy does. Its first goal is p1, as
@@ -141,55 +144,12 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
             }
         }
     }
-    // Only regrasp-es and regrasp-esc (once the belief has been updated by
-    // a touch) and regrasp-esp (on every iteration) weigh candidates; then
-    // they weigh every plan they made (at most CAPTURE_PLANS for the
-    // capture strategies, which take a lone plan unweighed) and execute the
-    // one of highest expected success.
+    // No shipped strategy weighs several plans (regrasp-tr makes one plan
+    // per iteration): no candidates are recorded.
     for s in &record.strategies {
-        let mut touched = false;
         for it in &s.iterations {
-            let weighs = match s.strategy.as_str() {
-                "regrasp-es" | "regrasp-esc" => touched,
-                "regrasp-esp" => true,
-                _ => false,
-            };
-            assert_eq!(it.scoring.candidate_errors.len(), it.candidates.len());
-            if s.strategy == "regrasp-esc" || s.strategy == "regrasp-esp" {
-                assert!(it.candidates.len() <= palpate::trial::CAPTURE_PLANS);
-                assert_ne!(it.candidates.len(), 1, "a lone plan is not weighed");
-            }
-            if s.strategy == "regrasp-esp" && !touched {
-                // Every candidate before the first touch is a path to p1.
-                assert!(it.candidates.iter().all(|c| c.hypothesis == 1));
-            }
-            touched |= it.update.is_some();
-            if !weighs {
-                assert!(it.candidates.is_empty(), "{}", s.strategy);
-                continue;
-            }
-            let Some(goal) = it.goal_hypothesis else {
-                continue;
-            };
-            let best = it
-                .candidates
-                .iter()
-                .map(|c| c.expected_success)
-                .fold(f64::NEG_INFINITY, f64::max);
-            // regrasp-esp's paths to p1 share its number: one of them is
-            // the best.
-            assert!(
-                it.candidates
-                    .iter()
-                    .any(|c| c.hypothesis == goal && c.expected_success == best),
-                "{:?}",
-                it.candidates
-            );
-            assert!(
-                it.candidates
-                    .iter()
-                    .all(|c| (0.0..=1.0).contains(&c.expected_success))
-            );
+            assert!(it.candidates.is_empty(), "{}", s.strategy);
+            assert!(it.scoring.candidate_errors.is_empty(), "{}", s.strategy);
         }
     }
     // The single attempt is ReGrasp's first iteration.
@@ -199,7 +159,7 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
         regrasp.iterations[0].clone_without_timing()
     );
 
-    let again = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
+    let again = run_trial(&world, &strategies, 0, seed).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(again.without_timings(), record.clone().without_timings());
 
     // A scenario naming strategies without ReGrasp runs each alone, and its
@@ -208,18 +168,21 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     // was taken from ReGrasp's run; alone, single runs on its own testbed,
     // and the two agree (end, quality and simulated time included).
     let mut scenario = world.scenario().clone();
-    scenario.strategies = vec![Strategy::Single, Strategy::ReGraspExpected];
+    scenario.strategies = vec!["single".into(), "regrasp-tr".into()];
+    let strategies = registry
+        .resolve(&scenario)
+        .unwrap_or_else(|e| panic!("{e}"));
     let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
-    let alone = run_trial(&world, 0, seed).unwrap_or_else(|e| panic!("{e}"));
+    let alone = run_trial(&world, &strategies, 0, seed).unwrap_or_else(|e| panic!("{e}"));
     let names: Vec<&str> = alone
         .strategies
         .iter()
         .map(|s| s.strategy.as_str())
         .collect();
-    assert_eq!(names, ["single", "regrasp-es"]);
+    assert_eq!(names, ["single", "regrasp-tr"]);
     let among_all = record.without_timings();
     let alone = alone.without_timings();
-    for (i, name) in ["single", "regrasp-es"].iter().enumerate() {
+    for (i, name) in ["single", "regrasp-tr"].iter().enumerate() {
         assert_eq!(
             alone.strategies[i],
             *among_all.strategy(name).expect("ran"),

@@ -6,11 +6,11 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use palpate::cli::Outcome;
-use palpate::cli::merge::{MergeArgs, merge};
-use palpate::cli::output::OutputFiles;
-use palpate::cli::trials::{TrialsArgs, execute, prepare, run};
 use palpate::report::TrialsReport;
+use palpate_cli::Outcome;
+use palpate_cli::merge::{MergeArgs, merge};
+use palpate_cli::output::OutputFiles;
+use palpate_cli::trials::{TrialsArgs, execute, prepare, run};
 use palpate_tests::{reduced_table, write_scenario};
 
 fn test_dir(name: &str) -> PathBuf {
@@ -56,7 +56,7 @@ fn three_shards_merge_into_the_single_run() {
     );
 
     // Through the command, with --out.
-    let (table, outcome) = palpate::cli::merge::run(&MergeArgs {
+    let (table, outcome) = palpate_cli::merge::run(&MergeArgs {
         out: Some(dir.join("merged.json")),
         shards: shards.clone(),
     })

@@ -11,14 +11,14 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use palpate::cli::Outcome;
-use palpate::cli::plot::{PlotArgs, run as plot};
-use palpate::cli::trials::{TrialsArgs, run, trace_file};
 use palpate::plot::{CLOUD_POINTS, REPORT_PANELS, iteration_title};
 use palpate::report::{Setup, TrialsReport};
 use palpate::trace::{TRACE_FORMAT_VERSION, TRACE_PARTICLES, TrialTrace};
 use palpate::trial::run_trial;
 use palpate::world::World;
+use palpate_cli::Outcome;
+use palpate_cli::plot::{PlotArgs, run as plot};
+use palpate_cli::trials::{TrialsArgs, run, trace_file};
 use palpate_tests::{REDUCED_PARTICLES, reduced_table, scenario_from_table, write_scenario};
 
 /// Each panel's title with its layers' labels and mark counts, as an XML
@@ -98,7 +98,13 @@ fn traces_read_back_change_nothing_and_plot() {
     .unwrap_or_else(|e| panic!("{e}"));
     for record in &report.trials {
         // Tracing observes only: the untraced trial gives the same record.
-        let alone = run_trial(&world, record.index - 1, 11).unwrap_or_else(|e| panic!("{e}"));
+        let alone = run_trial(
+            &world,
+            &palpate_tests::scenario_strategies(world.scenario()),
+            record.index - 1,
+            11,
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(alone.without_timings(), record.clone().without_timings());
 
         let path = trace_file(&traces, record.index);

@@ -7,9 +7,9 @@
 //! reach starts there or after a withdrawal to the start (trials 12 and 2,
 //! as `palpate trials` runs them).
 
+use palpate::records::WithdrawPolicy;
 use palpate::report::{IterationOutcome, StrategyRecord, WithdrawalRecord};
-use palpate::scenario::WithdrawPolicy;
-use palpate::trial::{Strategy, initial_belief, run_strategy, run_trial};
+use palpate::trial::{initial_belief, run_strategy, run_trial};
 use palpate::withdraw::ARRIVAL_TOLERANCE_RAD;
 use palpate::world::World;
 use palpate_geometry::rng::{derive_seed, seeded_rng};
@@ -32,7 +32,10 @@ fn regrasp(policy: &str) -> (StrategyRecord, Vec<f64>) {
     let record = run_strategy(
         &world,
         belief,
-        Strategy::ReGrasp,
+        palpate::strategies::Registry::shipped()
+            .get("regrasp")
+            .copied()
+            .expect("shipped"),
         derive_seed(11, 1),
         &testbed.true_object_pose(),
     );
@@ -115,7 +118,13 @@ fn regrasp_retargeting(number: usize) -> (StrategyRecord, Vec<f64>) {
         scenario_from_table(&table, &reference_scenario_path()).unwrap_or_else(|e| panic!("{e}"));
     let seed = scenario.seed;
     let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
-    let mut record = run_trial(&world, number - 1, seed).unwrap_or_else(|e| panic!("{e}"));
+    let mut record = run_trial(
+        &world,
+        &palpate_tests::scenario_strategies(world.scenario()),
+        number - 1,
+        seed,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     (record.strategies.remove(0), world.start().to_vec())
 }
 

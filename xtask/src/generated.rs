@@ -21,7 +21,7 @@ pub fn write(out: &Path, text: &str, summary: &str) -> anyhow::Result<()> {
     let path = if out.is_absolute() {
         out.to_path_buf()
     } else {
-        crate::project_root().join(out)
+        crate::workspace::project_root().join(out)
     };
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;

@@ -183,7 +183,7 @@ pub struct Grasp {
 
 /// Runs the task.
 pub fn run(args: &GraspArgs) -> anyhow::Result<()> {
-    let root = crate::project_root();
+    let root = crate::workspace::project_root();
     let (model, parts, object) = load_inputs(&root.join(&args.scenario))?;
     let design = match &args.design {
         None => GraspDesign::default(),
@@ -425,7 +425,7 @@ mod tests {
     use super::*;
 
     fn inputs() -> (Model, RobotParts, ObjectModel) {
-        load_inputs(&crate::project_root().join("scenarios/justin_mug.toml")).unwrap()
+        load_inputs(&crate::workspace::project_root().join("scenarios/justin_mug.toml")).unwrap()
     }
 
     #[test]
@@ -450,7 +450,7 @@ mod tests {
     fn the_committed_scenario_holds_the_computed_grasp() {
         let (model, parts, object) = inputs();
         let grasp = compute(&model, &parts, &object, &GraspDesign::default()).unwrap();
-        let path = crate::project_root().join("scenarios/justin_mug.toml");
+        let path = crate::workspace::project_root().join("scenarios/justin_mug.toml");
         let text = std::fs::read_to_string(&path).unwrap();
         assert!(
             text.contains(&render_block(&grasp)),
@@ -461,7 +461,7 @@ mod tests {
 
     #[test]
     fn the_second_scenario_holds_the_grasp_of_its_design() {
-        let root = crate::project_root();
+        let root = crate::workspace::project_root();
         let path = root.join("scenarios/iiwa_barrett_bottle.toml");
         let (model, parts, object) = load_inputs(&path).unwrap();
         let design_text =

@@ -10,8 +10,7 @@ mod mesh_topology;
 mod mug;
 mod tidy;
 mod trials;
-
-use std::path::PathBuf;
+mod workspace;
 
 use clap::{Parser, Subcommand};
 
@@ -34,7 +33,8 @@ enum Task {
     /// Build palpate in release and run the scenario's trials (Table I).
     Trials(trials::TrialsArgs),
     /// Check the crate dependencies and the places rapier and glam are named
-    /// against ARCHITECTURE.md.
+    /// against ARCHITECTURE.md, and that no crate's modules import each other
+    /// in a cycle.
     Tidy(tidy::TidyArgs),
 }
 
@@ -46,12 +46,4 @@ fn main() -> anyhow::Result<()> {
         Task::Trials(args) => trials::run(&args),
         Task::Tidy(args) => tidy::run(&args),
     }
-}
-
-/// The workspace root: the parent of this crate's manifest directory.
-fn project_root() -> PathBuf {
-    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    manifest
-        .parent()
-        .map_or_else(|| manifest.clone(), std::path::Path::to_path_buf)
 }

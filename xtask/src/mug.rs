@@ -465,7 +465,7 @@ mod tests {
 
     #[test]
     fn committed_mesh_is_up_to_date_and_loads_closed() {
-        let path = crate::project_root().join("scenarios/objects/mug.obj");
+        let path = crate::workspace::project_root().join("scenarios/objects/mug.obj");
         let committed = std::fs::read_to_string(&path).unwrap();
         let (generated, _) = obj_text(&MugParams::default()).unwrap();
         assert!(

@@ -11,10 +11,13 @@
 //!   (`glam::...`, `use parry3d_f64::glam`), in code rather than comments or
 //!   strings ([`sources`]), and no package but `palpate_geometry` depends on
 //!   it.
+//! - Inside each package, the module files of its `src/` tree name each
+//!   other without a cycle ([`modules`]).
 //!
 //! CI runs it (`.ci/run`); it takes a second.
 
 mod edges;
+mod modules;
 mod sources;
 
 use std::path::{Path, PathBuf};
@@ -48,6 +51,8 @@ struct Metadata {
 struct Package {
     name: String,
     dependencies: Vec<Dependency>,
+    /// Its `Cargo.toml`: its sources are in `src/` beside it.
+    manifest_path: PathBuf,
 }
 
 #[derive(Debug, Deserialize)]
@@ -60,21 +65,22 @@ struct Dependency {
 
 /// Runs every check; exits with status 1 listing every problem found.
 pub fn run(_args: &TidyArgs) -> anyhow::Result<()> {
-    let report = check(&crate::project_root())?;
+    let report = check(&crate::workspace::project_root())?;
     if !report.problems.is_empty() {
         for p in &report.problems {
             eprintln!("tidy: {p}");
         }
         eprintln!(
             "tidy: {} problem(s): fix the code or ARCHITECTURE.md (its \"Dependencies\" table and \
-             diagram, its invariants)",
+             diagram, its invariants); break a module import cycle by moving what the lower file \
+             names into it or below it",
             report.problems.len()
         );
         std::process::exit(1);
     }
     println!(
         "tidy: the dependencies of {} packages match ARCHITECTURE.md; rapier only in {RAPIER_USER}, \
-         glam only in palpate_geometry::convert ({} Rust files)",
+         glam only in palpate_geometry::convert, no module import cycle ({} Rust files)",
         report.packages, report.files
     );
     Ok(())
@@ -98,11 +104,16 @@ fn check(root: &Path) -> anyhow::Result<Report> {
         .with_context(|| format!("cannot read {}", doc_path.display()))?;
     let documented =
         edges::parse_table(&doc).map_err(|e| anyhow::anyhow!("ARCHITECTURE.md: {e}"))?;
-    let actual = graph(&metadata(root)?);
+    let metadata = metadata(root)?;
+    let actual = graph(&metadata);
 
     let mut problems = edges::differences(&actual, &documented);
     problems.extend(dependency_invariants(&actual));
-    let files = rust_files(root)?;
+    for package in &metadata.packages {
+        let sources = modules::read(&package.manifest_path.with_file_name("src"))?;
+        problems.extend(modules::cycles(&package.name, &sources));
+    }
+    let files = sources::rust_files(root)?;
     for file in &files {
         let text = std::fs::read_to_string(file)
             .with_context(|| format!("cannot read {}", file.display()))?;
@@ -208,31 +219,6 @@ fn source_invariants(path: &Path, text: &str) -> Vec<String> {
         .collect()
 }
 
-/// The `.rs` files under `root`, sorted, leaving out `target` directories
-/// and hidden ones.
-fn rust_files(root: &Path) -> anyhow::Result<Vec<PathBuf>> {
-    let mut files = Vec::new();
-    let mut dirs = vec![root.to_path_buf()];
-    while let Some(dir) = dirs.pop() {
-        for entry in
-            std::fs::read_dir(&dir).with_context(|| format!("cannot list {}", dir.display()))?
-        {
-            let path = entry?.path();
-            let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
-            let skipped = name
-                .as_deref()
-                .is_none_or(|n| n == "target" || n.starts_with('.'));
-            if path.is_dir() && !skipped {
-                dirs.push(path);
-            } else if path.extension().is_some_and(|e| e == "rs") {
-                files.push(path);
-            }
-        }
-    }
-    files.sort();
-    Ok(files)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -241,7 +227,7 @@ mod tests {
     /// command.
     #[test]
     fn the_workspace_is_tidy() {
-        let report = check(&crate::project_root()).expect("the checks run");
+        let report = check(&crate::workspace::project_root()).expect("the checks run");
         assert!(report.packages > 10 && report.files > 100, "{report:?}");
         assert!(
             report.problems.is_empty(),

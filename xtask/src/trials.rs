@@ -26,7 +26,7 @@ pub struct TrialsArgs {
 
 /// The arguments of `cargo`: `run --release -p palpate -- trials <flags>`.
 fn cargo_arguments(args: &TrialsArgs) -> Vec<OsString> {
-    ["run", "--release", "-p", "palpate", "--", "trials"]
+    ["run", "--release", "-p", "palpate_cli", "--", "trials"]
         .into_iter()
         .map(OsString::from)
         .chain(args.flags.iter().cloned())
@@ -42,7 +42,7 @@ pub fn run(args: &TrialsArgs) -> anyhow::Result<()> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(&cargo)
         .args(cargo_arguments(args))
-        .current_dir(crate::project_root())
+        .current_dir(crate::workspace::project_root())
         .status()
         .with_context(|| format!("cannot run {}", cargo.to_string_lossy()))?;
     match status.code() {
@@ -77,7 +77,7 @@ mod tests {
         // palpate trials' own default scenario is the reference.
         assert_eq!(
             argv(&[]),
-            ["run", "--release", "-p", "palpate", "--", "trials"]
+            ["run", "--release", "-p", "palpate_cli", "--", "trials"]
         );
     }
 

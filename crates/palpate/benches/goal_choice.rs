@@ -1,22 +1,17 @@
 //! What choosing a goal costs per iteration, from the belief of Table I's
-//! trial 1 on the shipped scenario, each from a fresh planner:
-//! - `plain`: one plan to `p1` (ReGrasp's iteration);
-//! - `expected_success`: a plan to each of the `k` hypotheses and the
-//!   expected success of each (`regrasp-es` after a touch);
-//! - `capture`: the capture value of the `palpate::trial::CAPTURE_POOL`
-//!   goals, plans to the best up to `palpate::trial::CAPTURE_PLANS` and the
-//!   expected success of each (`regrasp-esc`'s and `regrasp-esp`'s
-//!   iteration after a touch);
-//! - `paths`: `palpate::trial::CAPTURE_PLANS` plans to `p1` and the
-//!   expected success of each (`regrasp-esp`'s iteration before a touch);
-//! - `touch_risk`: a draw for the touch risk and one plan to `p1` that
-//!   prices it (`regrasp-tr`'s iteration before a touch);
-//! - `touch_risk_capture`: the capture value of the pool's goals and one
-//!   plan that prices the touch risk to the best (`regrasp-tr`'s iteration
-//!   after a touch).
+//! trial 1 on the shipped scenario, each from a fresh planner, through the
+//! goal choices themselves (`palpate::strategies`):
+//! - `plain`: the most likely goal with the plain cost (ReGrasp's
+//!   iteration);
+//! - `information_gain`: the same with the paper's J (ReGrasp+IG's);
+//! - `touch_risk`: the same pricing the touch risk (`regrasp-tr`'s before
+//!   a touch);
+//! - `touch_risk_capture`: the capture ranking of the pool and one plan
+//!   pricing the touch risk (`regrasp-tr`'s after a touch);
+//! - `capture_3`: the capture ranking, three plans and the expected
+//!   success of each (a capture choice that weighs several plans).
 //!
-//! The steps are those of `palpate::trial` composed from the same public
-//! parts; the belief is the fitted one (before any touch), whose plans and
+//! The belief is the fitted one (before any touch), whose plans and
 //! scorings cost what they cost after one.
 //!
 //! `cargo bench -p palpate --bench goal_choice`
@@ -25,66 +20,11 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use palpate::expected_success::{SuccessModel, draw_particles};
 use palpate::scenario::Scenario;
-use palpate::trial::{CAPTURE_PLANS, CAPTURE_POOL, initial_belief};
+use palpate::strategies::{ChoiceContext, CostTerm, Decision, GoalChoice};
+use palpate::trial::initial_belief;
 use palpate::world::World;
-use palpate_belief::Belief;
-use palpate_geometry::math::Pose;
-use palpate_geometry::rng::{SeededRng, seeded_rng};
-use palpate_planner::reach::{ReachOutcome, ReachPlan, ReachQuery, TouchRisk};
-
-fn plan(
-    world: &World,
-    belief: &Belief,
-    goal: Pose,
-    others: &[Pose],
-    seed: u64,
-) -> Option<Box<ReachPlan>> {
-    plan_priced(world, belief, goal, others, None, seed)
-}
-
-/// [`plan`], with the touch risk priced when `touch_risk` is given.
-fn plan_priced(
-    world: &World,
-    belief: &Belief,
-    goal: Pose,
-    others: &[Pose],
-    touch_risk: Option<TouchRisk>,
-    seed: u64,
-) -> Option<Box<ReachPlan>> {
-    let query = ReachQuery {
-        touch_risk,
-        ..world.reach_query(
-            world.start().to_vec(),
-            goal,
-            others.iter().copied(),
-            belief.covariance_diagonal(),
-        )
-    };
-    let mut planner = world.new_planner().ok()?;
-    match planner.plan(&query, &world.environment(goal), &mut seeded_rng(seed)) {
-        Ok(ReachOutcome::Planned(found)) => Some(found),
-        _ => None,
-    }
-}
-
-/// The capture pool (the hypotheses, then draws from the belief) and its
-/// order by capture value, best first (equal values keep pool order), as
-/// `palpate::trial` ranks it.
-fn ranked_pool(
-    model: &SuccessModel<'_>,
-    belief: &Belief,
-    hypotheses: &[Pose],
-    rng: &mut SeededRng,
-) -> (Vec<Pose>, Vec<usize>) {
-    let draws = draw_particles(belief, CAPTURE_POOL - hypotheses.len(), rng).expect("draws");
-    let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
-    let values: Vec<f64> = pool.iter().map(|g| model.capture_value(g)).collect();
-    let mut order: Vec<usize> = (0..pool.len()).collect();
-    order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
-    (pool, order)
-}
+use palpate_geometry::rng::seeded_rng;
 
 fn goal_choice(c: &mut Criterion) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/justin_mug.toml");
@@ -97,99 +37,47 @@ fn goal_choice(c: &mut Criterion) {
     let hypotheses = belief.hypotheses(params.hypotheses, params, &mut seeded_rng(2));
     let mut group = c.benchmark_group("goal_choice");
     group.sample_size(10);
+    let cases = [
+        ("plain", GoalChoice::MostLikely, CostTerm::Plain),
+        (
+            "information_gain",
+            GoalChoice::MostLikely,
+            CostTerm::InformationGain,
+        ),
+        ("touch_risk", GoalChoice::MostLikely, CostTerm::TouchRisk),
+        (
+            "touch_risk_capture",
+            GoalChoice::BestCapture { plans: 1 },
+            CostTerm::TouchRisk,
+        ),
+        (
+            "capture_3",
+            GoalChoice::BestCapture { plans: 3 },
+            CostTerm::Plain,
+        ),
+    ];
     let mut seed = 0;
-    group.bench_function("plain", |b| {
-        b.iter(|| {
-            seed += 1;
-            black_box(plan(&world, &belief, hypotheses[0], &hypotheses[1..], seed))
+    for (name, choice, cost) in cases {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                seed += 1;
+                let mut planner = world.new_planner().expect("a planner");
+                let mut rng = seeded_rng(seed);
+                let mut ctx = ChoiceContext {
+                    world: &world,
+                    belief: &belief,
+                    hypotheses: &hypotheses,
+                    start: world.start(),
+                    cost,
+                    planner: &mut planner,
+                    rng: &mut rng,
+                };
+                let mut decision = Decision::default();
+                choice.choose(&mut ctx, &mut decision).expect("plans");
+                black_box(decision.chosen.is_some())
+            });
         });
-    });
-    group.bench_function("expected_success", |b| {
-        b.iter(|| {
-            seed += 1;
-            let plans: Vec<_> = (0..hypotheses.len())
-                .filter_map(|i| plan(&world, &belief, hypotheses[i], &hypotheses, seed + i as u64))
-                .collect();
-            let model =
-                SuccessModel::new(&world, &belief, &mut seeded_rng(seed)).expect("a sample");
-            let values: Vec<f64> = plans
-                .iter()
-                .map(|p| model.plan_value(p).expect("scores"))
-                .collect();
-            black_box(values)
-        });
-    });
-    group.bench_function("capture", |b| {
-        b.iter(|| {
-            seed += 1;
-            let mut rng = seeded_rng(seed);
-            let model = SuccessModel::new(&world, &belief, &mut rng).expect("a sample");
-            let (pool, order) = ranked_pool(&model, &belief, &hypotheses, &mut rng);
-            let mut plans = Vec::new();
-            for &i in &order {
-                if plans.len() >= CAPTURE_PLANS {
-                    break;
-                }
-                if let Some(p) = plan(&world, &belief, pool[i], &hypotheses, seed + i as u64) {
-                    plans.push((p, pool[i]));
-                }
-            }
-            let values: Vec<f64> = plans
-                .iter()
-                .map(|(p, g)| model.capture_plan_value(p, g).expect("scores"))
-                .collect();
-            black_box(values)
-        });
-    });
-    group.bench_function("paths", |b| {
-        b.iter(|| {
-            seed += 1;
-            let plans: Vec<_> = (0..CAPTURE_PLANS as u64)
-                .filter_map(|k| plan(&world, &belief, hypotheses[0], &hypotheses[1..], seed + k))
-                .collect();
-            let model =
-                SuccessModel::new(&world, &belief, &mut seeded_rng(seed)).expect("a sample");
-            let values: Vec<f64> = plans
-                .iter()
-                .map(|p| model.capture_plan_value(p, &hypotheses[0]).expect("scores"))
-                .collect();
-            black_box(values)
-        });
-    });
-    group.bench_function("touch_risk", |b| {
-        b.iter(|| {
-            seed += 1;
-            let risk = world
-                .touch_risk(&belief, &mut seeded_rng(seed))
-                .expect("a draw");
-            black_box(plan_priced(
-                &world,
-                &belief,
-                hypotheses[0],
-                &hypotheses[1..],
-                Some(risk),
-                seed,
-            ))
-        });
-    });
-    group.bench_function("touch_risk_capture", |b| {
-        b.iter(|| {
-            seed += 1;
-            let mut rng = seeded_rng(seed);
-            let model = SuccessModel::new(&world, &belief, &mut rng).expect("a sample");
-            let (pool, order) = ranked_pool(&model, &belief, &hypotheses, &mut rng);
-            let best = order[0];
-            let risk = world.touch_risk(&belief, &mut rng).expect("a draw");
-            black_box(plan_priced(
-                &world,
-                &belief,
-                pool[best],
-                &hypotheses,
-                Some(risk),
-                seed,
-            ))
-        });
-    });
+    }
     group.finish();
 }
 

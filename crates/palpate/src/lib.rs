@@ -4,14 +4,14 @@
 
 pub mod attempt;
 pub mod calibration;
-pub mod cli;
-pub mod expected_success;
 pub mod fingerprint;
 pub mod journal;
 pub mod plot;
+pub mod records;
 pub mod report;
 pub mod scenario;
 pub mod scoring;
+pub mod strategies;
 pub mod trace;
 pub mod tracking;
 pub mod trial;

@@ -1,4 +1,4 @@
-//! The results of a set of trials: the typed records ([`record`]), their
+//! The results of a set of trials: the typed records (`crate::records`), their
 //! summary with the statistics that compare the strategies ([`summary`]),
 //! the table in the layout of the paper's Table I ([`table`]) and the CSV
 //! ([`csv`]).
@@ -9,17 +9,16 @@
 //! one process would have written.
 
 pub mod csv;
-pub mod record;
 pub mod summary;
 pub mod table;
 
 use serde::{Deserialize, Serialize};
 
-pub use record::{
+pub use crate::records::{
     BeliefSpread, ContactPhase, ContactRecord, Failure, GoalCandidate, GoalRefusal,
     IterationOutcome, IterationRecord, IterationScoring, IterationTiming, PlanRecord, PlanRefusal,
-    PoseError, RetargetRecord, Setup, StrategyEnd, StrategyRecord, TrialRecord, TrialStep,
-    UpdateRecord, WithdrawalRecord,
+    PoseError, RetargetRecord, SCHEMA_VERSION, Setup, Shard, StrategyEnd, StrategyRecord,
+    TrialRecord, TrialStep, UpdateRecord, WithdrawalRecord,
 };
 pub use summary::{NominalQuality, PhaseSecs, Summary, Timing};
 
@@ -36,21 +35,6 @@ pub(crate) fn variant_name<T: Serialize>(value: &T) -> String {
             .to_owned(),
         _ => String::new(),
     }
-}
-
-/// Version of the report's JSON schema (`docs/records.md`). Raised whenever
-/// a field changes meaning or disappears; a reader refuses other versions.
-pub const SCHEMA_VERSION: u32 = 2;
-
-/// One share of a study: the trials whose position in the selection is
-/// `index` modulo `count` (0-based, as Kubernetes' `JOB_COMPLETION_INDEX`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Shard {
-    /// This shard, `0..count`.
-    pub index: usize,
-    /// Number of shards.
-    pub count: usize,
 }
 
 /// Everything `palpate trials --out` writes.

@@ -40,9 +40,9 @@ pub use study::{ErrorDistribution, StudySpec};
 
 use compose::Layers;
 
-use crate::trial::Strategy;
+use crate::records::WithdrawPolicy;
+use crate::records::strategy_names::DEFAULT_STRATEGIES;
 
-/// Every strategy, the default of [`Scenario::strategies`].
 fn default_retarget_within_m() -> Real {
     0.035
 }
@@ -69,8 +69,33 @@ impl Default for TouchRiskSpec {
     }
 }
 
-fn all_strategies() -> Vec<Strategy> {
-    Strategy::ALL.to_vec()
+/// The named default set, for a scenario without `strategies`.
+fn default_strategies() -> Vec<String> {
+    DEFAULT_STRATEGIES.iter().map(|&s| s.to_owned()).collect()
+}
+
+/// The capture model (`[capture]`): the probability that a grasp planned
+/// with the object believed at a goal pose holds when the object is at
+/// another pose, as a logistic function of the goal's error,
+/// `1 / (1 + exp(-(intercept + per_metre * e_lin + per_angular * e_ang)))`
+/// with `e_lin` the distance between the object's centroid at the goal
+/// and at the pose (m) and `e_ang` their quaternion distance
+/// `1 - |q1 . q2|` (the records' pose error). A goal choice that ranks
+/// goals by their grasp (`regrasp-tr` after the first touch) reads it; it
+/// is a property of the robot, the grasp and the object, fitted for each
+/// scenario (`tools/fit_capture.py`, docs/scenarios.md).
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaptureSpec {
+    /// Log-odds at zero error.
+    pub intercept: Real,
+    /// Log-odds per metre of centroid distance (< 0: a farther goal holds
+    /// less often).
+    pub per_metre: Real,
+    /// Log-odds per unit of quaternion distance (<= 0).
+    pub per_angular: Real,
+    /// What it was fitted on, and by which command.
+    pub provenance: String,
 }
 
 /// The fields holding paths, which resolve against the directory of the
@@ -179,49 +204,6 @@ pub struct TrialSpec {
     pub seed: u64,
 }
 
-/// Where the robot goes after an unexpected observation, before it plans
-/// again (docs/information.md, "Withdraw policies"). Either way the motion
-/// is executed on the testbed back along the approach it came by.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum WithdrawPolicy {
-    /// The robot is set back onto the start configuration without moving
-    /// there (the testbed's clock does not advance), and the next reach is
-    /// planned from the start: how the studies in docs/results.md were run,
-    /// kept as the default so that they stay reproducible.
-    #[default]
-    Teleport,
-    /// The paper's, executed: all the way back to the start configuration
-    /// along the way the robot came, and the next reach is planned from the
-    /// start.
-    Start,
-    /// Back along the last [`crate::withdraw::RETREAT_FRACTION`] of the
-    /// approach's executed time only, and the next reach is planned from
-    /// where the robot then is.
-    Retreat,
-    /// After a failed grasp the hand re-opens and the robot stays at the
-    /// pre-grasp; when the updated `p1` moved less than the scenario's
-    /// `retarget_within_m` (the pre-grasp cage's clearance) the next reach
-    /// is planned from there, otherwise (or when nothing can be planned
-    /// from there) the robot withdraws as under `start` first. After a touch
-    /// on the approach it withdraws as under `start`: a reach planned from a
-    /// configuration in contact would trip the guard at once.
-    Retarget,
-}
-
-impl WithdrawPolicy {
-    /// The name in the scenario file and the records.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Teleport => "teleport",
-            Self::Start => "start",
-            Self::Retreat => "retreat",
-            Self::Retarget => "retarget",
-        }
-    }
-}
-
 /// A scenario file.
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -248,13 +230,20 @@ pub struct Scenario {
     /// `regrasp-tr`'s touch-risk term. Missing: its defaults.
     #[serde(default)]
     pub touch_risk: TouchRiskSpec,
-    /// The strategies every trial runs, by name (`single`, `regrasp`,
-    /// `regrasp-ig`, `regrasp-es`, `regrasp-esc`, `regrasp-esp`,
-    /// `regrasp-tr`), in the report's order; each once, at least one.
-    /// Missing: all of them. Every strategy runs from the same belief and
-    /// random stream, so leaving one out changes no other's result.
-    #[serde(default = "all_strategies")]
-    pub strategies: Vec<Strategy>,
+    /// The strategies every trial runs, by name (the shipped ones are
+    /// `single`, `regrasp`, `regrasp-ig` and `regrasp-tr`; a program may
+    /// register more, `crate::strategies::Registry`), in the report's
+    /// order; each once, at least one. Missing: the named default set
+    /// (`crate::records::strategy_names::DEFAULT_STRATEGIES`). Every
+    /// strategy runs from the same belief and random stream, so leaving
+    /// one out changes no other's result.
+    #[serde(default = "default_strategies")]
+    pub strategies: Vec<String>,
+    /// The capture model, for the strategies that rank goals by their
+    /// grasp. Missing: such a strategy is refused when the scenario is
+    /// resolved (`crate::strategies::Registry::resolve`).
+    #[serde(default)]
+    pub capture: Option<CaptureSpec>,
     /// Re-capture the scene after each withdrawal and move the belief by
     /// the object's motion the camera sees (docs/faults.md), for an object
     /// that is not glued. Missing: false, the paper's single capture.
@@ -435,7 +424,7 @@ impl Scenario {
         }
         for (i, s) in self.strategies.iter().enumerate() {
             if self.strategies[..i].contains(s) {
-                p.invalid("strategies", format!("names `{}` twice", s.name()));
+                p.invalid("strategies", format!("names `{s}` twice"));
             }
         }
         if let Err(reason) = self.calibration.validate() {
@@ -466,6 +455,32 @@ impl Scenario {
         );
         if self.touch_risk.particles == 0 {
             p.check("touch_risk.particles", 0.0, false, "at least 1");
+        }
+        if let Some(capture) = &self.capture {
+            p.check(
+                "capture.intercept",
+                capture.intercept,
+                capture.intercept.is_finite(),
+                "finite",
+            );
+            p.check(
+                "capture.per_metre",
+                capture.per_metre,
+                capture.per_metre.is_finite() && capture.per_metre < 0.0,
+                "finite and < 0",
+            );
+            p.check(
+                "capture.per_angular",
+                capture.per_angular,
+                capture.per_angular.is_finite() && capture.per_angular <= 0.0,
+                "finite and <= 0",
+            );
+            if capture.provenance.trim().is_empty() {
+                p.invalid(
+                    "capture.provenance",
+                    "is empty: say what the model was fitted on".into(),
+                );
+            }
         }
         let tables = [
             ("robot.start", &self.robot.start),

@@ -6,7 +6,49 @@ use palpate_belief::Belief;
 use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_geometry::metrics::quaternion_distance;
 
-use crate::report::{BeliefSpread, PoseError};
+use crate::records::{BeliefSpread, PoseError};
+
+/// The one holder of the true pose in a strategy's run: scores what the
+/// loop recorded, after the decisions were made (the trial's `scoring`
+/// fields).
+#[derive(Debug, Clone, Copy)]
+pub struct Scorer {
+    truth: Pose,
+    centroid: Point3<Real>,
+}
+
+impl Scorer {
+    /// Scores against `truth`, errors measured at `centroid` (object
+    /// frame).
+    #[must_use]
+    pub fn new(truth: Pose, centroid: Point3<Real>) -> Self {
+        Self { truth, centroid }
+    }
+
+    /// The true pose, for a trace's scoring part.
+    #[must_use]
+    pub fn truth(&self) -> Pose {
+        self.truth
+    }
+
+    /// The error of `estimate`.
+    #[must_use]
+    pub fn error(&self, estimate: &Pose) -> PoseError {
+        pose_error(&self.centroid, estimate, &self.truth)
+    }
+
+    /// How `belief` sits around the truth.
+    #[must_use]
+    pub fn spread(&self, belief: &Belief) -> BeliefSpread {
+        belief_spread(belief, &self.centroid, &self.truth)
+    }
+
+    /// How far the object moved from `started` to `now` (both true poses).
+    #[must_use]
+    pub fn displacement(&self, now: &Pose, started: &Pose) -> PoseError {
+        pose_error(&self.centroid, now, started)
+    }
+}
 
 /// The error of an estimate against the truth, measured at the object's
 /// centroid (so a rotation about the centre shows no linear error).

@@ -15,8 +15,8 @@ use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_geometry::point_cloud::PointCloud;
 use palpate_geometry::rng::{derive_seed, seeded_rng};
 use palpate_testbed::{CameraParams, Testbed};
-use serde::{Deserialize, Serialize};
 
+use crate::records::TrackedMotion;
 use crate::world::World;
 
 /// A motion shorter than this at the object's centroid (m) is taken for
@@ -30,35 +30,6 @@ pub const MIN_TRACKED_ROTATION_RAD: Real = 0.05;
 /// this is a lost track (a mug knocked over is no small motion of the
 /// upright one): the belief is left alone.
 pub const MIN_TRACKED_INLIER_FRACTION: Real = 0.5;
-
-/// What one re-capture saw.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TrackedMotion {
-    /// How far the object's centroid moved since the last applied motion,
-    /// as the camera saw it (m).
-    pub translation_m: Real,
-    /// How far it turned (rad).
-    pub rotation_rad: Real,
-    /// Fraction of the new cloud's object points the tracked pose explains.
-    pub inlier_fraction: Real,
-    /// True when the motion was above the noise thresholds and the belief
-    /// was moved by it.
-    pub applied: bool,
-}
-
-/// What the tracking did after one iteration's withdrawal.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-pub enum Tracking {
-    /// The object was found in the new capture.
-    Seen(TrackedMotion),
-    /// It was not (too few points, no convergence): the belief is unchanged.
-    Lost {
-        /// Why, in the lower crate's words.
-        detail: String,
-    },
-}
 
 /// A capture through the camera miscalibrated by `world_from_camera_error`:
 /// the cloud in the world frame as the robot believes it, and where it

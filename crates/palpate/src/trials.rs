@@ -17,8 +17,9 @@ use crate::attempt::{Attempt, attempt};
 use crate::report::{
     NominalQuality, SCHEMA_VERSION, Shard, Summary, Timing, TrialRecord, TrialsReport,
 };
+use crate::strategies::StrategySpec;
 use crate::trace::TrialTrace;
-use crate::trial::{Strategy, TrialError, run_trial_traced};
+use crate::trial::{TrialError, run_trial_traced};
 use crate::world::World;
 
 /// Planner seeds the nominal quality is averaged over.
@@ -69,26 +70,10 @@ pub fn nominal_quality(world: &World) -> NominalQuality {
     NominalQuality::from_runs(runs)
 }
 
-/// The trials of `selection` (any order) that belong to `shard`: those
-/// whose position in the ascending selection is `shard.index` modulo
-/// `shard.count`. Round robin rather than blocks, so that every shard gets
-/// a similar mix when the selection is ordered by difficulty.
-#[must_use]
-pub fn shard_of(selection: &[usize], shard: Shard) -> Vec<usize> {
-    let mut sorted = selection.to_vec();
-    sorted.sort_unstable();
-    sorted
-        .into_iter()
-        .enumerate()
-        .filter(|(position, _)| position % shard.count == shard.index)
-        .map(|(_, trial)| trial)
-        .collect()
-}
-
 /// What the caller hears of a run while it goes.
 pub struct RunHooks<'a> {
-    /// After each strategy run: the 1-based trial and the strategy.
-    pub on_strategy_done: &'a (dyn Fn(usize, Strategy) + Sync),
+    /// After each strategy run: the 1-based trial and the strategy's name.
+    pub on_strategy_done: &'a (dyn Fn(usize, &str) + Sync),
     /// Each finished trial's record, as it finishes (the journal writer).
     pub on_trial_done: &'a (dyn Fn(&TrialRecord) + Sync),
     /// Checked before each trial starts: once set, no new trial starts.
@@ -106,6 +91,7 @@ pub struct RunHooks<'a> {
 /// [`TrialError::NoSuchTrial`] before anything runs.
 pub fn run_trials(
     world: &World,
+    strategies: &[StrategySpec],
     indices: &[usize],
     seed: u64,
     hooks: &RunHooks<'_>,
@@ -120,10 +106,16 @@ pub fn run_trials(
             if hooks.stop.load(Ordering::SeqCst) {
                 return None;
             }
-            let on_strategy = |strategy| (hooks.on_strategy_done)(index + 1, strategy);
-            let (record, trace) =
-                run_trial_traced(world, index, seed, &on_strategy, hooks.on_trace.is_some())
-                    .ok()?;
+            let on_strategy = |strategy: &str| (hooks.on_strategy_done)(index + 1, strategy);
+            let (record, trace) = run_trial_traced(
+                world,
+                strategies,
+                index,
+                seed,
+                &on_strategy,
+                hooks.on_trace.is_some(),
+            )
+            .ok()?;
             if let (Some(on_trace), Some(trace)) = (hooks.on_trace, &trace) {
                 on_trace(trace);
             }
@@ -137,8 +129,8 @@ pub fn run_trials(
 
 /// The names of `strategies`, in order: what a report's `strategies` holds.
 #[must_use]
-pub fn strategy_names(strategies: &[Strategy]) -> Vec<String> {
-    strategies.iter().map(|s| s.name().to_owned()).collect()
+pub fn strategy_names(strategies: &[StrategySpec]) -> Vec<String> {
+    strategies.iter().map(|s| s.name.to_owned()).collect()
 }
 
 /// What a report is about, besides its trials.
@@ -164,7 +156,7 @@ impl ReportHeader {
     #[must_use]
     pub fn covered(&self) -> Vec<usize> {
         match self.shard {
-            Some(shard) => shard_of(&self.selection, shard),
+            Some(shard) => crate::records::shard_of(&self.selection, shard),
             None => self.selection.clone(),
         }
     }

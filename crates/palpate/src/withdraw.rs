@@ -8,7 +8,7 @@
 
 use palpate_geometry::math::Real;
 
-use crate::scenario::WithdrawPolicy;
+use crate::records::WithdrawPolicy;
 
 /// The part of the approach's executed trajectory time that
 /// [`WithdrawPolicy::Retreat`] undoes. A fraction of the approach's own

@@ -7,16 +7,13 @@
 
 use std::sync::Arc;
 
-use palpate_belief::{Belief, BeliefError, ObservedRobot};
+use palpate_belief::ObservedRobot;
 use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_geometry::object_model::ObjectModel;
-use palpate_geometry::rng::SeededRng;
 use palpate_kinematics::{Model, RobotParts};
 use palpate_observation::{ContactModel, SensorLinks};
-use palpate_planner::reach::{
-    Environment, HandGoal, ReachError, ReachPlanner, ReachQuery, TouchRisk,
-};
+use palpate_planner::reach::{Environment, HandGoal, ReachError, ReachPlanner, ReachQuery};
 use palpate_testbed::{TableBox, Testbed, TestbedSetup};
 
 use crate::scenario::{Scenario, ScenarioError};
@@ -219,26 +216,6 @@ impl World {
             information_gain: None,
             touch_risk: None,
         }
-    }
-
-    /// `regrasp-tr`'s touch risk: the scenario's `touch_risk` price against
-    /// a draw of its `touch_risk.particles` from `belief` by weight (one
-    /// uniform draw of `rng`).
-    ///
-    /// # Errors
-    /// When `belief` has no particles.
-    pub fn touch_risk(
-        &self,
-        belief: &Belief,
-        rng: &mut SeededRng,
-    ) -> Result<TouchRisk, BeliefError> {
-        let spec = &self.scenario.touch_risk;
-        let draw = crate::expected_success::draw_particles(belief, spec.particles, rng)?;
-        Ok(TouchRisk {
-            object: self.object.clone(),
-            world_from_objects: draw.poses().to_vec(),
-            metres_per_touch: spec.metres_per_touch,
-        })
     }
 
     /// The planner's obstacles with the object at `world_from_object` (the

@@ -88,7 +88,7 @@ fn a_malformed_value_names_the_field() {
 
 #[test]
 fn the_withdraw_policy_defaults_to_teleport_and_a_bad_one_is_named() {
-    use palpate::scenario::WithdrawPolicy;
+    use palpate::records::WithdrawPolicy;
     let reference = reference_text();
     assert_eq!(
         parse(&reference).unwrap().withdraw,

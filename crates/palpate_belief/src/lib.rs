@@ -42,6 +42,7 @@
 //!   the pads and links), not every traversed one.
 
 mod belief;
+mod draw;
 mod error;
 pub mod fit;
 mod mode;
@@ -55,6 +56,7 @@ pub mod tangent;
 mod update;
 
 pub use belief::{Belief, PoseCovariance, log_sum_exp};
+pub use draw::draw_particles;
 pub use error::BeliefError;
 pub use params::{BeliefParams, MAX_PARTICLES, MAX_PER_UPDATE, TouchReading};
 pub use reweight::{ParticleScore, UpdateReport};

@@ -83,7 +83,7 @@ pub fn fk_json(data: &[u8]) {
         Model::from_urdf_path(&repo_root().join("scenarios/robots/justin.urdf"))
             .expect("the reference robot loads")
     });
-    let _ = palpate::cli::fk::fk_json(model, text);
+    let _ = palpate_cli::fk::fk_json(model, text);
 }
 
 /// The request of `palpate quality`.

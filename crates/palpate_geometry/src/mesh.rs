@@ -329,13 +329,32 @@ mod tests {
         let _ = TriangleMesh::from_bytes(regression, MeshFormat::Obj, Path::new("crash.obj"));
     }
 
-    /// A unit cube, faces outward.
+    /// A unit cube with a corner at the origin, faces outward (written
+    /// out here: the object model's primitives build on this module).
     pub(crate) fn cube() -> TriangleMesh {
-        let mut mesh = crate::object_model::primitives::cuboid([0.5; 3]);
-        for v in &mut mesh.vertices {
-            *v += nalgebra::Vector3::repeat(0.5);
+        let vertices = (0..8)
+            .map(|i| Point3::new(f64::from(i & 1), f64::from((i >> 1) & 1), f64::from(i >> 2)))
+            .collect();
+        // Two triangles per face, counter-clockwise seen from outside: the
+        // faces z = 0, z = 1, y = 0, y = 1, x = 0 and x = 1.
+        let triangles = vec![
+            [0, 2, 3],
+            [0, 3, 1],
+            [4, 5, 7],
+            [4, 7, 6],
+            [0, 1, 5],
+            [0, 5, 4],
+            [2, 6, 7],
+            [2, 7, 3],
+            [0, 4, 6],
+            [0, 6, 2],
+            [1, 3, 7],
+            [1, 7, 5],
+        ];
+        TriangleMesh {
+            vertices,
+            triangles,
         }
-        mesh
     }
 
     #[test]

@@ -3,16 +3,37 @@
 //! named in code (`use parry3d_f64::glam::DVec3`) from where the prose
 //! mentions it (`//! speaks parry's glam types`).
 //!
+//! Also where those sources are ([`rust_files`]).
+//!
+//! The module check ([`super::modules`]) reads paths (`crate::a::{b, c}`),
+//! so the same lexer also gives the punctuation between the words
+//! ([`tokens`]).
+//!
 //! A small lexer rather than `syn`: only words and where they are matter,
 //! and xtask stays quick to build.
 
-/// An identifier of the code and the 1-based line it is on.
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+
+/// A token of the code and the 1-based line it is on: an identifier, or a
+/// punctuation mark (`::` as one token, any other mark a character each).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Word {
-    /// The identifier as written.
+    /// The token as written.
     pub text: String,
     /// Its line, 1-based.
     pub line: usize,
+}
+
+impl Word {
+    /// Whether the token is an identifier (or keyword) rather than
+    /// punctuation.
+    #[must_use]
+    pub fn is_identifier(&self) -> bool {
+        self.text
+            .starts_with(|c: char| c.is_alphanumeric() || c == '_')
+    }
 }
 
 /// The identifiers of `source` in order, outside comments (line, block
@@ -21,6 +42,17 @@ pub struct Word {
 /// numbers are not.
 #[must_use]
 pub fn words(source: &str) -> Vec<Word> {
+    tokens(source)
+        .into_iter()
+        .filter(Word::is_identifier)
+        .collect()
+}
+
+/// The tokens of `source` in order: its [`words`] and, between them, its
+/// punctuation, with comments, literals (numbers too) and whitespace left
+/// out. `::` is one token, so that a path reads as word, `::`, word.
+#[must_use]
+pub fn tokens(source: &str) -> Vec<Word> {
     let chars: Vec<char> = source.chars().collect();
     let mut lexer = Lexer {
         chars: &chars,
@@ -49,11 +81,52 @@ pub fn words(source: &str) -> Vec<Word> {
             } else if !c.is_ascii_digit() {
                 words.push(Word { text, line });
             }
+        } else if c == ':' && lexer.peek(1) == Some(':') {
+            words.push(Word {
+                text: "::".to_owned(),
+                line: lexer.line,
+            });
+            lexer.bump();
+            lexer.bump();
         } else {
+            if !c.is_whitespace() {
+                words.push(Word {
+                    text: c.to_string(),
+                    line: lexer.line,
+                });
+            }
             lexer.bump();
         }
     }
     words
+}
+
+/// The `.rs` files under `root`, sorted, leaving out `target` directories
+/// and hidden ones.
+///
+/// # Errors
+/// When a directory cannot be listed.
+pub fn rust_files(root: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    let mut dirs = vec![root.to_path_buf()];
+    while let Some(dir) = dirs.pop() {
+        for entry in
+            std::fs::read_dir(&dir).with_context(|| format!("cannot list {}", dir.display()))?
+        {
+            let path = entry?.path();
+            let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+            let skipped = name
+                .as_deref()
+                .is_none_or(|n| n == "target" || n.starts_with('.'));
+            if path.is_dir() && !skipped {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                files.push(path);
+            }
+        }
+    }
+    files.sort();
+    Ok(files)
 }
 
 struct Lexer<'a> {
@@ -201,5 +274,18 @@ mod tests {
         // Lines are counted inside what is skipped.
         let last = words(source).pop().expect("a word");
         assert_eq!(last.line, 11);
+    }
+
+    #[test]
+    fn tokens_keep_the_punctuation_of_paths() {
+        let source = "use crate::{a::B, c}; // crate::d\nlet x = \"crate::e\"; f::<u8>(1.5);";
+        let all: Vec<String> = tokens(source).into_iter().map(|w| w.text).collect();
+        assert_eq!(
+            all,
+            [
+                "use", "crate", "::", "{", "a", "::", "B", ",", "c", "}", ";", "let", "x", "=",
+                ";", "f", "::", "<", "u8", ">", "(", ".", ")", ";"
+            ]
+        );
     }
 }

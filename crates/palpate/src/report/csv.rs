@@ -5,8 +5,8 @@
 
 use serde::Serialize;
 
-use super::record::{IterationOutcome, Setup, TrialRecord};
 use super::{TrialsReport, variant_name};
+use crate::records::{IterationOutcome, Setup, TrialRecord};
 
 /// One CSV row.
 #[derive(Debug, Serialize)]

@@ -15,9 +15,9 @@ use palpate_stats::paired::PairedComparison;
 use palpate_stats::proportion::wilson_interval;
 use serde::{Deserialize, Serialize};
 
-use super::record::TrialRecord;
 use super::variant_name;
-use crate::trial::Strategy;
+use crate::records::TrialRecord;
+use crate::records::strategy_names::{REGRASP, SINGLE};
 
 /// Confidence of every interval in the summary.
 pub const CONFIDENCE: f64 = 0.95;
@@ -170,11 +170,11 @@ impl PhaseSecs {
         let mut total = Self::default();
         for t in trials {
             total.setup += t.setup_secs;
-            let shared = t.strategy(Strategy::ReGrasp.name()).is_some();
+            let shared = t.strategy(REGRASP).is_some();
             let counted = t
                 .strategies
                 .iter()
-                .filter(|s| !(shared && s.strategy == Strategy::Single.name()));
+                .filter(|s| !(shared && s.strategy == SINGLE));
             for i in counted.flat_map(|s| &s.iterations) {
                 total.plan += i.plan_secs;
                 total.execute += i.timing.execute_secs;

@@ -4,15 +4,15 @@
 
 use std::fmt::Write;
 
-use super::record::{Setup, StrategyRecord, TrialRecord};
 use super::summary::Summary;
 use super::{TrialsReport, variant_name};
-use crate::trial::Strategy;
+use crate::records::strategy_names::{self, SINGLE};
+use crate::records::{Setup, StrategyRecord, TrialRecord};
 
 /// The name in the paper's Table I of a strategy's report name (the name
 /// itself for one this build does not know, as in a merged report).
 fn label(name: &str) -> &str {
-    Strategy::from_name(name).map_or(name, |s| s.label())
+    strategy_names::label(name)
 }
 
 fn iterations_cell(s: &StrategyRecord) -> String {
@@ -46,7 +46,7 @@ fn row(out: &mut String, t: &TrialRecord, strategies: &[String]) {
                 let Some(s) = t.strategy(name) else { continue };
                 // The single attempt has one iteration: its column says
                 // how it ended.
-                if name == Strategy::Single.name() {
+                if name == SINGLE {
                     let word = if s.success { "success" } else { "failure" };
                     let _ = write!(out, "  {word:>8}");
                 } else {
@@ -61,7 +61,7 @@ fn row(out: &mut String, t: &TrialRecord, strategies: &[String]) {
 fn header(out: &mut String, strategies: &[String]) {
     let _ = write!(out, "{:>4}  {:>10} {:>10}", "#", "linear(m)", "angular");
     for name in strategies {
-        if name == Strategy::Single.name() {
+        if name == SINGLE {
             let _ = write!(out, "  {:>8}", label(name));
         } else {
             let _ = write!(out, "  {:>10} {:>9}", format!("{} it", short(name)), "FCA");
@@ -72,7 +72,7 @@ fn header(out: &mut String, strategies: &[String]) {
 
 /// The column heading of a strategy in the per-trial table.
 fn short(name: &str) -> &str {
-    Strategy::from_name(name).map_or(name, |s| s.short_label())
+    strategy_names::short_label(name)
 }
 
 fn percent(x: f64) -> String {
@@ -209,7 +209,7 @@ impl TrialsReport {
         let plans: Vec<String> = self
             .strategies
             .iter()
-            .filter(|s| s.as_str() != Strategy::Single.name())
+            .filter(|s| s.as_str() != SINGLE)
             .filter_map(|s| {
                 t.median_plan_secs
                     .get(s)
@@ -244,7 +244,7 @@ impl TrialsReport {
     #[must_use]
     pub fn expected_trials(&self) -> usize {
         match self.shard {
-            Some(shard) => crate::trials::shard_of(&self.selection, shard).len(),
+            Some(shard) => crate::records::shard_of(&self.selection, shard).len(),
             None => self.selection.len(),
         }
     }

@@ -1,7 +1,7 @@
 //! `palpate check [--set KEY=VALUE]... SCENARIO`: loads a scenario and reports what is wrong
 //! with it: schema and value errors, missing files, a URDF or mesh that
 //! does not load, joint names the robot lacks, and whether the grasp is
-//! real ([`crate::scenario::verify`]): fingertips on the surface, pre-grasp
+//! real ([`palpate::scenario::verify`]): fingertips on the surface, pre-grasp
 //! clear of the object, IK reaching the palm pose from the start
 //! configuration, no link in the table at start, pre-grasp or grasp; and
 //! the checks of a trial's setup ([`Scenario::setup_problems`]: the object
@@ -17,9 +17,10 @@ use std::path::Path;
 
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
 
-use super::{CliError, Outcome, read_input};
-use crate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
-use crate::scenario::{Scenario, ScenarioOverride};
+use crate::{CliError, Outcome, read_input};
+use palpate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
+use palpate::scenario::{Scenario, ScenarioOverride};
+use palpate::strategies::Registry;
 
 /// Runs the checks on the scenario with the `--set` overrides; returns the
 /// report text and the outcome.
@@ -48,11 +49,20 @@ pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outco
             return Ok((report, Outcome::ProblemsFound));
         }
     };
+    let strategies = match Registry::shipped().resolve(&scenario) {
+        Ok(s) => s,
+        Err(e) => return problem(&mut report, &e),
+    };
     let _ = writeln!(
         report,
-        "ok: {} parses ({} trials)",
+        "ok: {} parses ({} trials, strategies {})",
         path.display(),
-        scenario.trials.len()
+        scenario.trials.len(),
+        strategies
+            .iter()
+            .map(|s| s.name)
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     let model = match scenario.robot_model() {
         Ok(m) => m,

@@ -2,14 +2,14 @@
 //! trace (`palpate trial N --trace`, docs/trace.md) as panels like the
 //! paper's Fig. 4, one per strategy run and iteration, or a study's report
 //! (`palpate trials --out`) as success against initial error, iterations
-//! and goal error against touches ([`crate::plot`]). The kind of input is
+//! and goal error against touches ([`palpate::plot`]). The kind of input is
 //! read from the file (`format` of a trace, `schema_version` of a report).
 
 use std::path::PathBuf;
 
-use super::{CliError, Outcome, read_input};
-use crate::plot::{report_figure, trace_figure};
-use crate::trace::{TRACE_FORMAT, TrialTrace};
+use crate::{CliError, Outcome, read_input};
+use palpate::plot::{report_figure, trace_figure};
+use palpate::trace::{TRACE_FORMAT, TrialTrace};
 
 /// The command's arguments.
 #[derive(Debug, Clone, PartialEq, clap::Args)]
@@ -60,7 +60,7 @@ pub fn run(args: &PlotArgs) -> Result<(String, Outcome), CliError> {
                     "--strategy: only for a trace; a report's figure shows every strategy".into(),
                 ));
             }
-            let report = super::merge::load(&args.input)?;
+            let report = crate::merge::load(&args.input)?;
             (report_figure(&report), "report")
         } else {
             return Err(bad(format!(

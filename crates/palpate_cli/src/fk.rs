@@ -18,7 +18,7 @@ use palpate_geometry::math::quaternion_wxyz;
 use palpate_kinematics::{JointMotion, Model};
 use serde::{Deserialize, Serialize};
 
-use super::{CliError, read_input};
+use crate::{CliError, read_input};
 
 /// The joints file.
 #[derive(Debug, Deserialize)]

@@ -7,11 +7,11 @@
 
 use std::path::PathBuf;
 
-use super::progress::Progress;
-use super::trials::{DEFAULT_SCENARIO, load_scenario, parse_trial_list};
-use super::{CliError, Outcome};
-use crate::trial::run_trial_traced;
-use crate::world::World;
+use crate::progress::Progress;
+use crate::trials::{DEFAULT_SCENARIO, load_scenario, parse_trial_list};
+use crate::{CliError, Outcome};
+use palpate::trial::run_trial_traced;
+use palpate::world::World;
 
 /// The command's arguments.
 #[derive(Debug, Clone, PartialEq, clap::Args)]
@@ -21,7 +21,7 @@ pub struct TrialArgs {
     pub scenario: PathBuf,
     /// Override a scenario field: `section.key=value` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub overrides: Vec<crate::scenario::ScenarioOverride>,
+    pub overrides: Vec<palpate::scenario::ScenarioOverride>,
     /// Master seed (default: the scenario's `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
@@ -36,7 +36,7 @@ pub struct TrialArgs {
 /// the trial number are checked (as by `palpate trials`) before anything
 /// runs.
 pub fn run(args: &TrialArgs) -> Result<(String, Outcome), CliError> {
-    let scenario = load_scenario(&args.scenario, &args.overrides)?;
+    let (scenario, strategies) = load_scenario(&args.scenario, &args.overrides)?;
     let count = scenario.trials.len();
     let index = match parse_trial_list(&args.trial, count).as_deref() {
         Ok([index]) => *index,
@@ -56,12 +56,10 @@ pub fn run(args: &TrialArgs) -> Result<(String, Outcome), CliError> {
     };
     let seed = args.seed.unwrap_or(scenario.seed);
     let world = World::from_scenario(scenario).map_err(|e| CliError::BadInput(e.to_string()))?;
-    let progress = Progress::new(
-        world.scenario().strategies.len() as u64,
-        &format!("trial {}", index + 1),
-    );
+    let progress = Progress::new(strategies.len() as u64, &format!("trial {}", index + 1));
     let (record, trace) = run_trial_traced(
         &world,
+        &strategies,
         index,
         seed,
         &|_| progress.inc(),

@@ -25,11 +25,11 @@ use palpate_geometry::rng::derive_seed;
 use palpate_stats::paired::PairedComparison;
 use palpate_stats::proportion::wilson_interval;
 
-use super::merge::load;
-use super::{CliError, Outcome};
-use crate::report::summary::{BOOTSTRAP_RESAMPLES, CONFIDENCE};
-use crate::report::{Setup, StrategyRecord, TrialRecord, TrialsReport};
-use crate::tracking::Tracking;
+use crate::merge::load;
+use crate::{CliError, Outcome};
+use palpate::records::Tracking;
+use palpate::report::summary::{BOOTSTRAP_RESAMPLES, CONFIDENCE};
+use palpate::report::{Setup, StrategyRecord, TrialRecord, TrialsReport};
 
 /// The command's arguments.
 #[derive(Debug, Clone, PartialEq, Eq, clap::Args)]

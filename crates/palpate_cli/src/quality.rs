@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use super::{CliError, read_input};
+use crate::{CliError, read_input};
 
 /// Runs the command on a file, or standard input for `-`.
 pub fn run(input: &Path) -> Result<String, CliError> {

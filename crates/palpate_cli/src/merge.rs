@@ -9,10 +9,10 @@
 
 use std::path::{Path, PathBuf};
 
-use super::output::OutputFiles;
-use super::{CliError, Outcome, read_input};
-use crate::report::{SCHEMA_VERSION, TrialsReport};
-use crate::trials::ReportHeader;
+use crate::output::OutputFiles;
+use crate::{CliError, Outcome, read_input};
+use palpate::report::{SCHEMA_VERSION, TrialsReport};
+use palpate::trials::ReportHeader;
 
 /// The command's arguments.
 #[derive(Debug, Clone, PartialEq, Eq, clap::Args)]

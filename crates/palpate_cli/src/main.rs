@@ -1,9 +1,9 @@
 //! The `palpate` command line: `fk`, `check`, `quality`, `trial`, `trials`,
-//! `merge`, `plot` (see [`palpate::cli`]). Exit codes: 0 all well, 1 problems found,
+//! `merge`, `plot` (see [`palpate_cli`]). Exit codes: 0 all well, 1 problems found,
 //! 2 unusable input (the message on stderr), 3 an output could not be
 //! written, 130 interrupted.
 //!
-//! SIGINT and SIGTERM set [`palpate::cli::STOP`]: a run starts no new trial,
+//! SIGINT and SIGTERM set [`palpate_cli::STOP`]: a run starts no new trial,
 //! lets those in flight finish and prints what it has. A second signal ends
 //! the process at once (the journal still holds every finished trial).
 
@@ -12,7 +12,7 @@ use std::process::ExitCode;
 use std::sync::atomic::Ordering;
 
 use clap::{Parser, Subcommand};
-use palpate::cli::{self, CliError, Outcome};
+use palpate_cli::{self as cli, CliError, Outcome};
 
 /// palpate: dexterous grasping under object-pose uncertainty with tactile
 /// re-planning (Zito et al.).

@@ -13,7 +13,7 @@
 //!   such and counted in the summary;
 //! - each finished trial is appended to the journal (`FILE` with `.jsonl`)
 //!   as it finishes, so a kill loses only the trials in flight;
-//! - SIGINT or SIGTERM (the binary sets [`super::STOP`]) starts no new
+//! - SIGINT or SIGTERM (the binary sets [`crate::STOP`]) starts no new
 //!   trial, lets those in flight finish, prints the partial table and exits
 //!   130; `--resume` finishes the run and gives the report an uninterrupted
 //!   run would have given;
@@ -26,16 +26,17 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use super::output::OutputFiles;
-use super::progress::Progress;
-use super::{CliError, Outcome};
-use crate::fingerprint::scenario_fingerprint;
-use crate::journal::{Journal, JournalHeader};
-use crate::report::{Shard, TrialRecord, TrialsReport};
-use crate::scenario::{Scenario, ScenarioOverride};
-use crate::trace::TrialTrace;
-use crate::trials::{ReportHeader, RunHooks, nominal_quality, run_trials};
-use crate::world::World;
+use crate::output::OutputFiles;
+use crate::progress::Progress;
+use crate::{CliError, Outcome};
+use palpate::fingerprint::scenario_fingerprint;
+use palpate::journal::{Journal, JournalHeader};
+use palpate::report::{Shard, TrialRecord, TrialsReport};
+use palpate::scenario::{Scenario, ScenarioOverride};
+use palpate::strategies::{Registry, StrategySpec};
+use palpate::trace::TrialTrace;
+use palpate::trials::{ReportHeader, RunHooks, nominal_quality, run_trials};
+use palpate::world::World;
 
 /// The scenario `palpate trials` runs when `--scenario` is not given
 /// (relative to the current directory).
@@ -181,9 +182,16 @@ pub fn parse_shard(text: &str) -> Result<Shard, String> {
 }
 
 /// Loads the scenario with the `--set` overrides, as `palpate trials`,
-/// `trial` and `check` do.
-pub fn load_scenario(path: &Path, overrides: &[ScenarioOverride]) -> Result<Scenario, CliError> {
-    Scenario::load_with_overrides(path, overrides).map_err(|e| CliError::BadInput(e.to_string()))
+/// `trial` and `check` do, and resolves its strategies among the shipped
+/// ones.
+pub fn load_scenario(
+    path: &Path,
+    overrides: &[ScenarioOverride],
+) -> Result<(Scenario, Vec<StrategySpec>), CliError> {
+    let bad = |e: palpate::scenario::ScenarioError| CliError::BadInput(e.to_string());
+    let scenario = Scenario::load_with_overrides(path, overrides).map_err(bad)?;
+    let strategies = Registry::shipped().resolve(&scenario).map_err(bad)?;
+    Ok((scenario, strategies))
 }
 
 /// The files a run reads: the scenario and the files it names. `--out`
@@ -206,6 +214,8 @@ pub fn input_files(scenario: &Scenario) -> Vec<PathBuf> {
 pub struct Prepared {
     /// The loaded, validated scenario.
     pub scenario: Scenario,
+    /// Its strategies.
+    pub strategies: Vec<StrategySpec>,
     /// The 0-based indices of the trials this run covers (its shard of the
     /// selection), ascending.
     pub indices: Vec<usize>,
@@ -222,7 +232,7 @@ pub struct Prepared {
 /// Checks the arguments and loads the scenario, without running anything.
 /// Errors name the file and the field (scenario errors) or the flag.
 pub fn prepare(args: &TrialsArgs) -> Result<Prepared, CliError> {
-    let scenario = load_scenario(&args.scenario, &args.overrides)?;
+    let (scenario, strategies) = load_scenario(&args.scenario, &args.overrides)?;
     let count = scenario.trials.len();
     let selection = match &args.trials {
         Some(list) => parse_trial_list(list, count).map_err(|e| {
@@ -260,12 +270,13 @@ pub fn prepare(args: &TrialsArgs) -> Result<Prepared, CliError> {
         seed: args.seed.unwrap_or(scenario.seed),
         selection: selection.iter().map(|i| i + 1).collect(),
         shard,
-        strategies: crate::trials::strategy_names(&scenario.strategies),
+        strategies: palpate::trials::strategy_names(&strategies),
     };
     let indices = header.covered().into_iter().map(|n| n - 1).collect();
     let trace_dir = args.trace.as_deref().map(trace_directory).transpose()?;
     Ok(Prepared {
         scenario,
+        strategies,
         indices,
         header,
         out,
@@ -306,6 +317,7 @@ pub struct Executed {
 pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliError> {
     let Prepared {
         scenario,
+        strategies,
         indices,
         header,
         out,
@@ -335,10 +347,7 @@ pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliErr
         .filter(|&i| done.iter().all(|r: &TrialRecord| r.index != i + 1))
         .collect();
     let nominal = nominal_quality(&world);
-    let progress = Progress::new(
-        (remaining.len() * world.scenario().strategies.len()) as u64,
-        "trials",
-    );
+    let progress = Progress::new((remaining.len() * strategies.len()) as u64, "trials");
     // The first journal or trace write that failed.
     let journal_error = Mutex::new(None::<String>);
     let on_trial_done = |record: &TrialRecord| {
@@ -369,7 +378,7 @@ pub fn execute(prepared: Prepared, stop: &AtomicBool) -> Result<Executed, CliErr
             .is_some()
             .then_some(&on_trace as &(dyn Fn(&TrialTrace) + Sync)),
     };
-    let fresh = run_trials(&world, &remaining, header.seed, &hooks)
+    let fresh = run_trials(&world, &strategies, &remaining, header.seed, &hooks)
         .map_err(|e| CliError::BadInput(e.to_string()))?;
     progress.finish();
     let interrupted = stop.load(Ordering::SeqCst) && fresh.len() < remaining.len();

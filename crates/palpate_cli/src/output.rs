@@ -7,8 +7,8 @@
 
 use std::path::{Path, PathBuf};
 
-use super::CliError;
-use crate::report::TrialsReport;
+use crate::CliError;
+use palpate::report::TrialsReport;
 
 /// The files of `--out`.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -285,7 +285,7 @@ pub struct PlanRecord {
 #[serde(deny_unknown_fields)]
 pub struct WithdrawalRecord {
     /// Where the robot withdrew to (the scenario's `withdraw`).
-    pub policy: crate::scenario::WithdrawPolicy,
+    pub policy: super::withdraw_policy::WithdrawPolicy,
     /// Trajectory time of the executed withdrawal (s): re-opening the hand
     /// after a failed grasp, then back along the approach.
     pub executed_secs: f64,
@@ -348,7 +348,7 @@ pub struct IterationRecord {
     /// What the camera saw of the object after the withdrawal, when the
     /// scenario tracks it (`track_object`, docs/faults.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tracking: Option<crate::tracking::Tracking>,
+    pub tracking: Option<super::tracking::Tracking>,
     /// Under the `retarget` policy, after a failed grasp: whether this
     /// iteration re-targeted from where the hand was, or withdrew to the
     /// start first. Absent otherwise.
