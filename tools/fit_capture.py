@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Fits the grasp-success model of `palpate::expected_success::CAPTURE_MODEL`.
+"""Fits a scenario's capture model, its `[capture]` block (docs/scenarios.md).
 
 Reads study reports (`palpate trials --out X.json`) or their journals
 (`X.jsonl`), takes every iteration whose hand closed at the pre-grasp
@@ -11,6 +11,10 @@ likelihood (Newton's method, no dependencies)
 with e_lin the goal's centroid error (m) and e_ang its quaternion distance.
 
     python3 tools/fit_capture.py results/study_dev3.jsonl [more files]
+
+Fit it on a development study of the scenario (a study seed that is never
+reported on), with strategies whose grasps close at goals of varied error
+(regrasp, regrasp-ig), and paste the printed block into the scenario.
 """
 
 import json
@@ -81,7 +85,15 @@ def main():
     held = sum(ok for _, _, ok in data)
     intercept, per_metre, per_angular = fit(data)
     print(f"{len(data)} grasps, {held} held ({100 * held / len(data):.1f}%)")
-    print(f"intercept = {intercept:.3f}, per_metre = {per_metre:.2f}, per_angular = {per_angular:.2f}")
+    print("[capture]")
+    print(f"intercept = {intercept:.3f}")
+    print(f"per_metre = {per_metre:.2f}")
+    print(f"per_angular = {per_angular:.2f}")
+    sources = " ".join(sys.argv[1:])
+    print(
+        f'provenance = "maximum likelihood on the {len(data)} closed grasps of {sources} '
+        f'({100 * held / len(data):.1f}% held), python3 tools/fit_capture.py"'
+    )
 
 
 if __name__ == "__main__":

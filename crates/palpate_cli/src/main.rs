@@ -47,7 +47,8 @@ enum Command {
         /// The request file, or `-` for standard input.
         input: PathBuf,
     },
-    /// Run one trial with every strategy; print its record as JSON.
+    /// Run one trial with each of the scenario's strategies; print its record as
+    /// JSON.
     Trial(cli::trial::TrialArgs),
     /// Run the scenario's trials and print the table in the layout of Table I.
     Trials(cli::trials::TrialsArgs),

@@ -1,6 +1,6 @@
 //! `palpate trial [--scenario FILE] [--set KEY=VALUE]... [--seed S]
-//! [--trace FILE] N`: runs trial `N` (1-based, as in Table I) with every
-//! strategy and prints its typed record as JSON (`docs/records.md`): every
+//! [--trace FILE] N`: runs trial `N` (1-based, as in Table I) with each of the
+//! scenario's strategies and prints its typed record as JSON (`docs/records.md`): every
 //! iteration's outcome, contacts, plan and scoring. The command to look
 //! into one row of the table; `--trace` also writes what happened in
 //! detail (`docs/trace.md`), for `palpate plot`.

@@ -1,7 +1,7 @@
 //! `palpate trials [--scenario FILE] [--set KEY=VALUE]... [--trials LIST]
 //! [--seed S] [--shard I/N] [--out FILE [--resume]] [--trace DIR]`: runs the scenario's
 //! trials (all, or the 1-based `LIST` such as `1,3,5-8`; with `--shard`, a
-//! deterministic share of them) with every strategy, prints the table in the
+//! deterministic share of them) with each of the scenario's strategies, prints the table in the
 //! layout of the paper's Table I with the summary's statistics and, with
 //! `--out`, writes the report as JSON and CSV.
 //!

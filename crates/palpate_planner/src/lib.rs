@@ -28,7 +28,7 @@
 //! plan from the same belief, each from a fresh planner: an earlier session
 //! measured medians of 109 ms and 139 ms (IG/plain 1.27). That is not the
 //! trials' `timing:` line, a median over iterations with the roadmap reused
-//! and each plan from its own belief (IG/plain 0.63-0.77 on Table I); see
+//! and each plan from its own belief (a different ratio on Table I); see
 //! `docs/results.md#plan-times-the-planners-bench-and-the-trials`.
 //!
 //! # Limitations

@@ -231,8 +231,8 @@ pub struct IterationScoring {
     /// none could be); `None` when the iteration failed before any goal was
     /// tried.
     pub goal_error: Option<PoseError>,
-    /// Error of each goal candidate `regrasp-es` weighed, in the order of
-    /// the iteration's `candidates` (empty for the other strategies): to
+    /// Error of each goal candidate the goal choice weighed, in the order
+    /// of the iteration's `candidates` (empty when it weighed none): to
     /// tell a choice that missed a better candidate from candidates that
     /// were all far.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -316,13 +316,16 @@ pub struct IterationTiming {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IterationRecord {
-    /// 1-based hypothesis planned to (1 = `p1`; higher when the earlier
-    /// ones were refused). `None` when none could be planned to.
+    /// 1-based number of the goal planned to: a hypothesis (1 = `p1`;
+    /// higher when the earlier ones were refused) or, for a capture
+    /// choice, a draw from the belief numbered after them. `None` when
+    /// none could be planned to.
     pub goal_hypothesis: Option<usize>,
     /// Goals refused before the one planned to (all of them for `no_plan`).
     pub refusals: Vec<GoalRefusal>,
-    /// Every goal planned to and its expected success, when the strategy
-    /// chooses among them (`regrasp-es`); empty otherwise.
+    /// Every goal planned to and its expected success, when the goal
+    /// choice weighs several plans (a capture choice of more than one
+    /// plan); empty otherwise (every shipped strategy).
     pub candidates: Vec<GoalCandidate>,
     /// Wall-clock time of planning, all goals tried (s). Timing: the only
     /// field besides the report's wall time that varies between runs.

@@ -264,9 +264,9 @@ mod tests {
             "{with_single}"
         );
         let mut without = String::new();
-        header(&mut without, &names(&["regrasp", "regrasp-esc"]));
+        header(&mut without, &names(&["regrasp", "regrasp-tr"]));
         assert!(
-            without.contains("  ReGrasp it       FCA  ReG+ESC it       FCA"),
+            without.contains("  ReGrasp it       FCA   ReG+TR it       FCA"),
             "{without}"
         );
     }
