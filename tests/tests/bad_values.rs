@@ -1,5 +1,5 @@
-//! Values that parse but mean nothing (issue 13's "accepted silently" and
-//! "abort" lists): each is an error naming the file and the field, from
+//! Values that parse but mean nothing (a value accepted silently, or one
+//! that would abort a run): each is an error naming the file and the field, from
 //! `palpate check` (exit 1, every problem listed) and from `palpate trials`
 //! (exit 2, before any trial runs), never an abort or a silent run.
 

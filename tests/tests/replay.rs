@@ -1,4 +1,4 @@
-//! The 3-D replay (issue 11): `tools/trace_to_rrd.py` turns a trace into a
+//! The 3-D replay: `tools/trace_to_rrd.py` turns a trace into a
 //! rerun recording that rerun's own reader verifies (`rerun rrd verify`)
 //! and that holds the robot, the belief, the mug and the contacts; a
 //! malformed trace is refused with exit code 2.

@@ -1,5 +1,4 @@
-//! The second scenario, `scenarios/iiwa_barrett_bottle.toml` (issue 12,
-//! item 7): a 7-DoF iiwa-like arm with a three-fingered Barrett-like hand
+//! The second scenario, `scenarios/iiwa_barrett_bottle.toml`: a 7-DoF iiwa-like arm with a three-fingered Barrett-like hand
 //! grasping a bottle, described by the scenario alone. It passes
 //! `palpate check` (its grasp is real at the nominal pose, with force
 //! closure at the fingertips), and one trial of it runs every strategy end

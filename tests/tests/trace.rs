@@ -1,4 +1,4 @@
-//! Traces and their figures (issue 11) on the reduced setup:
+//! Traces and their figures on the reduced setup:
 //! `palpate trials --trace DIR` writes one trace per trial that reads back
 //! as what was written; tracing changes no record (the traced run's records
 //! are the untraced ones, timings aside); the trace holds what the record

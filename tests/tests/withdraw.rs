@@ -1,5 +1,5 @@
-//! The withdrawal is executed on the testbed (issue 10, "withdraw
-//! policies"): with `withdraw = "start"` every re-planned iteration ends
+//! The withdrawal is executed on the testbed (docs/information.md,
+//! "Withdraw policies"): with `withdraw = "start"` every re-planned iteration ends
 //! with the robot driven back to the start, with `retreat` it stops part of
 //! the way and the next reach is planned and executed from there. Both on
 //! one trial of the reduced setup (`palpate_tests::reduced_table`). With

@@ -1,4 +1,4 @@
-//! The grasp of `scenarios/justin_mug.toml` is real (issue 2): with the mug
+//! The grasp of `scenarios/justin_mug.toml` is real: with the mug
 //! at its nominal pose, the grasp puts the four fingertip frames on the
 //! mug's surface (within 2 mm), the pre-grasp cages the mug without
 //! touching it, IK reaches the palm pose from the start configuration, and

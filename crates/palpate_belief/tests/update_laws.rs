@@ -1,4 +1,4 @@
-//! The laws of the belief update (issue 4): weights sum to one after any
+//! The laws of the belief update: weights sum to one after any
 //! sequence of updates, ESS stays in [1, N], a contact observed on the true
 //! pose raises the true pose's weight, a no-contact sweep removes the
 //! particles whose object lies in its way, and the same seed gives the same
