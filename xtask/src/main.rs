@@ -1,5 +1,6 @@
 //! `cargo xtask <task>`: repository tasks for palpate that produce committed
-//! artefacts (the mug and bottle meshes, a scenario's grasp), run the trials, and check
+//! artefacts (the mug and bottle meshes, the family of everyday objects, a
+//! scenario's grasp), run the trials, and check
 //! the architecture (`tidy`). One module per task; each task is a plain
 //! function over a small argument struct.
 
@@ -8,6 +9,7 @@ mod generated;
 mod grasp;
 mod mesh_topology;
 mod mug;
+mod objects;
 mod tidy;
 mod trials;
 mod workspace;
@@ -28,6 +30,8 @@ enum Task {
     Mug(mug::MugArgs),
     /// Generate the bottle mesh from its documented parameters (docs/bottle.md).
     Bottle(bottle::BottleArgs),
+    /// Generate the family of everyday object meshes (docs/objects.md).
+    Objects(objects::ObjectsArgs),
     /// Compute the scenario's grasp and write it into the scenario file.
     Grasp(grasp::GraspArgs),
     /// Build palpate in release and run the scenario's trials (Table I).
@@ -42,6 +46,7 @@ fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
         Task::Mug(args) => mug::run(&args),
         Task::Bottle(args) => bottle::run(&args),
+        Task::Objects(args) => objects::run(&args),
         Task::Grasp(args) => grasp::run(&args),
         Task::Trials(args) => trials::run(&args),
         Task::Tidy(args) => tidy::run(&args),

@@ -3,9 +3,9 @@
 //! signed distance, but a generated mesh should not carry strays). The mug
 //! task refuses to write a mesh that fails it; its tests use it too. The
 //! generated meshes' tests (mug, bottle) also share the self-intersection
-//! check here.
+//! check here, which the objects task (`cargo xtask objects`) also runs
+//! before it writes a mesh.
 
-#[cfg(test)]
 use palpate_geometry::math::Vector3;
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_geometry::topology::{Topology, TopologyError as EdgeError, edge_topology};
@@ -34,7 +34,6 @@ pub fn check_closed_oriented(mesh: &TriangleMesh) -> Result<Topology, TopologyEr
     }
 }
 
-#[cfg(test)]
 /// Pairs of triangles that share no vertex and whose interiors cross
 /// (an edge of one passes through the other).
 pub fn self_intersections(mesh: &TriangleMesh) -> Vec<(usize, usize)> {
@@ -65,13 +64,11 @@ pub fn self_intersections(mesh: &TriangleMesh) -> Vec<(usize, usize)> {
     hits
 }
 
-#[cfg(test)]
 fn triangles_cross(a: [Vector3<f64>; 3], b: [Vector3<f64>; 3]) -> bool {
     (0..3).any(|i| segment_hits(a[i], a[(i + 1) % 3], b))
         || (0..3).any(|i| segment_hits(b[i], b[(i + 1) % 3], a))
 }
 
-#[cfg(test)]
 /// Moller-Trumbore on the segment `p -> q`, strictly inside both.
 fn segment_hits(p: Vector3<f64>, q: Vector3<f64>, t: [Vector3<f64>; 3]) -> bool {
     let d = q - p;

@@ -5,6 +5,7 @@
 pub mod attempt;
 pub mod calibration;
 pub mod fingerprint;
+pub mod grasp_synthesis;
 pub mod journal;
 pub mod plot;
 pub mod records;

@@ -2,7 +2,8 @@
 //! tests) call: each returns its output text and an [`Outcome`], or a
 //! [`CliError`] for input it cannot use.
 //!
-//! Exit codes (set by `main.rs`): 0 all well, 1 problems found (`check`),
+//! Exit codes (set by `main.rs`): 0 all well, 1 problems found (`check`;
+//! `grasp`: no grasp found),
 //! 2 unusable input (message on stderr, nothing run), 3 the run completed
 //! but an output file could not be written (the table is printed all the
 //! same), 130 interrupted by SIGINT or SIGTERM (the partial table is
@@ -11,6 +12,7 @@
 pub mod check;
 pub mod compare;
 pub mod fk;
+pub mod grasp;
 pub mod merge;
 pub mod output;
 pub mod plot;

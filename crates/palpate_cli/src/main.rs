@@ -1,5 +1,5 @@
-//! The `palpate` command line: `fk`, `check`, `quality`, `trial`, `trials`,
-//! `merge`, `plot` (see [`palpate_cli`]). Exit codes: 0 all well, 1 problems found,
+//! The `palpate` command line: `fk`, `check`, `grasp`, `quality`, `trial`, `trials`,
+//! `merge`, `plot`, `compare` (see [`palpate_cli`]). Exit codes: 0 all well, 1 problems found,
 //! 2 unusable input (the message on stderr), 3 an output could not be
 //! written, 130 interrupted.
 //!
@@ -42,6 +42,9 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<palpate::scenario::ScenarioOverride>,
     },
+    /// Synthesise a grasp for the scenario's hand and object; `--write` puts
+    /// the best into the scenario file.
+    Grasp(cli::grasp::GraspArgs),
     /// Ferrari-Canny grasp quality of contacts given as JSON (file or `-`).
     Quality {
         /// The request file, or `-` for standard input.
@@ -82,6 +85,7 @@ fn main() -> ExitCode {
             scenario,
             overrides,
         } => cli::check::run(&scenario, &overrides),
+        Command::Grasp(args) => cli::grasp::run(&args),
         Command::Quality { input } => cli::quality::run(&input).map(|s| (s, Outcome::Ok)),
         Command::Trial(args) => cli::trial::run(&args),
         Command::Trials(args) => cli::trials::run(&args, &cli::STOP),

@@ -291,6 +291,16 @@ impl ObjectModel {
         self.grid.distance(p).is_some()
     }
 
+    /// The grid's signed distance at `p` (trilinear), `None` outside the
+    /// grid, where a point is at least the grid's margin from the surface:
+    /// for callers that only care about points near the surface and must
+    /// not pay for the exact query far from it.
+    #[inline]
+    #[must_use]
+    pub fn grid_distance(&self, p: &Point3<Real>) -> Option<Real> {
+        self.grid.distance(p)
+    }
+
     /// The box the grid covers, `(min corner, max corner)`, object frame.
     #[must_use]
     pub fn grid_bounds(&self) -> (Point3<Real>, Point3<Real>) {
