@@ -9,6 +9,7 @@ mod generated;
 mod grasp;
 mod mesh_topology;
 mod mug;
+mod object_scenarios;
 mod objects;
 mod tidy;
 mod trials;
@@ -34,6 +35,9 @@ enum Task {
     Objects(objects::ObjectsArgs),
     /// Compute the scenario's grasp and write it into the scenario file.
     Grasp(grasp::GraspArgs),
+    /// Write a scenario for every object of the family and each robot, with
+    /// its grasp from `palpate grasp --write`.
+    ObjectScenarios(object_scenarios::ObjectScenariosArgs),
     /// Build palpate in release and run the scenario's trials (Table I).
     Trials(trials::TrialsArgs),
     /// Check the crate dependencies and the places rapier and glam are named
@@ -48,6 +52,7 @@ fn main() -> anyhow::Result<()> {
         Task::Bottle(args) => bottle::run(&args),
         Task::Objects(args) => objects::run(&args),
         Task::Grasp(args) => grasp::run(&args),
+        Task::ObjectScenarios(args) => object_scenarios::run(&args),
         Task::Trials(args) => trials::run(&args),
         Task::Tidy(args) => tidy::run(&args),
     }
