@@ -24,6 +24,17 @@ pub fn scenario_files() -> std::io::Result<Vec<PathBuf>> {
     Ok(files)
 }
 
+/// The scenarios of the object family (`scenarios/family/*.toml`, written
+/// by `cargo xtask object-scenarios`), sorted.
+pub fn family_scenario_files() -> std::io::Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(workspace_root().join("scenarios/family"))?
+        .map(|entry| entry.map(|e| e.path()))
+        .collect::<Result<_, _>>()?;
+    files.retain(|p| p.extension().is_some_and(|e| e == "toml"));
+    files.sort();
+    Ok(files)
+}
+
 /// The reference scenario, `scenarios/justin_mug.toml`.
 #[must_use]
 pub fn reference_scenario_path() -> PathBuf {

@@ -5,7 +5,8 @@
 //! 20-trial study of initial errors of 2-5 cm, then its grasp from
 //! `palpate grasp --write` (run through the release binary, as `cargo
 //! xtask trials` runs the trials). A scenario whose object gets no grasp
-//! is written without one and named in the task's output and exit code.
+//! is removed again (it would otherwise run with its base's grasp, made
+//! for another object) and named in the task's output and exit code.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -77,11 +78,12 @@ pub fn run(args: &ObjectScenariosArgs) -> anyhow::Result<()> {
     let mut missing = Vec::new();
     for path in &written {
         if !grasp(&root, path)? {
+            std::fs::remove_file(path).with_context(|| format!("removing {}", path.display()))?;
             missing.push(path.display().to_string());
         }
     }
     if !missing.is_empty() {
-        bail!("no grasp found for {}", missing.join(", "));
+        bail!("no grasp found, scenario removed: {}", missing.join(", "));
     }
     Ok(())
 }

@@ -40,7 +40,7 @@ use rand::RngExt;
 use rayon::prelude::*;
 
 pub use block::{render as render_block, replace as replace_block};
-pub use hand::{FingerMotion, Hand};
+pub use hand::{Closing, FingerMotion, Hand};
 pub use poses::{PalmPose, PoseGrid};
 
 use crate::scenario::verify::{
@@ -557,18 +557,13 @@ impl Search<'_> {
         object_from_palm: &Pose,
         ratio: Real,
     ) -> Option<(Vec<Real>, Vec<TipContact>)> {
-        let grasp = self
-            .hand
-            .close(
-                self.model,
-                fk,
-                pregrasp,
-                object_from_palm,
-                self.object,
-                &self.options.motion,
-                ratio,
-            )
-            .ok()?;
+        let closing = Closing {
+            model: self.model,
+            object: self.object,
+            object_from_palm,
+            motion: &self.options.motion,
+        };
+        let grasp = self.hand.close(&closing, fk, pregrasp, ratio).ok()?;
         self.model.forward_kinematics(&grasp, fk).ok()?;
         let world_from_object = self.hand.object_from_world(fk, object_from_palm).inverse();
         let tips = fingertip_contacts(self.parts, fk, self.object, &world_from_object);

@@ -1,9 +1,11 @@
-//! Every shipped scenario (`scenarios/*.toml`) loads: the file parses and
-//! passes its value checks, its URDF loads with every joint it names, and
-//! its mesh loads.
+//! Every shipped scenario (`scenarios/*.toml` and the object family's
+//! `scenarios/family/*.toml`) loads: the file parses and passes its value
+//! checks, its strategies resolve, its URDF loads with every joint it
+//! names, and its mesh loads.
 
 use palpate::scenario::Scenario;
-use palpate_tests::scenario_files;
+use palpate::strategies::Registry;
+use palpate_tests::{family_scenario_files, scenario_files};
 
 #[test]
 fn every_shipped_scenario_loads() {
@@ -46,4 +48,31 @@ fn the_study_scenario_generates_its_trials_from_the_reference() {
     assert_eq!(scenario.trials.len(), 200);
     assert_eq!(scenario.generated_trials(), 0..200);
     assert_eq!(scenario.bases, [palpate_tests::reference_scenario_path()]);
+}
+
+#[test]
+fn every_family_scenario_loads_with_its_synthesised_grasp() {
+    let files = family_scenario_files().expect("scenarios/family/ is readable");
+    // Of 13 objects x 2 robots, the pairs `palpate grasp` found a grasp for
+    // (`cargo xtask object-scenarios` removes the others; docs/objects.md
+    // lists them).
+    assert!(files.len() >= 20, "{files:?}");
+    for file in &files {
+        let scenario = Scenario::load(file).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(scenario.trials.len(), 20, "{}", file.display());
+        Registry::shipped()
+            .resolve(&scenario)
+            .unwrap_or_else(|e| panic!("{e}"));
+        scenario.robot_model().unwrap_or_else(|e| panic!("{e}"));
+        let mesh = scenario.object_mesh().unwrap_or_else(|e| panic!("{e}"));
+        assert!(!mesh.triangles.is_empty(), "{}", file.display());
+        // The grasp is its own, not the base's: `palpate grasp --write`
+        // appended it.
+        let text = std::fs::read_to_string(file).expect("readable");
+        assert!(
+            text.contains("# BEGIN grasp: written by `palpate grasp --write`"),
+            "{}",
+            file.display()
+        );
+    }
 }

@@ -91,6 +91,32 @@ pub struct Hand {
     rigid: Vec<LinkPoints>,
 }
 
+/// What a closure is measured against: the robot, the object, where the
+/// palm is in the object's frame, and how the fingers move.
+#[derive(Clone, Copy)]
+pub struct Closing<'a> {
+    /// The robot.
+    pub model: &'a Model,
+    /// The object, its grid in particular.
+    pub object: &'a ObjectModel,
+    /// The palm in the object frame.
+    pub object_from_palm: &'a Pose,
+    /// How the fingers open and close.
+    pub motion: &'a FingerMotion,
+}
+
+impl Closing<'_> {
+    /// The smallest signed distance of `links`' sample points at
+    /// configuration `q` (`NEG_INFINITY` when `q` is not a configuration).
+    fn clearance(&self, hand: &Hand, links: &[LinkPoints], fk: &mut FkScratch, q: &[Real]) -> Real {
+        if self.model.forward_kinematics(q, fk).is_err() {
+            return Real::NEG_INFINITY;
+        }
+        let object_from_world = hand.object_from_world(fk, self.object_from_palm);
+        sampled_clearance(links, fk, &object_from_world, self.object)
+    }
+}
+
 /// Why a closure gave no grasp.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ClosureMiss {
@@ -248,47 +274,25 @@ impl Hand {
         (object_m, table_m)
     }
 
-    /// Closes every finger of `pregrasp` (palm at `object_from_palm`) with
-    /// middle-joint ratio `ratio` until it first touches `object`: the
-    /// grasp configuration.
+    /// Closes every finger of `pregrasp` with middle-joint ratio `ratio`
+    /// until it first touches the object: the grasp configuration.
     ///
     /// # Errors
     /// [`ClosureMiss`] when a finger closes on nothing.
-    #[allow(clippy::too_many_arguments)] // One closure's inputs; a struct would only rename them.
     pub fn close(
         &self,
-        model: &Model,
+        closing: &Closing<'_>,
         fk: &mut FkScratch,
         pregrasp: &[Real],
-        object_from_palm: &Pose,
-        object: &ObjectModel,
-        motion: &FingerMotion,
         ratio: Real,
     ) -> Result<Vec<Real>, ClosureMiss> {
         let mut grasp = pregrasp.to_vec();
         for finger in &self.fingers {
             let s = self
-                .touch(
-                    finger,
-                    model,
-                    fk,
-                    pregrasp,
-                    object_from_palm,
-                    object,
-                    motion,
-                    ratio,
-                )
+                .touch(finger, closing, fk, pregrasp, ratio)
                 .ok_or(ClosureMiss::ClosedOnNothing)?;
             apply_closing(&mut grasp, pregrasp, finger, ratio, s);
-            self.curl(
-                finger,
-                model,
-                fk,
-                &mut grasp,
-                object_from_palm,
-                object,
-                motion,
-            );
+            self.curl(finger, closing, fk, &mut grasp);
         }
         Ok(grasp)
     }
@@ -299,17 +303,7 @@ impl Hand {
     /// wraps around an object once its base is stopped. Leaves `q` as it
     /// is when the pad already touches, the finger has no middle joint, or
     /// curling reaches the joint's limit first.
-    #[allow(clippy::too_many_arguments)] // One closure's inputs; a struct would only rename them.
-    fn curl(
-        &self,
-        finger: &Finger,
-        model: &Model,
-        fk: &mut FkScratch,
-        q: &mut [Real],
-        object_from_palm: &Pose,
-        object: &ObjectModel,
-        motion: &FingerMotion,
-    ) {
+    fn curl(&self, finger: &Finger, closing: &Closing<'_>, fk: &mut FkScratch, q: &mut [Real]) {
         let Some(middle) = finger.middle else {
             return;
         };
@@ -317,25 +311,20 @@ impl Hand {
             return;
         }
         let base = q.to_vec();
-        let clearance = |fk: &mut FkScratch, q: &[Real]| -> Real {
-            if model.forward_kinematics(q, fk).is_err() {
-                return Real::NEG_INFINITY;
-            }
-            let object_from_world = self.object_from_world(fk, object_from_palm);
-            sampled_clearance(&finger.curl_samples, fk, &object_from_world, object)
-        };
-        if clearance(fk, &base) <= 2.0 * motion.contact_m {
+        if closing.clearance(self, &finger.curl_samples, fk, &base)
+            <= 2.0 * closing.motion.contact_m
+        {
             // The curling links themselves touched first.
             return;
         }
-        let limit = model.actuated_joint(middle).limits.upper - base[middle];
-        let max_c = motion.max_closing_rad.min(limit);
+        let limit = closing.model.actuated_joint(middle).limits.upper - base[middle];
+        let max_c = closing.motion.max_closing_rad.min(limit);
         let mut trial = base.clone();
         let at = |c: Real| {
             trial[middle] = base[middle] + c;
-            clearance(fk, &trial)
+            closing.clearance(self, &finger.curl_samples, fk, &trial)
         };
-        if let Some(c) = first_touch(at, max_c, finger.reach_m, motion) {
+        if let Some(c) = first_touch(at, max_c, finger.reach_m, closing.motion) {
             q[middle] = base[middle] + c;
         }
     }
@@ -343,28 +332,21 @@ impl Hand {
     /// How far `finger` closes from `pregrasp` before it first touches (the
     /// surface need not be convex, so the first touch along the motion is
     /// wanted, not any): [`first_touch`].
-    #[allow(clippy::too_many_arguments)] // One closure's inputs; a struct would only rename them.
     fn touch(
         &self,
         finger: &Finger,
-        model: &Model,
+        closing: &Closing<'_>,
         fk: &mut FkScratch,
         pregrasp: &[Real],
-        object_from_palm: &Pose,
-        object: &ObjectModel,
-        motion: &FingerMotion,
         ratio: Real,
     ) -> Option<Real> {
-        let limit = model.actuated_joint(finger.proximal).limits.upper - pregrasp[finger.proximal];
-        let max_s = motion.max_closing_rad.min(limit);
+        let limit =
+            closing.model.actuated_joint(finger.proximal).limits.upper - pregrasp[finger.proximal];
+        let max_s = closing.motion.max_closing_rad.min(limit);
         let mut q = pregrasp.to_vec();
         let clearance = |s: Real| -> Real {
             apply_closing(&mut q, pregrasp, finger, ratio, s);
-            if model.forward_kinematics(&q, fk).is_err() {
-                return Real::NEG_INFINITY;
-            }
-            let object_from_world = self.object_from_world(fk, object_from_palm);
-            sampled_clearance(&finger.samples, fk, &object_from_world, object)
+            closing.clearance(self, &finger.samples, fk, &q)
         };
         // The proximal and the middle joint both turn: a point moves at
         // most (1 + ratio) times the reach per radian.
@@ -372,7 +354,7 @@ impl Hand {
             clearance,
             max_s,
             (1.0 + ratio.abs()) * finger.reach_m,
-            motion,
+            closing.motion,
         )
     }
 }
