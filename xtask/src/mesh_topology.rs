@@ -4,7 +4,8 @@
 //! task refuses to write a mesh that fails it; its tests use it too. The
 //! generated meshes' tests (mug, bottle) also share the self-intersection
 //! check here, which the objects task (`cargo xtask objects`) also runs
-//! before it writes a mesh.
+//! before it writes a mesh, and [`compact`], which drops the vertices that
+//! the generators' cut-out patches leave unused.
 
 use palpate_geometry::math::Vector3;
 use palpate_geometry::mesh::TriangleMesh;
@@ -85,6 +86,33 @@ fn segment_hits(p: Vector3<f64>, q: Vector3<f64>, t: [Vector3<f64>; 3]) -> bool 
     let w = e2.dot(&qv) / det;
     let eps = 1e-9;
     u > eps && v > eps && u + v < 1.0 - eps && w > eps && w < 1.0 - eps
+}
+
+/// Drops vertices no triangle uses and renumbers the rest in order.
+pub fn compact(mesh: TriangleMesh) -> TriangleMesh {
+    let mut used = vec![false; mesh.vertices.len()];
+    for t in &mesh.triangles {
+        for &i in t {
+            used[i as usize] = true;
+        }
+    }
+    let mut new_index = vec![u32::MAX; mesh.vertices.len()];
+    let mut vertices = Vec::with_capacity(mesh.vertices.len());
+    for (i, p) in mesh.vertices.iter().enumerate() {
+        if used[i] {
+            new_index[i] = vertices.len() as u32;
+            vertices.push(*p);
+        }
+    }
+    let triangles = mesh
+        .triangles
+        .iter()
+        .map(|t| t.map(|i| new_index[i as usize]))
+        .collect();
+    TriangleMesh {
+        vertices,
+        triangles,
+    }
 }
 
 #[cfg(test)]

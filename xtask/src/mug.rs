@@ -317,37 +317,10 @@ pub fn build(p: &MugParams) -> anyhow::Result<TriangleMesh> {
         }
     }
 
-    Ok(compact(TriangleMesh {
+    Ok(crate::mesh_topology::compact(TriangleMesh {
         vertices,
         triangles,
     }))
-}
-
-/// Drops vertices no triangle uses (the interiors of the handle patches)
-/// and renumbers the rest in order.
-fn compact(mesh: TriangleMesh) -> TriangleMesh {
-    let mut new_index = vec![u32::MAX; mesh.vertices.len()];
-    for t in &mesh.triangles {
-        for &i in t {
-            new_index[i as usize] = 0;
-        }
-    }
-    let mut vertices = Vec::with_capacity(mesh.vertices.len());
-    for (i, p) in mesh.vertices.iter().enumerate() {
-        if new_index[i] == 0 {
-            new_index[i] = vertices.len() as u32;
-            vertices.push(*p);
-        }
-    }
-    let triangles = mesh
-        .triangles
-        .iter()
-        .map(|t| t.map(|i| new_index[i as usize]))
-        .collect();
-    TriangleMesh {
-        vertices,
-        triangles,
-    }
 }
 
 #[cfg(test)]

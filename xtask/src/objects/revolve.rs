@@ -230,37 +230,10 @@ impl Lathe {
     /// dropped, the rest renumbered in order.
     #[must_use]
     pub fn into_mesh(self) -> TriangleMesh {
-        compact(TriangleMesh {
+        crate::mesh_topology::compact(TriangleMesh {
             vertices: self.vertices,
             triangles: self.triangles,
         })
-    }
-}
-
-/// Drops vertices no triangle uses and renumbers the rest in order.
-fn compact(mesh: TriangleMesh) -> TriangleMesh {
-    let mut used = vec![false; mesh.vertices.len()];
-    for t in &mesh.triangles {
-        for &i in t {
-            used[i as usize] = true;
-        }
-    }
-    let mut new_index = vec![u32::MAX; mesh.vertices.len()];
-    let mut vertices = Vec::with_capacity(mesh.vertices.len());
-    for (i, p) in mesh.vertices.iter().enumerate() {
-        if used[i] {
-            new_index[i] = vertices.len() as u32;
-            vertices.push(*p);
-        }
-    }
-    let triangles = mesh
-        .triangles
-        .iter()
-        .map(|t| t.map(|i| new_index[i as usize]))
-        .collect();
-    TriangleMesh {
-        vertices,
-        triangles,
     }
 }
 
