@@ -304,7 +304,8 @@ pub fn synthesize(
     let mesh = scenario.object_mesh()?;
     let sdf = SdfOptions {
         cell_size_m: 0.0025,
-        margin_m: hand::GRID_MARGIN_M,
+        // Every threshold of the search lies well within 5 cm of the surface.
+        margin_m: 0.05,
         ..SdfOptions::default()
     };
     let object = ObjectModel::from_mesh(mesh, &scenario.object.mesh, &sdf).map_err(|e| {
@@ -563,7 +564,7 @@ impl Search<'_> {
             object_from_palm,
             motion: &self.options.motion,
         };
-        let grasp = self.hand.close(&closing, fk, pregrasp, ratio).ok()?;
+        let grasp = self.hand.close(&closing, fk, pregrasp, ratio)?;
         self.model.forward_kinematics(&grasp, fk).ok()?;
         let world_from_object = self.hand.object_from_world(fk, object_from_palm).inverse();
         let tips = fingertip_contacts(self.parts, fk, self.object, &world_from_object);

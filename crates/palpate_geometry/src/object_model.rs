@@ -291,8 +291,21 @@ impl ObjectModel {
         self.grid.distance(p).is_some()
     }
 
+    /// How far the grid reaches beyond the mesh's bounding box on its
+    /// nearest side (m): a point outside the grid is at least this far from
+    /// the surface.
+    #[must_use]
+    pub fn grid_margin_m(&self) -> Real {
+        let (grid_lo, grid_hi) = self.grid_bounds();
+        let (mesh_lo, mesh_hi) = self.mesh_bounds();
+        (0..3)
+            .map(|i| (mesh_lo[i] - grid_lo[i]).min(grid_hi[i] - mesh_hi[i]))
+            .fold(Real::INFINITY, Real::min)
+            .max(0.0)
+    }
+
     /// The grid's signed distance at `p` (trilinear), `None` outside the
-    /// grid, where a point is at least the grid's margin from the surface:
+    /// grid, where a point is at least [`Self::grid_margin_m`] from the surface:
     /// for callers that only care about points near the surface and must
     /// not pay for the exact query far from it.
     #[inline]
@@ -455,6 +468,24 @@ mod tests {
             &options,
         )
         .unwrap()
+    }
+
+    #[test]
+    fn the_grid_margin_bounds_every_point_outside_the_grid() {
+        let model = box_model();
+        let margin = model.grid_margin_m();
+        assert!((0.05..0.05 + 0.004 + 1e-9).contains(&margin), "{margin}");
+        let mut rng = seeded_rng(9);
+        for _ in 0..2000 {
+            let p = Point3::new(
+                rng.random_range(-0.3..0.3),
+                rng.random_range(-0.3..0.3),
+                rng.random_range(-0.3..0.3),
+            );
+            if model.grid_distance(&p).is_none() {
+                assert!(model.exact_signed_distance(&p) >= margin - 1e-12, "{p:?}");
+            }
+        }
     }
 
     #[test]

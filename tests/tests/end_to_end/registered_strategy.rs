@@ -52,12 +52,7 @@ fn a_registered_strategy_runs_like_a_shipped_one() {
         let mine = record.strategy(IG_CAPTURE.name).expect("ran");
         assert_eq!(mine.success, mine.end == StrategyEnd::Grasped);
         assert!((1..=3).contains(&mine.iteration_count()));
-        let first = |s: &palpate::report::StrategyRecord| {
-            let mut it = s.iterations[0].clone();
-            it.plan_secs = 0.0;
-            it.timing = Default::default();
-            it
-        };
+        let first = |s: &palpate::report::StrategyRecord| s.iterations[0].clone().without_timing();
         assert_eq!(first(mine), first(ig), "trial {}", index + 1);
         for it in &mine.iterations {
             assert_eq!(it.candidates.len(), it.scoring.candidate_errors.len());

@@ -155,8 +155,8 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
     // The single attempt is ReGrasp's first iteration.
     let regrasp = record.strategy("regrasp").expect("ran");
     assert_eq!(
-        single.iterations[0].clone_without_timing(),
-        regrasp.iterations[0].clone_without_timing()
+        single.iterations[0].clone().without_timing(),
+        regrasp.iterations[0].clone().without_timing()
     );
 
     let again = run_trial(&world, &strategies, 0, seed).unwrap_or_else(|e| panic!("{e}"));
@@ -188,19 +188,5 @@ fn one_trial_of_each_strategy_is_consistent_and_deterministic() {
             *among_all.strategy(name).expect("ran"),
             "{name}"
         );
-    }
-}
-
-/// An iteration with its wall-clock times zeroed.
-trait WithoutTiming {
-    fn clone_without_timing(&self) -> Self;
-}
-
-impl WithoutTiming for palpate::report::IterationRecord {
-    fn clone_without_timing(&self) -> Self {
-        let mut it = self.clone();
-        it.plan_secs = 0.0;
-        it.timing = palpate::report::IterationTiming::default();
-        it
     }
 }

@@ -117,13 +117,6 @@ impl Closing<'_> {
     }
 }
 
-/// Why a closure gave no grasp.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ClosureMiss {
-    /// A finger reached its limit without touching the object.
-    ClosedOnNothing,
-}
-
 impl Hand {
     /// The hand of `parts`, its links sampled every `spacing_m`.
     ///
@@ -277,24 +270,21 @@ impl Hand {
     /// Closes every finger of `pregrasp` with middle-joint ratio `ratio`
     /// until it first touches the object: the grasp configuration.
     ///
-    /// # Errors
-    /// [`ClosureMiss`] when a finger closes on nothing.
+    /// `None` when a finger closes on nothing.
     pub fn close(
         &self,
         closing: &Closing<'_>,
         fk: &mut FkScratch,
         pregrasp: &[Real],
         ratio: Real,
-    ) -> Result<Vec<Real>, ClosureMiss> {
+    ) -> Option<Vec<Real>> {
         let mut grasp = pregrasp.to_vec();
         for finger in &self.fingers {
-            let s = self
-                .touch(finger, closing, fk, pregrasp, ratio)
-                .ok_or(ClosureMiss::ClosedOnNothing)?;
+            let s = self.touch(finger, closing, fk, pregrasp, ratio)?;
             apply_closing(&mut grasp, pregrasp, finger, ratio, s);
             self.curl(finger, closing, fk, &mut grasp);
         }
-        Ok(grasp)
+        Some(grasp)
     }
 
     /// After the first touch, when it was not the pad's: curls the finger's
@@ -435,17 +425,15 @@ fn sampled_clearance(
 
 /// The signed distance of `p` from the object where it matters, near the
 /// surface: the grid's value inside the grid, and outside it the grid's
-/// margin, a lower bound of the true distance there (the grid covers the
-/// mesh's bounding box and the margin). The exact mesh query a far point
+/// margin, a lower bound of the true distance there
+/// ([`ObjectModel::grid_margin_m`]). The exact mesh query a far point
 /// would otherwise fall back to costs a hundred times a grid lookup, and
 /// every threshold of the search is far below the margin.
 fn near_distance(object: &ObjectModel, p: &Point3<Real>) -> Real {
-    object.grid_distance(p).unwrap_or(GRID_MARGIN_M)
+    object
+        .grid_distance(p)
+        .unwrap_or_else(|| object.grid_margin_m())
 }
-
-/// How far the object's grid reaches beyond the mesh's bounding box (m):
-/// the search builds its object model with it.
-pub const GRID_MARGIN_M: Real = 0.05;
 
 /// The links of `chain` that actuated joint `joint` moves: those whose pose
 /// changes when it does (mimic joints that follow it included).

@@ -500,10 +500,25 @@ impl TrialRecord {
         self.setup_secs = 0.0;
         for s in &mut self.strategies {
             for i in &mut s.iterations {
-                i.plan_secs = 0.0;
-                i.timing = IterationTiming::default();
+                i.clear_timing();
             }
         }
+        self
+    }
+}
+
+impl IterationRecord {
+    /// Sets the wall-clock figures (`plan_secs`, `timing`) to zero: what
+    /// is left is what two runs of the same seed agree on.
+    pub fn clear_timing(&mut self) {
+        self.plan_secs = 0.0;
+        self.timing = IterationTiming::default();
+    }
+
+    /// The record with [`Self::clear_timing`] applied.
+    #[must_use]
+    pub fn without_timing(mut self) -> Self {
+        self.clear_timing();
         self
     }
 }
