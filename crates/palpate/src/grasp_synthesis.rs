@@ -20,7 +20,12 @@
 //! 3. **Rank and verify.** By robustness, then quality, then clearance; in
 //!    that order each is checked as `palpate check` checks a scenario's
 //!    grasp (IK from the start within the joint limits, the table, the
-//!    cage, the pads on the surface: `scenario::verify`) until `top` pass.
+//!    cage, the pads on the surface: `scenario::verify`) until
+//!    [`ReachRobustness::candidates`] (at least `top`) pass.
+//! 4. **Reach.** Each verified grasp is planned to from the start, with
+//!    the scenario's planner, at object poses perturbed at the scale of
+//!    the camera's fitted belief ([`reach`]); the best `top` by
+//!    robustness times reach are kept, ties in the order above.
 //!
 //! Deterministic: the poses come in a fixed order, the parallel
 //! evaluation keeps it, and the perturbations are drawn from the seed.
@@ -29,19 +34,26 @@
 
 mod block;
 mod hand;
+mod perturb;
 mod poses;
+mod reach;
 
-use palpate_geometry::math::{Point3, Pose, Real, Translation3, UnitQuaternion, Vector3};
+use std::sync::Arc;
+
+use palpate_geometry::math::{Point3, Pose, Real, Vector3};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
 use palpate_geometry::pose_spec::PoseSpec;
 use palpate_geometry::rng::{derive_seed, seeded_rng};
 use palpate_kinematics::{FkScratch, IkOutcome, KinematicsError, Model, RobotParts};
-use rand::RngExt;
 use rayon::prelude::*;
 
 pub use block::{render as render_block, replace as replace_block};
 pub use hand::{Closing, FingerMotion, Hand};
 pub use poses::{PalmPose, PoseGrid};
+pub use reach::ReachRobustness;
+
+use perturb::perturbation;
+use reach::ReachCheck;
 
 use crate::scenario::verify::{
     GraspCheckOptions, TipContact, check_grasp, fingertip_contacts, fingertip_quality,
@@ -85,6 +97,8 @@ pub struct SynthesisOptions {
     pub tip_tolerance_m: Real,
     /// The robustness measure.
     pub robustness: Robustness,
+    /// The reach measure.
+    pub reach: ReachRobustness,
     /// Grasps (the best by quality) whose robustness is measured. Default
     /// 48.
     pub shortlist: usize,
@@ -100,6 +114,7 @@ impl Default for SynthesisOptions {
             min_clearance_m: 0.005,
             tip_tolerance_m: 0.002,
             robustness: Robustness::default(),
+            reach: ReachRobustness::default(),
             shortlist: 48,
             seed: 0,
         }
@@ -119,6 +134,9 @@ pub struct SynthesizedGrasp {
     pub epsilon: Real,
     /// Fraction of perturbed poses still grasped.
     pub robustness: Real,
+    /// Fraction of perturbed poses the arm still gets a plan to
+    /// ([`ReachRobustness`]).
+    pub reach: Real,
     /// Smallest distance of the open hand from the object (m).
     pub clearance_m: Real,
 }
@@ -237,6 +255,14 @@ pub enum SynthesisError {
         /// What failed.
         detail: String,
     },
+    /// The planner could not be run on a grasp.
+    #[error("{path}: field `planner`: {source}")]
+    Reach {
+        /// The scenario file.
+        path: std::path::PathBuf,
+        /// What failed.
+        source: palpate_planner::reach::ReachError,
+    },
     /// The hand cannot grasp at all.
     #[error("{path}: field `robot.chains`: {detail}")]
     Hand {
@@ -308,12 +334,14 @@ pub fn synthesize(
         margin_m: 0.05,
         ..SdfOptions::default()
     };
-    let object = ObjectModel::from_mesh(mesh, &scenario.object.mesh, &sdf).map_err(|e| {
-        SynthesisError::Object {
-            path: path.clone(),
-            detail: e.to_string(),
-        }
-    })?;
+    let object = Arc::new(
+        ObjectModel::from_mesh(mesh, &scenario.object.mesh, &sdf).map_err(|e| {
+            SynthesisError::Object {
+                path: path.clone(),
+                detail: e.to_string(),
+            }
+        })?,
+    );
     let hand = Hand::new(&model, &parts, options.motion.spacing_m).map_err(kinematics)?;
     if hand.fingers.len() < 2 {
         return Err(SynthesisError::Hand {
@@ -393,9 +421,14 @@ pub fn synthesize(
             .then(b.epsilon.total_cmp(&a.epsilon))
             .then(b.clearance_m.total_cmp(&a.clearance_m))
     });
+    let wanted = if options.reach.draws == 0 {
+        top
+    } else {
+        top.max(options.reach.candidates)
+    };
     let mut grasps = Vec::new();
     for (c, robustness) in ranked {
-        if grasps.len() >= top {
+        if grasps.len() >= wanted {
             break;
         }
         let found = search.named(&c, robustness);
@@ -406,8 +439,50 @@ pub fn synthesize(
             tally.refused += 1;
         }
     }
+    let reach = ReachCheck::new(
+        scenario,
+        &model,
+        &parts,
+        object.clone(),
+        &start,
+        &options.reach,
+    );
+    // Each grasp with its own planner and stream: the figures do not
+    // depend on the order or the threads they are measured in.
+    let reaches: Vec<Result<Real, SynthesisError>> = grasps
+        .par_iter()
+        .enumerate()
+        .map(|(i, found)| {
+            // As a trial's world reads the scenario's pre-grasp.
+            let pregrasp: Vec<(usize, Real)> = found
+                .pregrasp
+                .iter()
+                .filter_map(|(name, &v)| model.joint_index(name).map(|i| (i, v)))
+                .collect();
+            reach
+                .fraction(
+                    &found.palm.object_from_palm,
+                    &pregrasp,
+                    derive_seed(derive_seed(options.seed, REACH_STREAM), i as u64),
+                )
+                .map_err(|source| SynthesisError::Reach {
+                    path: path.clone(),
+                    source,
+                })
+        })
+        .collect();
+    for (found, r) in grasps.iter_mut().zip(reaches) {
+        found.reach = r?;
+    }
+    // Stable: equal products keep the order by robustness, quality and
+    // clearance.
+    grasps.sort_by(|a, b| (b.robustness * b.reach).total_cmp(&(a.robustness * a.reach)));
+    grasps.truncate(top);
     Ok(Synthesis { grasps, tally })
 }
+
+/// The stream of the reach draws, apart from the robustness draws'.
+const REACH_STREAM: u64 = 0x7265_6163_68;
 
 impl Search<'_> {
     /// The palm-frame direction from the palm towards the middle of the
@@ -588,7 +663,7 @@ impl Search<'_> {
         let centroid = self.object.centroid();
         let mut held = 0;
         for _ in 0..spec.draws {
-            let moved = perturbation(&mut rng, spec, &centroid);
+            let moved = perturbation(&mut rng, spec.linear_m, spec.angular_rad, &centroid);
             // The hand stays where it was planned for the nominal pose; in
             // the frame of the moved object it is at `moved^-1 * palm`.
             let object_from_palm = moved.inverse() * c.palm.object_from_palm;
@@ -637,6 +712,7 @@ impl Search<'_> {
             grasp: table(&c.grasp),
             epsilon: c.epsilon,
             robustness,
+            reach: 1.0,
             clearance_m: c.clearance_m,
         }
     }
@@ -673,34 +749,4 @@ fn narrowest(vertices: &[Point3<Real>]) -> Real {
             hi - lo
         })
         .fold(Real::INFINITY, Real::min)
-}
-
-/// A rigid motion of the object about its `centroid` (object frame):
-/// the centroid displaced uniformly within a ball of `linear_m`, turned by
-/// up to `angular_rad` about a uniform axis.
-fn perturbation(
-    rng: &mut palpate_geometry::rng::SeededRng,
-    spec: &Robustness,
-    centroid: &Point3<Real>,
-) -> Pose {
-    let mut unit = || loop {
-        let v = Vector3::new(
-            rng.random_range(-1.0..=1.0),
-            rng.random_range(-1.0..=1.0),
-            rng.random_range(-1.0..=1.0),
-        );
-        let n = v.norm();
-        if n > 1e-6 && n <= 1.0 {
-            break v;
-        }
-    };
-    let shift = unit() * spec.linear_m;
-    let axis = unit();
-    let angle = spec.angular_rad * rng.random::<Real>();
-    let turn = UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle);
-    let about = Translation3::from(centroid.coords);
-    Pose::from_parts(Translation3::from(shift), UnitQuaternion::identity())
-        * about
-        * Pose::from_parts(Translation3::identity(), turn)
-        * about.inverse()
 }

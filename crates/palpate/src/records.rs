@@ -12,7 +12,7 @@ pub mod withdraw_policy;
 
 /// Version of the report's JSON schema (`docs/records.md`). Raised whenever
 /// a field changes meaning or disappears; a reader refuses other versions.
-pub const SCHEMA_VERSION: u32 = 2;
+pub const SCHEMA_VERSION: u32 = 3;
 
 pub use shard::{Shard, shard_of};
 pub use tracking::{TrackedMotion, Tracking};

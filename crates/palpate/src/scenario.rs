@@ -29,6 +29,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use palpate_geometry::math::{Point3, Pose, Real};
+use palpate_geometry::object_model::ObjectModel;
+use palpate_geometry::symmetry::{ObjectSymmetry, Symmetry};
 use palpate_kinematics::{ChainSpec, Model, RobotParts};
 use palpate_testbed::CameraParams;
 use serde::{Deserialize, Serialize};
@@ -112,6 +114,11 @@ pub const MAX_LINEAR_ERROR_M: Real = 1.0;
 /// the table.
 pub const TABLE_CONTACT_TOLERANCE_M: Real = 0.001;
 
+/// Tolerance of the symmetry detection (m): far above a faceted round
+/// mesh's deviation from its turned self (0.05 mm for a mug's 64 sides),
+/// far below any handle, lip or corner.
+pub const SYMMETRY_TOLERANCE_M: Real = 0.0005;
+
 /// Joint values by joint name (rad or m). Joints not named keep the value
 /// of the configuration they are applied to.
 pub type JointTable = BTreeMap<String, Real>;
@@ -147,6 +154,73 @@ pub struct ObjectSpec {
     /// The object's nominal pose on the table: where the grasp was
     /// computed, and the ground truth a trial's initial error is added to.
     pub world_from_object: PoseSpec,
+    /// Its rotational symmetry about the upright axis: `"auto"` (the
+    /// default: detected from the mesh), `"none"`, `"revolution"`, or an
+    /// order `n >= 2` (docs/scenarios.md, "Symmetry").
+    #[serde(default, skip_serializing_if = "SymmetrySpec::is_auto")]
+    pub symmetry: SymmetrySpec,
+}
+
+/// `[object] symmetry` as the file writes it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(try_from = "SymmetryToml", into = "SymmetryToml")]
+pub enum SymmetrySpec {
+    /// Detected from the mesh when the world is built.
+    #[default]
+    Auto,
+    /// Declared: no symmetry.
+    None,
+    /// Declared: a solid of revolution.
+    Revolution,
+    /// Declared: turns by multiples of `2 pi / n` keep the object.
+    Order(u32),
+}
+
+impl SymmetrySpec {
+    fn is_auto(&self) -> bool {
+        *self == Self::Auto
+    }
+}
+
+/// The two spellings of [`SymmetrySpec`]: a name or an order.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(untagged)]
+enum SymmetryToml {
+    Name(String),
+    Order(i64),
+}
+
+impl TryFrom<SymmetryToml> for SymmetrySpec {
+    type Error = String;
+
+    fn try_from(value: SymmetryToml) -> Result<Self, String> {
+        match value {
+            SymmetryToml::Name(name) => match name.as_str() {
+                "auto" => Ok(Self::Auto),
+                "none" => Ok(Self::None),
+                "revolution" => Ok(Self::Revolution),
+                other => Err(format!(
+                    "symmetry `{other}` is none of \"auto\", \"none\", \"revolution\" or an order n >= 2"
+                )),
+            },
+            SymmetryToml::Order(n) => u32::try_from(n)
+                .ok()
+                .filter(|&n| n >= 2)
+                .map(Self::Order)
+                .ok_or_else(|| format!("symmetry order {n} is not an integer of at least 2")),
+        }
+    }
+}
+
+impl From<SymmetrySpec> for SymmetryToml {
+    fn from(spec: SymmetrySpec) -> Self {
+        match spec {
+            SymmetrySpec::Auto => Self::Name("auto".into()),
+            SymmetrySpec::None => Self::Name("none".into()),
+            SymmetrySpec::Revolution => Self::Name("revolution".into()),
+            SymmetrySpec::Order(n) => Self::Order(i64::from(n)),
+        }
+    }
 }
 
 /// The table: an axis-aligned box in the world frame.
@@ -744,6 +818,20 @@ impl Scenario {
     #[must_use]
     pub fn world_from_grasp_palm(&self) -> Pose {
         self.world_from_object() * self.grasp.object_from_palm.pose()
+    }
+
+    /// The object's symmetry: as `[object] symmetry` declares it (about
+    /// the vertical through `object`'s centroid), or detected from
+    /// `object`'s mesh.
+    #[must_use]
+    pub fn object_symmetry(&self, object: &ObjectModel) -> ObjectSymmetry {
+        let declared = |symmetry| ObjectSymmetry::new(symmetry, object.centroid());
+        match self.object.symmetry {
+            SymmetrySpec::Auto => ObjectSymmetry::detect(object, SYMMETRY_TOLERANCE_M),
+            SymmetrySpec::None => ObjectSymmetry::none(),
+            SymmetrySpec::Revolution => declared(Symmetry::Revolution),
+            SymmetrySpec::Order(n) => declared(Symmetry::Order(n)),
+        }
     }
 }
 

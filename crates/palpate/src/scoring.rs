@@ -4,7 +4,7 @@
 
 use palpate_belief::Belief;
 use palpate_geometry::math::{Point3, Pose, Real};
-use palpate_geometry::metrics::quaternion_distance;
+use palpate_geometry::symmetry::ObjectSymmetry;
 
 use crate::records::{BeliefSpread, PoseError};
 
@@ -15,14 +15,19 @@ use crate::records::{BeliefSpread, PoseError};
 pub struct Scorer {
     truth: Pose,
     centroid: Point3<Real>,
+    symmetry: ObjectSymmetry,
 }
 
 impl Scorer {
     /// Scores against `truth`, errors measured at `centroid` (object
-    /// frame).
+    /// frame) and taken modulo `symmetry`.
     #[must_use]
-    pub fn new(truth: Pose, centroid: Point3<Real>) -> Self {
-        Self { truth, centroid }
+    pub fn new(truth: Pose, centroid: Point3<Real>, symmetry: ObjectSymmetry) -> Self {
+        Self {
+            truth,
+            centroid,
+            symmetry,
+        }
     }
 
     /// The true pose, for a trace's scoring part.
@@ -34,29 +39,36 @@ impl Scorer {
     /// The error of `estimate`.
     #[must_use]
     pub fn error(&self, estimate: &Pose) -> PoseError {
-        pose_error(&self.centroid, estimate, &self.truth)
+        pose_error(&self.centroid, &self.symmetry, estimate, &self.truth)
     }
 
     /// How `belief` sits around the truth.
     #[must_use]
     pub fn spread(&self, belief: &Belief) -> BeliefSpread {
-        belief_spread(belief, &self.centroid, &self.truth)
+        belief_spread(belief, &self.centroid, &self.symmetry, &self.truth)
     }
 
     /// How far the object moved from `started` to `now` (both true poses).
     #[must_use]
     pub fn displacement(&self, now: &Pose, started: &Pose) -> PoseError {
-        pose_error(&self.centroid, now, started)
+        pose_error(&self.centroid, &self.symmetry, now, started)
     }
 }
 
 /// The error of an estimate against the truth, measured at the object's
-/// centroid (so a rotation about the centre shows no linear error).
+/// centroid (so a rotation about the centre shows no linear error), the
+/// angular part modulo the object's `symmetry` (a symmetric solid's
+/// centroid lies on its axis, so the linear part needs no such care).
 #[must_use]
-pub fn pose_error(centroid: &Point3<Real>, estimate: &Pose, truth: &Pose) -> PoseError {
+pub fn pose_error(
+    centroid: &Point3<Real>,
+    symmetry: &ObjectSymmetry,
+    estimate: &Pose,
+    truth: &Pose,
+) -> PoseError {
     PoseError {
         linear_m: (estimate * centroid - truth * centroid).norm(),
-        angular: quaternion_distance(&estimate.rotation, &truth.rotation),
+        angular: symmetry.quaternion_distance(estimate, truth),
     }
 }
 
@@ -68,9 +80,20 @@ fn yaw(pose: &Pose) -> Real {
 }
 
 /// The belief's spread (weighted, over all particles) and its mass near the
-/// truth, with particle positions taken at the object's centroid.
+/// truth, with particle positions taken at the object's centroid; the yaw's
+/// spread modulo the `symmetry`'s period, and none for a solid of
+/// revolution, whose yaw means nothing.
 #[must_use]
-pub fn belief_spread(belief: &Belief, centroid: &Point3<Real>, truth: &Pose) -> BeliefSpread {
+pub fn belief_spread(
+    belief: &Belief,
+    centroid: &Point3<Real>,
+    symmetry: &ObjectSymmetry,
+    truth: &Pose,
+) -> BeliefSpread {
+    // Yaw modulo a period P is the angle 2 pi yaw / P on the circle; its
+    // circular spread scaled back by P / 2 pi.
+    let period = symmetry.yaw_period();
+    let wrap = period.map_or(1.0, |p| std::f64::consts::TAU / p);
     let weights = belief.normalized_weights();
     let true_centre = truth * centroid;
     let mut mean = nalgebra::Vector3::zeros();
@@ -79,7 +102,7 @@ pub fn belief_spread(belief: &Belief, centroid: &Point3<Real>, truth: &Pose) -> 
     for (pose, &w) in belief.poses().iter().zip(&weights) {
         let c = pose * centroid;
         mean += w * c.coords;
-        let (s, co) = yaw(pose).sin_cos();
+        let (s, co) = (wrap * yaw(pose)).sin_cos();
         sin += w * s;
         cos += w * co;
         let d = (c - true_centre).norm();
@@ -103,7 +126,7 @@ pub fn belief_spread(belief: &Belief, centroid: &Point3<Real>, truth: &Pose) -> 
     let resultant = sin.hypot(cos).clamp(Real::MIN_POSITIVE, 1.0);
     BeliefSpread {
         translation_std_m: variance.map(Real::sqrt),
-        yaw_std_rad: (-2.0 * resultant.ln()).max(0.0).sqrt(),
+        yaw_std_rad: period.map(|_| (-2.0 * resultant.ln()).max(0.0).sqrt() / wrap),
         ess: belief.effective_sample_size(),
         mass_within_1cm: within_1cm,
         mass_within_2cm: within_2cm,
@@ -114,6 +137,7 @@ pub fn belief_spread(belief: &Belief, centroid: &Point3<Real>, truth: &Pose) -> 
 mod tests {
     use super::*;
     use nalgebra::{Translation3, UnitQuaternion, Vector3};
+    use palpate_geometry::symmetry::Symmetry;
 
     fn pose(x: Real, y: Real, yaw: Real) -> Pose {
         Pose::from_parts(
@@ -130,11 +154,15 @@ mod tests {
             Translation3::identity(),
             UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.3),
         );
-        let e = pose_error(&c, &turned, &truth);
+        let none = ObjectSymmetry::none();
+        let e = pose_error(&c, &none, &turned, &truth);
         assert!(e.linear_m < 1e-12);
         assert!(e.angular > 0.0);
         let shifted = pose(0.03, 0.04, 0.0);
-        assert!((pose_error(&c, &shifted, &truth).linear_m - 0.05).abs() < 1e-12);
+        assert!((pose_error(&c, &none, &shifted, &truth).linear_m - 0.05).abs() < 1e-12);
+        // A solid of revolution turned about its axis has no error at all.
+        let round = ObjectSymmetry::new(Symmetry::Revolution, c);
+        assert!(pose_error(&c, &round, &turned, &truth).angular < 1e-12);
     }
 
     #[test]
@@ -142,11 +170,12 @@ mod tests {
         let c = Point3::origin();
         let belief = Belief::from_particles(vec![pose(0.0, 0.0, 0.1), pose(0.03, 0.0, -0.1)])
             .expect("belief");
-        let s = belief_spread(&belief, &c, &Pose::identity());
+        let s = belief_spread(&belief, &c, &ObjectSymmetry::none(), &Pose::identity());
         assert!((s.translation_std_m[0] - 0.015).abs() < 1e-12, "{s:?}");
         assert!(s.translation_std_m[1].abs() < 1e-12);
         // Two yaws +-0.1: R = cos 0.1, sqrt(-2 ln cos 0.1) ~ 0.1.
-        assert!((s.yaw_std_rad - (-2.0 * 0.1_f64.cos().ln()).sqrt()).abs() < 1e-12);
+        let yaw = s.yaw_std_rad.expect("a yaw spread");
+        assert!((yaw - (-2.0 * 0.1_f64.cos().ln()).sqrt()).abs() < 1e-12);
         assert!((s.ess - 2.0).abs() < 1e-9);
         assert!((s.mass_within_1cm - 0.5).abs() < 1e-12);
         assert!((s.mass_within_2cm - 0.5).abs() < 1e-12);
@@ -159,7 +188,31 @@ mod tests {
             pose(0.0, 0.0, -std::f64::consts::PI + 0.05),
         ])
         .expect("belief");
-        let s = belief_spread(&belief, &Point3::origin(), &Pose::identity());
-        assert!(s.yaw_std_rad < 0.06, "{s:?}");
+        let s = belief_spread(
+            &belief,
+            &Point3::origin(),
+            &ObjectSymmetry::none(),
+            &Pose::identity(),
+        );
+        assert!(s.yaw_std_rad.is_some_and(|y| y < 0.06), "{s:?}");
+    }
+
+    #[test]
+    fn yaw_spread_is_taken_modulo_the_symmetry() {
+        use std::f64::consts::PI;
+        // Yaws 0.05 and pi - 0.05: a half turn apart, less 0.1 rad.
+        let belief = Belief::from_particles(vec![pose(0.0, 0.0, 0.05), pose(0.0, 0.0, PI - 0.05)])
+            .expect("belief");
+        let c = Point3::origin();
+        let spread =
+            |symmetry| belief_spread(&belief, &c, &symmetry, &Pose::identity()).yaw_std_rad;
+        let plain = spread(ObjectSymmetry::none()).expect("a yaw spread");
+        assert!(plain > 1.0, "{plain}");
+        // Of order two the particles are 0.1 rad apart, as +-0.05 are.
+        let half = spread(ObjectSymmetry::new(Symmetry::Order(2), c)).expect("a yaw spread");
+        let expected = (-2.0 * (2.0 * 0.05_f64).cos().ln()).sqrt() / 2.0;
+        assert!((half - expected).abs() < 1e-12, "{half} vs {expected}");
+        // A solid of revolution has no yaw spread to report.
+        assert_eq!(spread(ObjectSymmetry::new(Symmetry::Revolution, c)), None);
     }
 }

@@ -303,7 +303,7 @@ pub fn run_strategy(
         belief,
         mode: None,
         seed,
-        scorer: Scorer::new(*truth, world.object().centroid()),
+        scorer: Scorer::new(*truth, world.object().centroid(), *world.symmetry()),
         tracker: None,
     };
     run_strategy_traced(world, start, strategy, None, false).0

@@ -11,6 +11,7 @@ use palpate_belief::ObservedRobot;
 use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::mesh::TriangleMesh;
 use palpate_geometry::object_model::ObjectModel;
+use palpate_geometry::symmetry::ObjectSymmetry;
 use palpate_kinematics::{Model, RobotParts};
 use palpate_observation::{ContactModel, SensorLinks};
 use palpate_planner::reach::{Environment, HandGoal, ReachError, ReachPlanner, ReachQuery};
@@ -46,6 +47,7 @@ pub struct World {
     parts: Arc<RobotParts>,
     object_mesh: TriangleMesh,
     object: Arc<ObjectModel>,
+    symmetry: ObjectSymmetry,
     contact_model: ContactModel,
     sensors: SensorLinks,
     robot: ObservedRobot,
@@ -84,6 +86,7 @@ impl World {
             )
             .map_err(|e| part("object")(e.into()))?,
         );
+        let symmetry = scenario.object_symmetry(&object);
         let contact_model = ContactModel::new(object.clone(), scenario.observation.clone())
             .map_err(|e| part("observation")(e.into()))?;
         let robot = ObservedRobot::new(
@@ -111,6 +114,7 @@ impl World {
             parts,
             object_mesh,
             object,
+            symmetry,
             contact_model,
             sensors,
             robot,
@@ -143,6 +147,29 @@ impl World {
     #[must_use]
     pub fn object(&self) -> &Arc<ObjectModel> {
         &self.object
+    }
+
+    /// The object's rotational symmetry (declared, or detected from the
+    /// mesh).
+    #[must_use]
+    pub fn symmetry(&self) -> &ObjectSymmetry {
+        &self.symmetry
+    }
+
+    /// Of the object poses equivalent to `goal` under the symmetry, the
+    /// one whose grasp puts the palm nearest to where the scenario's grasp
+    /// puts it at the object's nominal pose (which `palpate check`
+    /// verifies the arm reaches): the equivalent grasp nearest to the
+    /// hand's designed one (docs/scenarios.md, "Symmetry"). `goal` itself
+    /// without symmetry.
+    #[must_use]
+    pub fn equivalent_goal(&self, goal: Pose) -> Pose {
+        self.symmetry.nearest_equivalent(
+            &goal,
+            &self.scenario.grasp.object_from_palm.pose(),
+            &self.scenario.world_from_grasp_palm(),
+            self.object.bounding_radius(),
+        )
     }
 
     /// The contact observation model.

@@ -16,10 +16,11 @@ use std::fmt::Write;
 use std::path::Path;
 
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
+use palpate_geometry::symmetry::Symmetry;
 
 use crate::{CliError, Outcome, read_input};
 use palpate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
-use palpate::scenario::{Scenario, ScenarioOverride};
+use palpate::scenario::{Scenario, ScenarioOverride, SymmetrySpec};
 use palpate::strategies::Registry;
 
 /// Runs the checks on the scenario with the `--set` overrides; returns the
@@ -100,6 +101,21 @@ pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outco
         report,
         "ok: object mesh loads ({} triangles, closed)",
         object.mesh().triangles.len()
+    );
+    let symmetry = scenario.object_symmetry(&object);
+    let _ = writeln!(
+        report,
+        "info: object symmetry about its upright axis: {} ({})",
+        match symmetry.symmetry() {
+            Symmetry::None => "none".to_string(),
+            Symmetry::Revolution => "revolution".to_string(),
+            Symmetry::Order(n) => format!("order {n}"),
+        },
+        if scenario.object.symmetry == SymmetrySpec::Auto {
+            "detected from the mesh"
+        } else {
+            "declared in `object.symmetry`"
+        }
     );
     let options = GraspCheckOptions::default();
     let check = match check_grasp(&scenario, &model, &object, &options) {

@@ -75,15 +75,16 @@ pub fn run(args: &GraspArgs) -> Result<(String, Outcome), CliError> {
     let world = scenario.world_from_object().rotation;
     let _ = writeln!(
         out,
-        "rank  robustness   quality  clearance(m)  approach (world, unit)    roll(deg)  gap(m)  height"
+        "rank  robustness  reach   quality  clearance(m)  approach (world, unit)    roll(deg)  gap(m)  height"
     );
     for (rank, g) in found.grasps.iter().enumerate() {
         let a = world * g.palm.approach;
         let _ = writeln!(
             out,
-            "{:>4}  {:>10.3}  {:>8.5}  {:>12.4}  [{:+.3}, {:+.3}, {:+.3}]  {:>9.1}  {:>6.3}  {:>6.2}",
+            "{:>4}  {:>10.3}  {:>5.3}  {:>8.5}  {:>12.4}  [{:+.3}, {:+.3}, {:+.3}]  {:>9.1}  {:>6.3}  {:>6.2}",
             rank + 1,
             g.robustness,
+            g.reach,
             g.epsilon,
             g.clearance_m,
             a.x,

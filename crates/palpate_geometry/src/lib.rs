@@ -10,6 +10,8 @@
 //! - [`object_model`]: a known rigid object with fast signed-distance and
 //!   surface-normal queries.
 //! - [`rng`]: the seeded random-number generator every random choice uses.
+//! - [`symmetry`]: rotational symmetry about the upright axis: equivalent
+//!   poses, errors and yaw modulo the symmetry.
 //! - [`topology`]: closed-and-oriented edge check, Euler characteristic.
 //!
 //! # Limitations
@@ -24,6 +26,7 @@ pub mod object_model;
 pub mod point_cloud;
 pub mod pose_spec;
 pub mod rng;
+pub mod symmetry;
 pub mod topology;
 
 pub use math::*;

@@ -4,20 +4,28 @@
 //! best grasp is one `palpate check` accepts, the search is deterministic,
 //! and the reported figures are in their ranges.
 
-use palpate::grasp_synthesis::{PoseGrid, Robustness, SynthesisOptions, synthesize};
+use palpate::grasp_synthesis::{
+    PoseGrid, ReachRobustness, Robustness, SynthesisOptions, synthesize,
+};
 use palpate::scenario::Scenario;
 use palpate::scenario::verify::{GraspCheckOptions, check_grasp};
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
 use palpate_geometry::pose_spec::PoseSpec;
 use palpate_tests::{reference_scenario_path, second_scenario_path};
 
-/// `poses` (a few hundred palm poses) with a few robustness draws.
+/// `poses` (a few hundred palm poses) with a few robustness and reach
+/// draws.
 fn reduced(poses: PoseGrid) -> SynthesisOptions {
     SynthesisOptions {
         poses,
         robustness: Robustness {
             draws: 4,
             ..Robustness::default()
+        },
+        reach: ReachRobustness {
+            draws: 2,
+            candidates: 3,
+            ..ReachRobustness::default()
         },
         shortlist: 8,
         seed: 3,
@@ -34,10 +42,11 @@ fn accepted_by_check(scenario: &Scenario, poses: PoseGrid) {
         .unwrap_or_else(|| panic!("no grasp: {}", found.tally.why_none()));
     assert!(best.epsilon > 0.0);
     assert!((0.0..=1.0).contains(&best.robustness));
+    assert!((0.0..=1.0).contains(&best.reach));
     assert!(best.clearance_m >= 0.005);
-    // Ranked by robustness first.
+    // Ranked by robustness times reach first.
     for pair in found.grasps.windows(2) {
-        assert!(pair[0].robustness >= pair[1].robustness);
+        assert!(pair[0].robustness * pair[0].reach >= pair[1].robustness * pair[1].reach);
     }
     let mut with = scenario.clone();
     with.grasp.object_from_palm = PoseSpec::of(&best.palm.object_from_palm);
@@ -87,4 +96,35 @@ fn the_bottle_gets_a_grasp_that_check_accepts() {
         ..PoseGrid::default()
     };
     accepted_by_check(&scenario, poses);
+}
+
+#[test]
+fn the_reach_is_whole_at_the_nominal_pose_and_nothing_a_metre_away() {
+    let scenario = Scenario::load(&second_scenario_path()).unwrap_or_else(|e| panic!("{e}"));
+    let poses = PoseGrid {
+        directions: 24,
+        rolls: 4,
+        heights: vec![0.9],
+        gaps_m: vec![0.03, 0.07],
+        ..PoseGrid::default()
+    };
+    let reach_at = |linear_m| {
+        let mut options = reduced(poses.clone());
+        options.reach = ReachRobustness {
+            draws: 2,
+            linear_m,
+            angular_rad: 0.0,
+            candidates: 1,
+        };
+        let found = synthesize(&scenario, &options, 1).unwrap_or_else(|e| panic!("{e}"));
+        found
+            .grasps
+            .first()
+            .unwrap_or_else(|| panic!("no grasp: {}", found.tally.why_none()))
+            .reach
+    };
+    // Unmoved, the object is where `palpate check` verified the grasp, and
+    // the planner reaches it; a metre off, beyond the arm's reach, never.
+    assert_eq!(reach_at(0.0), 1.0);
+    assert_eq!(reach_at(1.0), 0.0);
 }

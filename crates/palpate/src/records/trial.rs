@@ -213,8 +213,11 @@ pub struct BeliefSpread {
     /// Weighted standard deviation of the particles' centres along world
     /// x, y, z (m).
     pub translation_std_m: [f64; 3],
-    /// Weighted circular standard deviation of the particles' yaw (rad).
-    pub yaw_std_rad: f64,
+    /// Weighted circular standard deviation of the particles' yaw (rad),
+    /// modulo the object's symmetry (`2 pi / n` for order `n`); absent for
+    /// a solid of revolution, whose yaw means nothing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yaw_std_rad: Option<f64>,
     /// Effective sample size `1 / sum w^2`.
     pub ess: f64,
     /// Particle mass whose centre lies within 1 cm of the true centre.

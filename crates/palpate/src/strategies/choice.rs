@@ -6,6 +6,8 @@
 //! refusal and, when it weighed several plans, each candidate's expected
 //! success. It never sees the record nor the truth; the decision is
 //! filled as the choice goes, so a failure part-way keeps what was tried.
+//! Every goal is first taken to its equivalent nearest the designed grasp
+//! under the object's symmetry ([`World::equivalent_goal`]).
 
 use palpate_belief::{Belief, draw_particles};
 use palpate_geometry::math::{Pose, Real};
@@ -98,6 +100,13 @@ fn plan_failure(detail: impl ToString) -> Failure {
 }
 
 impl ChoiceContext<'_> {
+    /// `poses` each as the goal the grasp is planned at: the equivalent
+    /// under the object's symmetry nearest the designed grasp
+    /// ([`World::equivalent_goal`]); unchanged without symmetry.
+    fn equivalent_goals(&self, poses: impl Iterator<Item = Pose>) -> Vec<Pose> {
+        poses.map(|p| self.world.equivalent_goal(p)).collect()
+    }
+
     /// Plans to `goal` (number `number`), `others` the hypotheses J
     /// compares against; a refusal goes into `decision`.
     fn plan_to(
@@ -141,9 +150,9 @@ impl ChoiceContext<'_> {
 /// hypotheses in turn, each moved to the front so that J compares against
 /// it: the robot still learns by moving.
 fn most_likely(ctx: &mut ChoiceContext<'_>, decision: &mut Decision) -> Result<(), Failure> {
-    let hypotheses = ctx.hypotheses;
+    let hypotheses = ctx.equivalent_goals(ctx.hypotheses.iter().copied());
     for goal in 0..hypotheses.len() {
-        let mut ordered = hypotheses.to_vec();
+        let mut ordered = hypotheses.clone();
         ordered.swap(0, goal);
         if let Some(plan) =
             ctx.plan_to(decision, ordered[0], goal + 1, ordered.into_iter().skip(1))?
@@ -175,10 +184,14 @@ fn best_capture(
         .as_ref()
         .ok_or_else(|| plan_failure("the scenario has no [capture] model"))?;
     let sample = CaptureSample::new(world, model, ctx.belief, ctx.rng).map_err(plan_failure)?;
-    let hypotheses = ctx.hypotheses;
+    let hypotheses = ctx.equivalent_goals(ctx.hypotheses.iter().copied());
     let extra = CAPTURE_POOL.saturating_sub(hypotheses.len()).max(1);
     let draws = draw_particles(ctx.belief, extra, ctx.rng).map_err(plan_failure)?;
-    let pool: Vec<Pose> = hypotheses.iter().chain(draws.poses()).copied().collect();
+    let pool: Vec<Pose> = hypotheses
+        .iter()
+        .copied()
+        .chain(ctx.equivalent_goals(draws.poses().iter().copied()))
+        .collect();
     let values: Vec<f64> = pool.iter().map(|g| sample.capture_value(g)).collect();
     let mut order: Vec<usize> = (0..pool.len()).collect();
     // Stable: equal values keep pool order.

@@ -115,7 +115,7 @@ pub fn setup(world: &World, index: usize, trial_seed: u64) -> Result<Prepared, F
     let (belief, cloud) = (fitted.belief, fitted.cloud);
     let cloud_points = cloud.len();
     let truth = testbed.true_object_pose();
-    let scorer = Scorer::new(truth, world.object().centroid());
+    let scorer = Scorer::new(truth, world.object().centroid(), *world.symmetry());
     let p1 = belief.hypotheses(scenario.belief.hypotheses, &scenario.belief, &mut rng)[0];
     let setup = Setup::Fitted {
         cloud_points,
