@@ -36,7 +36,19 @@ pub fn scenario_fingerprint(scenario: &Scenario) -> Result<String, String> {
 
 #[cfg(test)]
 mod tests {
-    use super::fnv1a;
+    use super::{fnv1a, scenario_fingerprint};
+    use crate::scenario::{PackagePath, Scenario};
+
+    #[test]
+    fn the_package_path_is_not_part_of_the_fingerprint() {
+        // Where a machine keeps its ROS packages is not the scenario.
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenarios/justin_mug.toml");
+        let mut scenario = Scenario::load(&path).unwrap();
+        let before = scenario_fingerprint(&scenario).unwrap();
+        scenario.package_path = PackagePath::with_dirs(["/opt/ros/share", "/ws/src"]);
+        assert_eq!(scenario_fingerprint(&scenario).unwrap(), before);
+    }
 
     #[test]
     fn fnv1a_known_answers() {

@@ -29,6 +29,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use palpate_geometry::math::{Point3, Pose, Real};
+pub use palpate_kinematics::PackagePath;
 use palpate_kinematics::{ChainSpec, Model, RobotParts};
 use palpate_testbed::CameraParams;
 use serde::{Deserialize, Serialize};
@@ -300,6 +301,13 @@ pub struct Scenario {
     /// The `--set` overrides applied when loading, in order.
     #[serde(skip)]
     pub overrides: Vec<ScenarioOverride>,
+    /// Where the URDF's `package://` mesh URIs resolve
+    /// ([`Self::robot_model`]). Empty after loading: the caller sets it
+    /// (the CLI from `--package-path` and `ROS_PACKAGE_PATH`). Where the
+    /// files are found is not part of the scenario: it is in no record and
+    /// not in the fingerprint, like [`Self::source`].
+    #[serde(skip)]
+    pub package_path: PackagePath,
 }
 
 impl Scenario {
@@ -609,12 +617,14 @@ impl Scenario {
         })
     }
 
-    /// Loads the robot's URDF and checks that every joint the scenario
-    /// names (start, pre-grasp, grasp) is an actuated joint of it and that
-    /// the start configuration is within the joint limits.
+    /// Loads the robot's URDF (its `package://` meshes resolving through
+    /// [`Self::package_path`] when a link's collision is first asked for)
+    /// and checks that every joint the scenario names (start, pre-grasp,
+    /// grasp) is an actuated joint of it and that the start configuration
+    /// is within the joint limits.
     pub fn robot_model(&self) -> Result<Model, ScenarioError> {
-        let model =
-            Model::from_urdf_path(&self.robot.urdf).map_err(|source| ScenarioError::Robot {
+        let model = Model::from_urdf_path_with_packages(&self.robot.urdf, &self.package_path)
+            .map_err(|source| ScenarioError::Robot {
                 path: self.source.clone(),
                 source,
             })?;

@@ -1,12 +1,14 @@
-//! `palpate check [--set KEY=VALUE]... SCENARIO`: loads a scenario and reports what is wrong
-//! with it: schema and value errors, missing files, a URDF or mesh that
-//! does not load, joint names the robot lacks, and whether the grasp is
-//! real ([`palpate::scenario::verify`]): fingertips on the surface, pre-grasp
-//! clear of the object, IK reaching the palm pose from the start
-//! configuration, no link in the table at start, pre-grasp or grasp; and
-//! the checks of a trial's setup ([`Scenario::setup_problems`]: the object
-//! stands on the table, the camera sees it). Every value out of its domain
-//! is listed, not only the first.
+//! `palpate check [--set KEY=VALUE]... [--package-path DIRS]... SCENARIO`:
+//! loads a scenario and reports what is wrong with it: schema and value
+//! errors, missing files, a URDF or mesh that does not load (a `package://`
+//! mesh not found on the package path among them), joint names the robot
+//! lacks, and whether the grasp is real ([`palpate::scenario::verify`]):
+//! fingertips on the surface, pre-grasp clear of the object, IK reaching
+//! the palm pose from the start configuration, no link in the table at
+//! start, pre-grasp or grasp; and the checks of a trial's setup
+//! ([`Scenario::setup_problems`]: the object stands on the table, the
+//! camera sees it). Every value out of its domain is listed, not only the
+//! first.
 //!
 //! A file that cannot be read or is not TOML at all is unusable input
 //! ([`CliError`], exit 2); everything else is reported as a problem
@@ -19,12 +21,17 @@ use palpate_geometry::object_model::{ObjectModel, SdfOptions};
 
 use crate::{CliError, Outcome, read_input};
 use palpate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
-use palpate::scenario::{Scenario, ScenarioOverride};
+use palpate::scenario::{PackagePath, Scenario, ScenarioOverride};
 use palpate::strategies::Registry;
 
-/// Runs the checks on the scenario with the `--set` overrides; returns the
+/// Runs the checks on the scenario with the `--set` overrides, its URDF's
+/// `package://` meshes resolving through `package_path`; returns the
 /// report text and the outcome.
-pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outcome), CliError> {
+pub fn run(
+    path: &Path,
+    overrides: &[ScenarioOverride],
+    package_path: &PackagePath,
+) -> Result<(String, Outcome), CliError> {
     let text = read_input(path)?;
     if let Err(e) = text.parse::<toml::Table>() {
         return Err(CliError::BadInput(format!(
@@ -38,7 +45,7 @@ pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outco
         let _ = writeln!(report, "problem: {what}");
         Ok((std::mem::take(report), Outcome::ProblemsFound))
     };
-    let scenario = match Scenario::from_toml_str_all_problems(&text, path, overrides) {
+    let mut scenario = match Scenario::from_toml_str_all_problems(&text, path, overrides) {
         Ok(s) => s,
         Err(problems) => {
             // Every value out of its domain, not only the first; the files
@@ -49,6 +56,7 @@ pub fn run(path: &Path, overrides: &[ScenarioOverride]) -> Result<(String, Outco
             return Ok((report, Outcome::ProblemsFound));
         }
     };
+    scenario.package_path = package_path.clone();
     let strategies = match Registry::shipped().resolve(&scenario) {
         Ok(s) => s,
         Err(e) => return problem(&mut report, &e),

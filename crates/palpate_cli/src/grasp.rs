@@ -11,6 +11,7 @@
 use std::fmt::Write;
 use std::path::PathBuf;
 
+use crate::package_path::PackagePathArgs;
 use crate::trials::{DEFAULT_SCENARIO, load_scenario};
 use crate::{CliError, Outcome};
 use palpate::grasp_synthesis::{PoseGrid, SynthesisOptions, replace_block, synthesize};
@@ -24,6 +25,9 @@ pub struct GraspArgs {
     /// Override a scenario field: `section.key=value` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<palpate::scenario::ScenarioOverride>,
+    /// Where the URDF's `package://` meshes are found.
+    #[command(flatten)]
+    pub packages: PackagePathArgs,
     /// How many of the best grasps to print.
     #[arg(long, default_value_t = 5)]
     pub top: usize,
@@ -44,7 +48,8 @@ pub struct GraspArgs {
 
 /// Runs the search; the ranked grasps as text.
 pub fn run(args: &GraspArgs) -> Result<(String, Outcome), CliError> {
-    let (scenario, _) = load_scenario(&args.scenario, &args.overrides)?;
+    let (scenario, _) =
+        load_scenario(&args.scenario, &args.overrides, args.packages.search_path())?;
     if args.directions == 0 || args.rolls == 0 {
         return Err(CliError::BadInput(
             "--directions and --rolls: at least 1 each".into(),

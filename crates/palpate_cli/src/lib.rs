@@ -15,6 +15,7 @@ pub mod fk;
 pub mod grasp;
 pub mod merge;
 pub mod output;
+pub mod package_path;
 pub mod plot;
 pub mod progress;
 pub mod quality;

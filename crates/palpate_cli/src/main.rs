@@ -41,6 +41,9 @@ enum Command {
         /// Override a scenario field: `section.key=value` (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<palpate::scenario::ScenarioOverride>,
+        /// Where the URDF's `package://` meshes are found.
+        #[command(flatten)]
+        packages: cli::package_path::PackagePathArgs,
     },
     /// Synthesise a grasp for the scenario's hand and object; `--write` puts
     /// the best into the scenario file.
@@ -84,7 +87,8 @@ fn main() -> ExitCode {
         Command::Check {
             scenario,
             overrides,
-        } => cli::check::run(&scenario, &overrides),
+            packages,
+        } => cli::check::run(&scenario, &overrides, &packages.search_path()),
         Command::Grasp(args) => cli::grasp::run(&args),
         Command::Quality { input } => cli::quality::run(&input).map(|s| (s, Outcome::Ok)),
         Command::Trial(args) => cli::trial::run(&args),

@@ -1,5 +1,5 @@
-//! `palpate trial [--scenario FILE] [--set KEY=VALUE]... [--seed S]
-//! [--trace FILE] N`: runs trial `N` (1-based, as in Table I) with each of the
+//! `palpate trial [--scenario FILE] [--set KEY=VALUE]... [--package-path DIRS]...
+//! [--seed S] [--trace FILE] N`: runs trial `N` (1-based, as in Table I) with each of the
 //! scenario's strategies and prints its typed record as JSON (`docs/records.md`): every
 //! iteration's outcome, contacts, plan and scoring. The command to look
 //! into one row of the table; `--trace` also writes what happened in
@@ -7,6 +7,7 @@
 
 use std::path::PathBuf;
 
+use crate::package_path::PackagePathArgs;
 use crate::progress::Progress;
 use crate::trials::{DEFAULT_SCENARIO, load_scenario, parse_trial_list};
 use crate::{CliError, Outcome};
@@ -22,6 +23,9 @@ pub struct TrialArgs {
     /// Override a scenario field: `section.key=value` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<palpate::scenario::ScenarioOverride>,
+    /// Where the URDF's `package://` meshes are found.
+    #[command(flatten)]
+    pub packages: PackagePathArgs,
     /// Master seed (default: the scenario's `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
@@ -36,7 +40,8 @@ pub struct TrialArgs {
 /// the trial number are checked (as by `palpate trials`) before anything
 /// runs.
 pub fn run(args: &TrialArgs) -> Result<(String, Outcome), CliError> {
-    let (scenario, strategies) = load_scenario(&args.scenario, &args.overrides)?;
+    let (scenario, strategies) =
+        load_scenario(&args.scenario, &args.overrides, args.packages.search_path())?;
     let count = scenario.trials.len();
     let index = match parse_trial_list(&args.trial, count).as_deref() {
         Ok([index]) => *index,

@@ -1,5 +1,5 @@
-//! `palpate trials [--scenario FILE] [--set KEY=VALUE]... [--trials LIST]
-//! [--seed S] [--shard I/N] [--out FILE [--resume]] [--trace DIR]`: runs the scenario's
+//! `palpate trials [--scenario FILE] [--set KEY=VALUE]... [--package-path DIRS]...
+//! [--trials LIST] [--seed S] [--shard I/N] [--out FILE [--resume]] [--trace DIR]`: runs the scenario's
 //! trials (all, or the 1-based `LIST` such as `1,3,5-8`; with `--shard`, a
 //! deterministic share of them) with each of the scenario's strategies, prints the table in the
 //! layout of the paper's Table I with the summary's statistics and, with
@@ -27,12 +27,13 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use crate::output::OutputFiles;
+use crate::package_path::PackagePathArgs;
 use crate::progress::Progress;
 use crate::{CliError, Outcome};
 use palpate::fingerprint::scenario_fingerprint;
 use palpate::journal::{Journal, JournalHeader};
 use palpate::report::{Shard, TrialRecord, TrialsReport};
-use palpate::scenario::{Scenario, ScenarioOverride};
+use palpate::scenario::{PackagePath, Scenario, ScenarioOverride};
 use palpate::strategies::{Registry, StrategySpec};
 use palpate::trace::TrialTrace;
 use palpate::trials::{ReportHeader, RunHooks, nominal_quality, run_trials};
@@ -52,6 +53,9 @@ pub struct TrialsArgs {
     /// as the file is, e.g. `--set study.count=50 --set belief.particles=5000`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<ScenarioOverride>,
+    /// Where the URDF's `package://` meshes are found.
+    #[command(flatten)]
+    pub packages: PackagePathArgs,
     /// The trials to run, 1-based: `1,3,5-8` (default: all).
     #[arg(long, value_name = "LIST")]
     pub trials: Option<String>,
@@ -77,13 +81,14 @@ pub struct TrialsArgs {
 }
 
 impl TrialsArgs {
-    /// The arguments of a run of every trial of `scenario` with its seed
-    /// and no output file.
+    /// The arguments of a run of every trial of `scenario` with its seed,
+    /// no output file, and only `ROS_PACKAGE_PATH` for `package://` meshes.
     #[must_use]
     pub fn for_scenario(scenario: impl Into<PathBuf>) -> Self {
         Self {
             scenario: scenario.into(),
             overrides: Vec::new(),
+            packages: PackagePathArgs::default(),
             trials: None,
             seed: None,
             shard: None,
@@ -182,14 +187,16 @@ pub fn parse_shard(text: &str) -> Result<Shard, String> {
 }
 
 /// Loads the scenario with the `--set` overrides, as `palpate trials`,
-/// `trial` and `check` do, and resolves its strategies among the shipped
-/// ones.
+/// `trial` and `grasp` do, sets where its URDF's `package://` meshes
+/// resolve, and resolves its strategies among the shipped ones.
 pub fn load_scenario(
     path: &Path,
     overrides: &[ScenarioOverride],
+    package_path: PackagePath,
 ) -> Result<(Scenario, Vec<StrategySpec>), CliError> {
     let bad = |e: palpate::scenario::ScenarioError| CliError::BadInput(e.to_string());
-    let scenario = Scenario::load_with_overrides(path, overrides).map_err(bad)?;
+    let mut scenario = Scenario::load_with_overrides(path, overrides).map_err(bad)?;
+    scenario.package_path = package_path;
     let strategies = Registry::shipped().resolve(&scenario).map_err(bad)?;
     Ok((scenario, strategies))
 }
@@ -232,7 +239,8 @@ pub struct Prepared {
 /// Checks the arguments and loads the scenario, without running anything.
 /// Errors name the file and the field (scenario errors) or the flag.
 pub fn prepare(args: &TrialsArgs) -> Result<Prepared, CliError> {
-    let (scenario, strategies) = load_scenario(&args.scenario, &args.overrides)?;
+    let (scenario, strategies) =
+        load_scenario(&args.scenario, &args.overrides, args.packages.search_path())?;
     let count = scenario.trials.len();
     let selection = match &args.trials {
         Some(list) => parse_trial_list(list, count).map_err(|e| {

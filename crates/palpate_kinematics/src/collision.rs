@@ -1,5 +1,6 @@
 //! Collision geometry of links: the URDF primitives and meshes, with meshes
-//! resolved to files and loaded only when a link's geometry is asked for,
+//! resolved to files (relative to the URDF, or `package://` through the
+//! model's [`PackagePath`]) and loaded only when a link's geometry is asked for,
 //! and their one conversion to parry shapes ([`CollisionShape::to_parry`]),
 //! which the planner's collision checks, the testbed's colliders and the
 //! grasp generator all use.
@@ -13,6 +14,7 @@ use palpate_geometry::mesh::TriangleMesh;
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SharedShape};
 
 use crate::error::KinematicsError;
+use crate::package_path::PackagePath;
 
 /// The shape of one `<collision>` element, in its own frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -231,11 +233,19 @@ pub(crate) fn raw_collision(
     })
 }
 
+/// Where a URDF's mesh file names resolve: relative paths against
+/// `base_dir`, `package://` URIs through `packages`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct MeshSearch<'a> {
+    pub(crate) base_dir: Option<&'a Path>,
+    pub(crate) packages: &'a PackagePath,
+}
+
 /// Resolves the mesh file of a collision (if any) and loads and scales it.
 pub(crate) fn resolve_collision(
     file: &str,
     link: &str,
-    base_dir: Option<&Path>,
+    search: MeshSearch<'_>,
     raw: &RawCollision,
 ) -> Result<CollisionShape, KinematicsError> {
     let geometry = match &raw.geometry {
@@ -247,7 +257,7 @@ pub(crate) fn resolve_collision(
                 mesh,
                 reason,
             };
-            let path = mesh_path(filename, base_dir).map_err(|r| err(filename.into(), r))?;
+            let path = mesh_path(filename, search).map_err(|r| err(filename.into(), r))?;
             let mut mesh =
                 TriangleMesh::load(&path).map_err(|e| err(path.clone(), e.to_string()))?;
             for v in &mut mesh.vertices {
@@ -266,19 +276,18 @@ pub(crate) fn resolve_collision(
     })
 }
 
-/// The file a URDF mesh `filename` names. `package://` URIs need a ROS
-/// package path, which palpate does not have: they are an error here.
-fn mesh_path(filename: &str, base_dir: Option<&Path>) -> Result<PathBuf, String> {
+/// The file a URDF mesh `filename` names: a `package://` URI through the
+/// package path (the error names every directory searched; the caller's
+/// error names the URI), `file://` and plain paths as paths.
+fn mesh_path(filename: &str, search: MeshSearch<'_>) -> Result<PathBuf, String> {
     if filename.starts_with("package://") {
-        return Err("package:// URIs are not resolved (no ROS package path); \
-                    use a path relative to the URDF"
-            .into());
+        return search.packages.resolve(filename).map_err(|e| e.reason());
     }
     let path = Path::new(filename.strip_prefix("file://").unwrap_or(filename));
     if path.is_absolute() {
         return Ok(path.to_path_buf());
     }
-    match base_dir {
+    match search.base_dir {
         Some(dir) => Ok(dir.join(path)),
         None => Err(
             "relative mesh path, but the URDF was given as text without a base \

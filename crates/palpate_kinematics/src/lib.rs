@@ -2,7 +2,8 @@
 //! limits, inverse kinematics and joint trajectories.
 //!
 //! - [`Model`]: an immutable tree of links and joints loaded from a URDF
-//!   ([`Model::from_urdf_path`], [`Model::from_urdf_str`]); the configuration
+//!   ([`Model::from_urdf_path`], [`Model::from_urdf_str`], and their
+//!   `_with_packages` forms taking a [`PackagePath`]); the configuration
 //!   `q` holds the actuated joints (revolute, continuous, prismatic, not
 //!   mimic) in URDF document order. `Send + Sync`: share one between threads.
 //! - [`FkScratch`] ([`Model::new_scratch`]): caller-owned state;
@@ -15,6 +16,9 @@
 //! - [`RobotParts`]: the scenario's names for the robot's parts (chains with
 //!   their roles, pads, guards, the palm link) resolved once into typed ids
 //!   ([`ChainId`]) that contacts and evidence carry.
+//! - [`PackagePath`]: the ROS package path where a URDF's
+//!   `package://NAME/...` mesh URIs resolve (the caller's directories,
+//!   [`PackagePath::from_env`] for `ROS_PACKAGE_PATH`).
 //! - [`ik::solve_ik`]: damped least squares on chosen joints, within limits,
 //!   with seeded random restarts; unreachable targets are an outcome.
 //! - [`trajectory::JointTrajectory`]: time-stamped waypoints, linearly
@@ -56,9 +60,14 @@
 //! - Revolute and prismatic joints need a `<limit>` (as in urdfdom). A
 //!   continuous joint without `<limit>` gets infinite velocity and effort
 //!   limits.
-//! - `package://` mesh URIs are not resolved (there is no ROS package path):
-//!   [`Model::link_collision`] reports them as errors naming the file, as it
-//!   does missing files. Meshes load as OBJ or STL only.
+//! - `package://NAME/rest` mesh URIs resolve only through the
+//!   [`PackagePath`] the model was loaded with (a model never reads
+//!   `ROS_PACKAGE_PATH` itself), one level of nesting deep: `D/NAME`, `D`
+//!   itself, or `D/*/NAME` with a `package.xml` (not rospack's full crawl).
+//!   An unresolved URI is an error of [`Model::link_collision`] naming the
+//!   URI and every directory searched, as a missing file is one naming the
+//!   file. Meshes load as OBJ or STL only (no DAE, which ROS packages often
+//!   use for visuals and sometimes for collisions).
 //! - [`Model::configuration_distance`] is Euclidean in `q`, mixing radians
 //!   and metres, and does not wrap continuous joints.
 //! - The pre-scan of elements is lexical (see the `scan` module): it relies
@@ -73,6 +82,7 @@ mod jacobian;
 mod limits;
 mod link_samples;
 mod model;
+mod package_path;
 mod parts;
 mod scan;
 pub mod trajectory;
@@ -86,5 +96,6 @@ pub use link_samples::LinkSamples;
 pub use model::{
     Inertial, Joint, JointKind, JointLimits, JointMotion, Link, LinkId, LoadWarning, Model,
 };
+pub use package_path::{PackagePath, PackageUriError, ROS_PACKAGE_PATH};
 pub use parts::{ChainId, ChainRole, ChainSpec, Part, RobotParts};
 pub use trajectory::JointTrajectory;

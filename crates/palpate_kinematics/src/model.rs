@@ -14,9 +14,10 @@ use std::sync::OnceLock;
 use palpate_geometry::math::{Matrix3, Pose, Real, Vector3, pose_from_xyz_rpy};
 
 use crate::collision::{
-    CollisionShape, ParryShape, RawCollision, raw_collision, resolve_collision,
+    CollisionShape, MeshSearch, ParryShape, RawCollision, raw_collision, resolve_collision,
 };
 use crate::error::KinematicsError;
+use crate::package_path::PackagePath;
 use crate::scan::{ScannedElement, scan_elements};
 
 /// Index of a link in a [`Model`] (document order of `<link>` elements).
@@ -165,6 +166,9 @@ pub struct Model {
     pub(crate) name: String,
     pub(crate) source: String,
     pub(crate) base_dir: Option<PathBuf>,
+    /// Where `package://` mesh URIs resolve (empty unless the caller gave
+    /// one: a model does not read the environment).
+    pub(crate) package_path: PackagePath,
     pub(crate) links: Vec<Link>,
     pub(crate) link_names: Vec<String>,
     pub(crate) joints: Vec<Joint>,
@@ -187,25 +191,58 @@ pub struct Model {
 
 impl Model {
     /// Loads a model from a URDF file. Relative mesh paths resolve against
-    /// the file's directory.
+    /// the file's directory; `package://` URIs do not resolve (the package
+    /// path is empty: [`Model::from_urdf_path_with_packages`]).
     pub fn from_urdf_path(path: &Path) -> Result<Self, KinematicsError> {
+        Self::from_urdf_path_with_packages(path, &PackagePath::default())
+    }
+
+    /// [`Model::from_urdf_path`], with `package://NAME/...` mesh URIs
+    /// resolved through `packages` ([`PackagePath::resolve`]) when a link's
+    /// collision is first asked for.
+    pub fn from_urdf_path_with_packages(
+        path: &Path,
+        packages: &PackagePath,
+    ) -> Result<Self, KinematicsError> {
         let file = path.display().to_string();
         let xml = std::fs::read_to_string(path).map_err(|e| KinematicsError::Io {
             file: file.clone(),
             reason: e.to_string(),
         })?;
         let base_dir = path.parent().map(Path::to_path_buf);
-        Self::build(&xml, file, base_dir)
+        Self::build(&xml, file, base_dir, packages.clone())
     }
 
     /// Loads a model from URDF text. `base_dir` is where relative mesh paths
     /// resolve; with `None`, a relative mesh path fails at
-    /// [`Model::link_collision`]. Errors name the file `<string>`.
+    /// [`Model::link_collision`], as does a `package://` URI (the package
+    /// path is empty: [`Model::from_urdf_str_with_packages`]). Errors name
+    /// the file `<string>`.
     pub fn from_urdf_str(xml: &str, base_dir: Option<&Path>) -> Result<Self, KinematicsError> {
-        Self::build(xml, "<string>".to_owned(), base_dir.map(Path::to_path_buf))
+        Self::from_urdf_str_with_packages(xml, base_dir, &PackagePath::default())
     }
 
-    fn build(xml: &str, file: String, base_dir: Option<PathBuf>) -> Result<Self, KinematicsError> {
+    /// [`Model::from_urdf_str`], with `package://` mesh URIs resolved
+    /// through `packages`.
+    pub fn from_urdf_str_with_packages(
+        xml: &str,
+        base_dir: Option<&Path>,
+        packages: &PackagePath,
+    ) -> Result<Self, KinematicsError> {
+        Self::build(
+            xml,
+            "<string>".to_owned(),
+            base_dir.map(Path::to_path_buf),
+            packages.clone(),
+        )
+    }
+
+    fn build(
+        xml: &str,
+        file: String,
+        base_dir: Option<PathBuf>,
+        package_path: PackagePath,
+    ) -> Result<Self, KinematicsError> {
         let parse_err = |reason: String| KinematicsError::Parse {
             file: file.clone(),
             reason,
@@ -259,6 +296,7 @@ impl Model {
             name: robot.name,
             source: file,
             base_dir,
+            package_path,
             links,
             link_names,
             joints,
@@ -288,6 +326,13 @@ impl Model {
     #[must_use]
     pub fn source(&self) -> &str {
         &self.source
+    }
+
+    /// Where the model's `package://` mesh URIs resolve (empty unless it
+    /// was loaded with one).
+    #[must_use]
+    pub fn package_path(&self) -> &PackagePath {
+        &self.package_path
     }
 
     /// What the loader ignored on purpose (e.g. `<transmission>`,
@@ -399,9 +444,11 @@ impl Model {
     }
 
     /// The collision shapes of `link`, in the link frame. Meshes are loaded
-    /// on the first call for that link; a `package://` URI, a relative path
-    /// without a base directory, or a missing or unreadable file is an error
-    /// naming the file (and returned again on every later call).
+    /// on the first call for that link; a `package://` URI no package on
+    /// the [`Model::package_path`] holds (the error names the URI and every
+    /// directory searched), a relative path without a base directory, or a
+    /// missing or unreadable file is an error naming the file (and returned
+    /// again on every later call).
     ///
     /// # Panics
     /// If `link` is not a link of this model.
@@ -413,7 +460,10 @@ impl Model {
                     resolve_collision(
                         &self.source,
                         &self.links[link.0].name,
-                        self.base_dir.as_deref(),
+                        MeshSearch {
+                            base_dir: self.base_dir.as_deref(),
+                            packages: &self.package_path,
+                        },
                         raw,
                     )
                 })

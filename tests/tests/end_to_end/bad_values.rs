@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use palpate::scenario::ScenarioOverride;
+use palpate::scenario::{PackagePath, ScenarioOverride};
 use palpate_cli::Outcome;
 use palpate_cli::trials::{TrialsArgs, run};
 use palpate_tests::{reference_table, set, write_scenario};
@@ -27,7 +27,9 @@ fn overrides(sets: &[&str]) -> Vec<ScenarioOverride> {
 
 /// `palpate check`'s report, which must find problems (exit 1).
 fn check_problems(path: &Path, sets: &[&str]) -> String {
-    let (report, outcome) = palpate_cli::check::run(path, &overrides(sets)).expect("check runs");
+    let (report, outcome) =
+        palpate_cli::check::run(path, &overrides(sets), &PackagePath::default())
+            .expect("check runs");
     assert_eq!(outcome, Outcome::ProblemsFound, "{report}");
     report
 }
@@ -186,6 +188,7 @@ fn check_lists_every_value_problem_not_only_the_first() {
 #[test]
 fn the_reference_scenario_still_passes_check() {
     let path = palpate_tests::reference_scenario_path();
-    let (report, outcome) = palpate_cli::check::run(&path, &[]).expect("check runs");
+    let (report, outcome) =
+        palpate_cli::check::run(&path, &[], &PackagePath::default()).expect("check runs");
     assert_eq!(outcome, Outcome::Ok, "{report}");
 }

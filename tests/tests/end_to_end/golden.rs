@@ -11,6 +11,7 @@
 use std::path::PathBuf;
 
 use palpate::report::TrialRecord;
+use palpate_cli::package_path::PackagePathArgs;
 use palpate_cli::trial::{TrialArgs, run};
 use palpate_tests::{
     REDUCED_GLOBAL_MAX_NODES, REDUCED_GLOBAL_NODES, REDUCED_LOCAL_NODES, REDUCED_PARTICLES,
@@ -63,6 +64,7 @@ fn record_now() -> String {
             .iter()
             .map(|o| o.parse().unwrap_or_else(|e| panic!("{e}")))
             .collect(),
+        packages: PackagePathArgs::default(),
         seed: None,
         trace: None,
         trial: "1".into(),

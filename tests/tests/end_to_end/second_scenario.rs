@@ -5,8 +5,8 @@
 //! to end on the reduced setup (`palpate_tests::reduced_table_of`).
 
 use palpate::report::{Setup, StrategyEnd};
-use palpate::scenario::Scenario;
 use palpate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
+use palpate::scenario::{PackagePath, Scenario};
 use palpate::strategies::Registry;
 use palpate::trial::run_trial;
 use palpate::world::World;
@@ -17,7 +17,8 @@ use palpate_tests::{reduced_table_of, scenario_from_table, second_scenario_path}
 #[test]
 fn the_second_scenario_passes_check() {
     let path = second_scenario_path();
-    let (report, outcome) = palpate_cli::check::run(&path, &[]).expect("check runs");
+    let (report, outcome) =
+        palpate_cli::check::run(&path, &[], &PackagePath::default()).expect("check runs");
     assert_eq!(outcome, Outcome::Ok, "{report}");
     assert!(
         report.contains("ok: the grasp is real and reachable"),
