@@ -60,23 +60,32 @@ pub fn reference_table() -> toml::Table {
     scenario_table(&reference_scenario_path())
 }
 
-/// A shipped scenario's TOML as a table, with the paths it names made
-/// absolute so that the table can be written anywhere.
+/// A shipped scenario's TOML as a table, with the paths it names (its
+/// robot, its object, its `extends` bases) made absolute so that the table
+/// can be written anywhere.
 ///
 /// # Panics
-/// If the file cannot be read, is not TOML or names no robot or object.
+/// If the file cannot be read, is not TOML, or names a path that is not a
+/// string.
 #[must_use]
 pub fn scenario_table(path: &Path) -> toml::Table {
     let text = std::fs::read_to_string(path).expect("the scenario is readable");
     let mut table: toml::Table = text.parse().expect("the scenario is TOML");
     let dir = path.parent().expect("a file has a directory").to_path_buf();
-    for (section, key) in [("robot", "urdf"), ("object", "mesh")] {
-        let value = table
-            .get_mut(section)
-            .and_then(|s| s.get_mut(key))
-            .expect("the scenario names its robot and object");
+    let absolute = |value: &mut toml::Value| {
         let relative = value.as_str().expect("a path is a string").to_owned();
         *value = toml::Value::String(dir.join(relative).to_string_lossy().into_owned());
+    };
+    for (section, key) in [("robot", "urdf"), ("object", "mesh")] {
+        // A file that extends a base may inherit either.
+        if let Some(value) = table.get_mut(section).and_then(|s| s.get_mut(key)) {
+            absolute(value);
+        }
+    }
+    match table.get_mut("extends") {
+        Some(toml::Value::Array(bases)) => bases.iter_mut().for_each(absolute),
+        Some(base) => absolute(base),
+        None => {}
     }
     table
 }

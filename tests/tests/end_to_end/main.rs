@@ -6,6 +6,7 @@
 mod bad_values;
 mod cli_errors;
 mod cli_out;
+mod family_trials;
 mod faults;
 mod golden;
 mod grasp_synthesis;
