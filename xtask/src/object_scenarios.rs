@@ -49,7 +49,9 @@ fn scenario_text(robot: &str, base: &str, object: &str, what: &str) -> String {
          # object-scenarios`; the grasp block below by `palpate grasp --write`.\n\
          # The capture model is the base's, fitted on its own object.\n\n\
          extends = \"../{base}\"\n\
-         trials = []\n\n\
+         trials = []\n\
+         # The fit's particles set on the table (docs/belief.md).\n\
+         rest_on_table = true\n\n\
          [object]\n\
          mesh = \"../objects/{object}.obj\"\n\n\
          {STUDY}"

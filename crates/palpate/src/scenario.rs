@@ -324,6 +324,11 @@ pub struct Scenario {
     /// that is not glued. Missing: false, the paper's single capture.
     #[serde(default)]
     pub track_object: bool,
+    /// Set every fitted particle on the table: moved vertically until the
+    /// object's lowest point lies on the table top (docs/belief.md, "The
+    /// support prior"). Missing: false, the fit as it came.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub rest_on_table: bool,
     /// The robot.
     pub robot: RobotSpec,
     /// The object.
@@ -873,4 +878,11 @@ pub fn apply_joints(model: &Model, joints: &JointTable, q: &mut [Real]) {
             q[i] = v;
         }
     }
+}
+
+/// For `skip_serializing_if`: a switch left off is not written, so that
+/// the fingerprint of a scenario that does not name it stays what it was.
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde passes a reference.
+fn is_false(value: &bool) -> bool {
+    !*value
 }

@@ -5,7 +5,8 @@
 //! covariance `A` and the Mahalanobis distance `d_A` of eq. (6), the
 //! hypotheses `p1..pk` of Section III-A), the Bayes update of Section IV-D
 //! from what an execution reports ([`update`] with an [`Evidence`] and an
-//! [`ObservedRobot`]), and the initial fit from a point cloud ([`fit`]).
+//! [`ObservedRobot`]), the initial fit from a point cloud ([`fit`]), and the
+//! support prior that sets a fitted object on its table ([`support`]).
 //!
 //! How:
 //! - Weights live in log space and are normalised by log-sum-exp; resampling
@@ -52,6 +53,7 @@ mod resample;
 mod reweight;
 mod robot;
 mod samples;
+pub mod support;
 pub mod tangent;
 mod update;
 

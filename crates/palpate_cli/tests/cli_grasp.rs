@@ -1,6 +1,7 @@
 //! `palpate grasp` as a user runs it: on a scenario that extends the
-//! shipped one with nothing but its own object, `--write` appends a grasp
-//! block that `palpate check` accepts, the rest of the file byte for byte;
+//! shipped one with nothing but its own object (a mesh named relative to
+//! the scenario), `--write` appends a grasp block that `palpate check`
+//! accepts, the rest of the file byte for byte, and trials run on it;
 //! an object no open hand can surround is exit 1 with the reason; a
 //! scenario that does not load is exit 2.
 
@@ -71,8 +72,13 @@ fn write_box(path: &Path, size: f64) {
 #[test]
 fn write_appends_a_grasp_that_check_accepts() {
     let dir = test_dir("write");
-    let mug = workspace().join("scenarios/objects/mug.obj");
-    let scenario = own_object_scenario(&dir, &mug.display().to_string());
+    // The mesh beside the scenario, named by a relative path.
+    std::fs::copy(
+        workspace().join("scenarios/objects/tall_mug.obj"),
+        dir.join("cup.obj"),
+    )
+    .expect("copied");
+    let scenario = own_object_scenario(&dir, "cup.obj");
     let before = std::fs::read_to_string(&scenario).expect("readable");
     let path = scenario.display().to_string();
     let out = palpate(&[
@@ -108,6 +114,33 @@ fn write_appends_a_grasp_that_check_accepts() {
         "{}",
         String::from_utf8_lossy(&check.stdout)
     );
+    // And it runs trials, with no code and no design file: one, on a
+    // reduced setup.
+    let trials = palpate(&[
+        "trials",
+        "--scenario",
+        &path,
+        "--trials",
+        "1",
+        "--set",
+        "strategies=[\"regrasp\"]",
+        "--set",
+        "max_iterations=2",
+        "--set",
+        "belief.particles=500",
+        "--set",
+        "planner.global_nodes=100",
+        "--set",
+        "planner.local_nodes=30",
+    ]);
+    let report = String::from_utf8_lossy(&trials.stdout);
+    assert_eq!(
+        trials.status.code(),
+        Some(0),
+        "{report}{}",
+        String::from_utf8_lossy(&trials.stderr)
+    );
+    assert!(report.contains("ReGrasp"), "{report}");
     std::fs::remove_dir_all(&dir).expect("cleaned up");
 }
 

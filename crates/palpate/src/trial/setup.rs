@@ -2,6 +2,7 @@
 //! miscalibrated camera, the initial fit of the belief spread by the
 //! calibration prior, and the first `p1`.
 
+use palpate_belief::support::rest_on_plane;
 use palpate_belief::{Belief, fit::fit_particles};
 use palpate_geometry::math::{Point3, Pose, Real};
 use palpate_geometry::point_cloud::PointCloud;
@@ -72,9 +73,17 @@ fn fitted_belief(
         rng,
     )
     .map_err(|e| failure(TrialStep::Fit)(e.to_string()))?;
-    let particles = scenario
-        .calibration
-        .spread(&fit.particles, &world.object().centroid(), rng);
+    let mut particles =
+        scenario
+            .calibration
+            .spread(&fit.particles, &world.object().centroid(), rng);
+    if scenario.rest_on_table {
+        rest_on_plane(
+            &mut particles,
+            &world.object().mesh().vertices,
+            scenario.table.top_z(),
+        );
+    }
     let belief =
         Belief::from_particles(particles).map_err(|e| failure(TrialStep::Fit)(e.to_string()))?;
     Ok(Fitted {
