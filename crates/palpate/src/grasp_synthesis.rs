@@ -482,7 +482,7 @@ pub fn synthesize(
 }
 
 /// The stream of the reach draws, apart from the robustness draws'.
-const REACH_STREAM: u64 = 0x7265_6163_68;
+const REACH_STREAM: u64 = 0x0072_6561_6368;
 
 impl Search<'_> {
     /// The palm-frame direction from the palm towards the middle of the
