@@ -130,5 +130,6 @@ mod tests {
         assert_eq!(table["object"]["mesh"].as_str(), Some("../objects/can.obj"));
         assert_eq!(table["study"]["count"].as_integer(), Some(20));
         assert!(table["trials"].as_array().is_some_and(Vec::is_empty));
+        assert_eq!(table["rest_on_table"].as_bool(), Some(true));
     }
 }
