@@ -192,3 +192,17 @@ fn the_reference_scenario_still_passes_check() {
         palpate_cli::check::run(&path, &[], &PackagePath::default()).expect("check runs");
     assert_eq!(outcome, Outcome::Ok, "{report}");
 }
+
+#[test]
+fn a_symmetry_that_is_no_name_nor_order_is_an_error() {
+    rejected_everywhere(
+        "symmetry_name",
+        &["object.symmetry=\"spherical\""],
+        &["object", "symmetry", "spherical"],
+    );
+    rejected_everywhere(
+        "symmetry_order",
+        &["object.symmetry=1"],
+        &["object", "symmetry", "at least 2"],
+    );
+}

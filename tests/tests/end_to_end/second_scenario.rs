@@ -24,6 +24,11 @@ fn the_second_scenario_passes_check() {
         report.contains("ok: the grasp is real and reachable"),
         "{report}"
     );
+    // The bottle is a solid of revolution, found from its mesh.
+    assert!(
+        report.contains("symmetry about its upright axis: revolution (detected from the mesh)"),
+        "{report}"
+    );
 }
 
 #[test]
@@ -80,10 +85,27 @@ fn one_reduced_trial_of_the_second_scenario_runs_every_strategy() {
         .unwrap_or_else(|e| panic!("{e}"));
     let world = World::from_scenario(scenario).unwrap_or_else(|e| panic!("{e}"));
     let record = run_trial(&world, &strategies, 0, 7).unwrap_or_else(|e| panic!("{e}"));
-    let Setup::Fitted { cloud_points, .. } = record.setup else {
+    let Setup::Fitted {
+        cloud_points,
+        belief,
+        initial_error,
+    } = record.setup
+    else {
         panic!("setup failed: {:?}", record.setup);
     };
     assert!(cloud_points > 0);
+    // A bottle's yaw means nothing: no yaw spread, and its angular errors
+    // are the tilt between the axes alone, which the fit gets to within
+    // a few hundredths of a radian (quaternion distance 1 - cos(tilt / 2)).
+    assert_eq!(belief.yaw_std_rad, None);
+    assert!(initial_error.angular < 1e-3, "{initial_error:?}");
+    for s in &record.strategies {
+        for it in &s.iterations {
+            if let Some(e) = &it.scoring.goal_error {
+                assert!(e.angular < 1e-3, "{}: {e:?}", s.strategy);
+            }
+        }
+    }
     let names: Vec<&str> = record
         .strategies
         .iter()
