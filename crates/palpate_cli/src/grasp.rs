@@ -1,7 +1,7 @@
 //! `palpate grasp [--scenario FILE] [--set KEY=VALUE]... [--top K]
 //! [--seed S] [--directions N] [--rolls N] [--write]`: synthesises a grasp for the scenario's hand and
 //! object (`palpate::grasp_synthesis`, docs/grasp.md) and prints the best
-//! `K`, ranked, with their robustness, quality and clearance. `--write`
+//! `K`, ranked, with their robustness, reach, quality and clearance. `--write`
 //! puts the best into the scenario file's grasp block, the rest of the file
 //! byte for byte.
 //!
