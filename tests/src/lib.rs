@@ -181,3 +181,43 @@ pub fn scenario_strategies(scenario: &Scenario) -> Vec<palpate::strategies::Stra
         .resolve(scenario)
         .unwrap_or_else(|e| panic!("{e}"))
 }
+
+/// Asserts that `record` holds one run of each of `expected`, in order,
+/// each of 1 to `max_iterations` iterations, successful exactly when it
+/// grasped, with a finite non-negative quality; `label` names the scenario
+/// in the messages.
+///
+/// # Panics
+/// When any of that does not hold.
+pub fn assert_every_strategy_ran(
+    record: &palpate::report::TrialRecord,
+    expected: &[&str],
+    max_iterations: usize,
+    label: &str,
+) {
+    let names: Vec<&str> = record
+        .strategies
+        .iter()
+        .map(|s| s.strategy.as_str())
+        .collect();
+    assert_eq!(names, expected, "{label}");
+    for s in &record.strategies {
+        let n = s.iteration_count();
+        assert!(
+            (1..=max_iterations).contains(&n),
+            "{label} {}: {n} iterations",
+            s.strategy
+        );
+        assert_eq!(
+            s.success,
+            s.end == palpate::report::StrategyEnd::Grasped,
+            "{label} {}",
+            s.strategy
+        );
+        assert!(
+            s.quality.is_finite() && s.quality >= 0.0,
+            "{label} {}",
+            s.strategy
+        );
+    }
+}

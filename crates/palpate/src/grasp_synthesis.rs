@@ -58,7 +58,7 @@ use reach::ReachCheck;
 use crate::scenario::verify::{
     GraspCheckOptions, TipContact, check_grasp, fingertip_contacts, fingertip_quality,
 };
-use crate::scenario::{JointTable, Scenario, ScenarioError};
+use crate::scenario::{JointTable, Scenario, ScenarioError, joint_pairs};
 
 /// How the grasp's robustness is measured.
 #[derive(Debug, Clone, PartialEq)]
@@ -454,11 +454,7 @@ pub fn synthesize(
         .enumerate()
         .map(|(i, found)| {
             // As a trial's world reads the scenario's pre-grasp.
-            let pregrasp: Vec<(usize, Real)> = found
-                .pregrasp
-                .iter()
-                .filter_map(|(name, &v)| model.joint_index(name).map(|i| (i, v)))
-                .collect();
+            let pregrasp = joint_pairs(&model, &found.pregrasp);
             reach
                 .fraction(
                     &found.palm.object_from_palm,

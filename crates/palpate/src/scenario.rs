@@ -116,8 +116,8 @@ pub const MAX_LINEAR_ERROR_M: Real = 1.0;
 pub const TABLE_CONTACT_TOLERANCE_M: Real = 0.001;
 
 /// Tolerance of the symmetry detection (m): far above a faceted round
-/// mesh's deviation from its turned self (0.05 mm for a mug's 64 sides),
-/// far below any handle, lip or corner.
+/// mesh's deviation from its turned self (0.05 mm for 64 sides at a 4 cm
+/// radius), far below any handle, lip or corner.
 pub const SYMMETRY_TOLERANCE_M: Real = 0.0005;
 
 /// Joint values by joint name (rad or m). Joints not named keep the value
@@ -878,6 +878,16 @@ pub fn apply_joints(model: &Model, joints: &JointTable, q: &mut [Real]) {
             q[i] = v;
         }
     }
+}
+
+/// The values of `joints` as `(index in q, value)` (names unknown to
+/// `model` are skipped), in the table's order.
+#[must_use]
+pub fn joint_pairs(model: &Model, joints: &JointTable) -> Vec<(usize, Real)> {
+    joints
+        .iter()
+        .filter_map(|(name, &v)| model.joint_index(name).map(|i| (i, v)))
+        .collect()
 }
 
 /// For `skip_serializing_if`: a switch left off is not written, so that

@@ -17,7 +17,7 @@ use palpate_observation::{ContactModel, SensorLinks};
 use palpate_planner::reach::{Environment, HandGoal, ReachError, ReachPlanner, ReachQuery};
 use palpate_testbed::{TableBox, Testbed, TestbedSetup};
 
-use crate::scenario::{Scenario, ScenarioError};
+use crate::scenario::{Scenario, ScenarioError, joint_pairs};
 
 /// Why a world could not be built from a scenario. Each names the scenario
 /// file.
@@ -99,14 +99,8 @@ impl World {
         let sensors = SensorLinks::resolve(&model, robot.sensors())
             .map_err(|e| part("robot.chains")(e.into()))?;
         let start = scenario.start_configuration(&model);
-        let joints = |table: &crate::scenario::JointTable| -> Vec<(usize, Real)> {
-            table
-                .iter()
-                .filter_map(|(name, &v)| model.joint_index(name).map(|i| (i, v)))
-                .collect()
-        };
-        let pregrasp = joints(&scenario.grasp.pregrasp);
-        let grasp = joints(&scenario.grasp.grasp);
+        let pregrasp = joint_pairs(&model, &scenario.grasp.pregrasp);
+        let grasp = joint_pairs(&model, &scenario.grasp.grasp);
         let table = scenario.table.testbed_box();
         Ok(Self {
             scenario,

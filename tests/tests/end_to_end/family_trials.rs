@@ -5,11 +5,13 @@
 //! The scenarios are split into four shares, one test each, so that the
 //! runner spreads them over the cores.
 
-use palpate::report::{Setup, StrategyEnd};
+use palpate::report::Setup;
 use palpate::strategies::Registry;
 use palpate::trial::run_trial;
 use palpate::world::World;
-use palpate_tests::{family_scenario_files, reduced_table_of, scenario_from_table, set};
+use palpate_tests::{
+    assert_every_strategy_ran, family_scenario_files, reduced_table_of, scenario_from_table, set,
+};
 
 const SHARES: usize = 4;
 
@@ -36,31 +38,12 @@ fn run_share(share: usize) {
             panic!("{name}: setup failed: {:?}", record.setup);
         };
         assert!(cloud_points > 0, "{name}");
-        let names: Vec<&str> = record
-            .strategies
-            .iter()
-            .map(|s| s.strategy.as_str())
-            .collect();
-        assert_eq!(names, expected, "{name}");
+        assert_every_strategy_ran(&record, &expected, 2, &name.to_string());
         for s in &record.strategies {
-            let n = s.iteration_count();
-            let max = if s.strategy == "single" { 1 } else { 2 };
-            assert!(
-                (1..=max).contains(&n),
-                "{name} {}: {n} iterations",
-                s.strategy
-            );
-            assert_eq!(
-                s.success,
-                s.end == StrategyEnd::Grasped,
-                "{name} {}",
-                s.strategy
-            );
-            assert!(
-                s.quality.is_finite() && s.quality >= 0.0,
-                "{name} {}",
-                s.strategy
-            );
+            // `single` is one attempt by definition.
+            if s.strategy == "single" {
+                assert_eq!(s.iteration_count(), 1, "{name}");
+            }
             assert!(
                 s.failure().is_none(),
                 "{name} {}: {:?}",

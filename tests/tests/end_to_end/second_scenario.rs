@@ -4,7 +4,7 @@
 //! closure at the fingertips), and one trial of it runs every strategy end
 //! to end on the reduced setup (`palpate_tests::reduced_table_of`).
 
-use palpate::report::{Setup, StrategyEnd};
+use palpate::report::Setup;
 use palpate::scenario::verify::{GraspCheckOptions, check_grasp, fingertip_quality};
 use palpate::scenario::{PackagePath, Scenario};
 use palpate::strategies::Registry;
@@ -12,7 +12,9 @@ use palpate::trial::run_trial;
 use palpate::world::World;
 use palpate_cli::Outcome;
 use palpate_geometry::object_model::{ObjectModel, SdfOptions};
-use palpate_tests::{reduced_table_of, scenario_from_table, second_scenario_path};
+use palpate_tests::{
+    assert_every_strategy_ran, reduced_table_of, scenario_from_table, second_scenario_path,
+};
 
 #[test]
 fn the_second_scenario_passes_check() {
@@ -106,17 +108,6 @@ fn one_reduced_trial_of_the_second_scenario_runs_every_strategy() {
             }
         }
     }
-    let names: Vec<&str> = record
-        .strategies
-        .iter()
-        .map(|s| s.strategy.as_str())
-        .collect();
     let expected: Vec<&str> = registry.names().collect();
-    assert_eq!(names, expected);
-    for s in &record.strategies {
-        let n = s.iteration_count();
-        assert!((1..=3).contains(&n), "{}: {n} iterations", s.strategy);
-        assert_eq!(s.success, s.end == StrategyEnd::Grasped, "{}", s.strategy);
-        assert!(s.quality.is_finite() && s.quality >= 0.0, "{}", s.strategy);
-    }
+    assert_every_strategy_ran(&record, &expected, 3, "the bottle");
 }
