@@ -13,6 +13,7 @@ pub mod report;
 pub mod scenario;
 pub mod scoring;
 pub mod strategies;
+pub mod study;
 pub mod trace;
 pub mod tracking;
 pub mod trial;

@@ -14,7 +14,6 @@ pub mod compare;
 pub mod fk;
 pub mod grasp;
 pub mod merge;
-pub mod output;
 pub mod package_path;
 pub mod plot;
 pub mod progress;

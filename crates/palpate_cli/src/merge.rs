@@ -9,9 +9,9 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::output::OutputFiles;
 use crate::{CliError, Outcome, read_input};
 use palpate::report::{SCHEMA_VERSION, TrialsReport};
+use palpate::study::OutputFiles;
 use palpate::trials::ReportHeader;
 
 /// The command's arguments.
@@ -112,8 +112,9 @@ pub fn run(args: &MergeArgs) -> Result<(String, Outcome), CliError> {
     let out = args
         .out
         .as_deref()
-        .map(|json| OutputFiles::new(json, &args.shards))
-        .transpose()?;
+        .map(|json| OutputFiles::new(json, &args.shards, "--out"))
+        .transpose()
+        .map_err(CliError::BadInput)?;
     let report = merge(&args.shards)?;
     let table = report.to_table();
     if let Some(out) = out

@@ -9,8 +9,9 @@ use std::path::PathBuf;
 
 use crate::package_path::PackagePathArgs;
 use crate::progress::Progress;
-use crate::trials::{DEFAULT_SCENARIO, load_scenario, parse_trial_list};
+use crate::trials::{DEFAULT_SCENARIO, load_scenario};
 use crate::{CliError, Outcome};
+use palpate::study::parse_trial_list;
 use palpate::trial::run_trial_traced;
 use palpate::world::World;
 

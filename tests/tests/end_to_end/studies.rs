@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
 use palpate::report::TrialsReport;
+use palpate::study::OutputFiles;
 use palpate_cli::Outcome;
 use palpate_cli::merge::{MergeArgs, merge};
-use palpate_cli::output::OutputFiles;
 use palpate_cli::trials::{TrialsArgs, execute, prepare, run};
 use palpate_tests::{reduced_table, write_scenario};
 

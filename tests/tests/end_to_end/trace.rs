@@ -13,12 +13,13 @@ use std::sync::atomic::AtomicBool;
 
 use palpate::plot::{CLOUD_POINTS, REPORT_PANELS, iteration_title};
 use palpate::report::{Setup, TrialsReport};
+use palpate::study::trace_file;
 use palpate::trace::{TRACE_FORMAT_VERSION, TRACE_PARTICLES, TrialTrace};
 use palpate::trial::run_trial;
 use palpate::world::World;
 use palpate_cli::Outcome;
 use palpate_cli::plot::{PlotArgs, run as plot};
-use palpate_cli::trials::{TrialsArgs, run, trace_file};
+use palpate_cli::trials::{TrialsArgs, run};
 use palpate_tests::{REDUCED_PARTICLES, reduced_table, scenario_from_table, write_scenario};
 
 /// Each panel's title with its layers' labels and mark counts, as an XML

@@ -112,6 +112,20 @@ fn rows<'a>(t: &'a TrialRecord) -> Vec<Row<'a>> {
         .collect()
 }
 
+/// The CSV text of `trials`' rows, with the header.
+fn csv_of<'a>(trials: impl IntoIterator<Item = &'a TrialRecord>) -> Result<String, csv::Error> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    for t in trials {
+        for row in rows(t) {
+            writer.serialize(row)?;
+        }
+    }
+    let bytes = writer
+        .into_inner()
+        .map_err(|e| csv::Error::from(e.into_error()))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
 impl TrialsReport {
     /// The CSV text: a header, then one row per trial and strategy (one row
     /// with `setup = failed` for a trial whose setup failed).
@@ -120,15 +134,17 @@ impl TrialsReport {
     /// A [`csv::Error`] if a row cannot be serialised (it cannot, for these
     /// types; the error is passed on rather than hidden).
     pub fn to_csv(&self) -> Result<String, csv::Error> {
-        let mut writer = csv::Writer::from_writer(Vec::new());
-        for t in &self.trials {
-            for row in rows(t) {
-                writer.serialize(row)?;
-            }
-        }
-        let bytes = writer
-            .into_inner()
-            .map_err(|e| csv::Error::from(e.into_error()))?;
-        Ok(String::from_utf8_lossy(&bytes).into_owned())
+        csv_of(&self.trials)
+    }
+}
+
+impl TrialRecord {
+    /// This trial's rows of a report's CSV ([`TrialsReport::to_csv`]), with
+    /// the header: what the Python package's `to_dataframe()` reads.
+    ///
+    /// # Errors
+    /// As [`TrialsReport::to_csv`].
+    pub fn to_csv(&self) -> Result<String, csv::Error> {
+        csv_of([self])
     }
 }

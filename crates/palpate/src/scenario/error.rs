@@ -102,6 +102,39 @@ pub enum ScenarioError {
 }
 
 impl ScenarioError {
+    /// The scenario file the error is in (for `Read`, the file that could
+    /// not be read).
+    #[must_use]
+    pub fn file(&self) -> &std::path::Path {
+        match self {
+            Self::Read { path, .. }
+            | Self::Parse { path, .. }
+            | Self::Invalid { path, .. }
+            | Self::MissingFile { path, .. }
+            | Self::Override { path, .. }
+            | Self::MissingBase { path, .. }
+            | Self::ExtendsCycle { path, .. }
+            | Self::Robot { path, .. }
+            | Self::Object { path, .. } => path,
+        }
+    }
+
+    /// The dotted field the error is on (`camera.fx`, `robot.urdf`), when
+    /// it is on one: not for a file that cannot be read.
+    #[must_use]
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            Self::Read { .. } => None,
+            Self::Parse { field, .. }
+            | Self::Invalid { field, .. }
+            | Self::MissingFile { field, .. }
+            | Self::Override { field, .. } => Some(field),
+            Self::MissingBase { .. } | Self::ExtendsCycle { .. } => Some("extends"),
+            Self::Robot { .. } => Some("robot.urdf"),
+            Self::Object { .. } => Some("object.mesh"),
+        }
+    }
+
     /// Wraps a toml error, locating it in `source` (the file's text).
     pub(crate) fn from_toml(path: PathBuf, source: &str, error: &toml::de::Error) -> Self {
         let offset = error.span().map_or(0, |s| s.start);
@@ -260,6 +293,30 @@ mod tests {
         assert_eq!(at("[1, 2]"), "object.world_from_object.rpy");
         assert_eq!(at("[0, 0, 0]"), "object.world_from_object.xyz");
         assert_eq!(at("[camera]"), "camera");
+    }
+
+    #[test]
+    fn every_error_names_its_file_and_its_field_when_it_has_one() {
+        let toml_error = toml::from_str::<toml::Table>("a = ").expect_err("malformed");
+        let parse = ScenarioError::from_toml("s.toml".into(), "a = ", &toml_error);
+        assert_eq!(parse.file(), std::path::Path::new("s.toml"));
+        assert_eq!(parse.field(), Some("a"));
+        let invalid = ScenarioError::invalid(std::path::Path::new("t.toml"), "camera.fx", "< 0");
+        assert_eq!(invalid.file(), std::path::Path::new("t.toml"));
+        assert_eq!(invalid.field(), Some("camera.fx"));
+        let read = ScenarioError::Read {
+            path: "u.toml".into(),
+            source: std::io::Error::from(std::io::ErrorKind::NotFound),
+        };
+        assert_eq!(
+            (read.file(), read.field()),
+            (std::path::Path::new("u.toml"), None)
+        );
+        let cycle = ScenarioError::ExtendsCycle {
+            path: "v.toml".into(),
+            chain: vec!["v.toml".into()],
+        };
+        assert_eq!(cycle.field(), Some("extends"));
     }
 
     #[test]

@@ -1,4 +1,5 @@
-//! The files `--out FILE` stands for: the JSON report `FILE`, the CSV and
+//! The files a study's output `FILE` stands for (`--out FILE` on the
+//! command line, `out=` in Python): the JSON report `FILE`, the CSV and
 //! the journal beside it (same stem, `.csv` and `.jsonl`). They are checked
 //! before any work (never an input of the run, never a directory, in a
 //! directory that exists) and the final two are written to a temporary name
@@ -7,13 +8,12 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::CliError;
-use palpate::report::TrialsReport;
+use crate::report::TrialsReport;
 
-/// The files of `--out`.
+/// The files of a study's output.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct OutputFiles {
-    /// The JSON report (the `--out` argument).
+    /// The JSON report (the output argument).
     pub json: PathBuf,
     /// The CSV beside it: same stem, `.csv`.
     pub csv: PathBuf,
@@ -31,18 +31,14 @@ fn same_file(a: &Path, b: &Path) -> bool {
 }
 
 impl OutputFiles {
-    /// The output files of `--out json`, checked against `inputs` (the
-    /// scenario file and every file it names).
+    /// The output files of `json`, checked against `inputs` (the scenario
+    /// file and every file it names); `argument` is how the caller names
+    /// the output (`--out`, `out=`), for the message.
     ///
     /// # Errors
-    /// [`CliError::BadInput`] naming `--out` and what is wrong.
-    pub fn new(json: &Path, inputs: &[PathBuf]) -> Result<Self, CliError> {
-        let bad = |why: String| {
-            Err(CliError::BadInput(format!(
-                "--out {}: {why}",
-                json.display()
-            )))
-        };
+    /// A message naming `argument`, the file and what is wrong.
+    pub fn new(json: &Path, inputs: &[PathBuf], argument: &str) -> Result<Self, String> {
+        let bad = |why: String| Err(format!("{argument} {}: {why}", json.display()));
         if json.is_dir() || json.file_name().is_none() {
             return bad("is a directory; give a file name such as results/study.json".into());
         }
@@ -85,17 +81,17 @@ impl OutputFiles {
     /// taken for this run's.
     ///
     /// # Errors
-    /// [`CliError::BadInput`] when an existing file cannot be removed.
-    pub fn remove_stale(&self) -> Result<(), CliError> {
+    /// A message naming the file that cannot be removed.
+    pub fn remove_stale(&self) -> Result<(), String> {
         for path in [&self.json, &self.csv] {
             match std::fs::remove_file(path) {
                 Ok(()) => {}
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
                 Err(e) => {
-                    return Err(CliError::BadInput(format!(
+                    return Err(format!(
                         "{}: cannot remove the earlier report: {e}",
                         path.display()
-                    )));
+                    ));
                 }
             }
         }
@@ -143,21 +139,23 @@ mod tests {
 
     #[test]
     fn out_must_not_be_a_csv_a_directory_an_input_or_in_a_missing_directory() {
-        assert!(OutputFiles::new(Path::new("table.csv"), &[]).is_err());
-        assert!(OutputFiles::new(Path::new("table.jsonl"), &[]).is_err());
-        assert!(OutputFiles::new(Path::new("/nonexistent-palpate-dir/t.json"), &[]).is_err());
-        let dot = OutputFiles::new(Path::new("."), &[]).expect_err("a directory");
+        assert!(OutputFiles::new(Path::new("table.csv"), &[], "--out").is_err());
+        assert!(OutputFiles::new(Path::new("table.jsonl"), &[], "--out").is_err());
+        assert!(
+            OutputFiles::new(Path::new("/nonexistent-palpate-dir/t.json"), &[], "--out").is_err()
+        );
+        let dot = OutputFiles::new(Path::new("."), &[], "--out").expect_err("a directory");
         assert!(dot.to_string().contains("is a directory"), "{dot}");
-        let input = OutputFiles::new(Path::new("s.toml"), &[PathBuf::from("./s.toml")])
+        let input = OutputFiles::new(Path::new("s.toml"), &[PathBuf::from("./s.toml")], "--out")
             .expect_err("overwrites an input");
         assert!(
             input.to_string().contains("would overwrite the input"),
             "{input}"
         );
-        let files = OutputFiles::new(Path::new("table.json"), &[]).expect("fine");
+        let files = OutputFiles::new(Path::new("table.json"), &[], "--out").expect("fine");
         assert_eq!(files.csv, Path::new("table.csv"));
         assert_eq!(files.journal, Path::new("table.jsonl"));
-        let files = OutputFiles::new(Path::new("table"), &[]).expect("fine");
+        let files = OutputFiles::new(Path::new("table"), &[], "--out").expect("fine");
         assert_eq!(files.csv, Path::new("table.csv"));
     }
 }
