@@ -5,10 +5,15 @@
 #   # when the job has completed, copy the reports off the volume and:
 #   palpate merge --out results/study.json study_*.json
 #
-# The image must hold the palpate binary and the repository's scenarios/
-# (e.g. built from this repository with `cargo build --release`); the
-# volume collects the shards' reports. A pod that is retried (backoffLimit)
-# resumes from its journal: the command adds --resume when one is there.
+# The image is the one cluster/Containerfile builds, pushed where the
+# cluster can pull it (replace REGISTRY, here and in the push):
+#
+#   podman build -f cluster/Containerfile -t REGISTRY/palpate:0.1.0 .
+#   podman push REGISTRY/palpate:0.1.0
+#
+# (docker build/push take the same arguments). The volume collects the
+# shards' reports. A pod that is retried (backoffLimitPerIndex) resumes from
+# its journal: the command adds --resume when one is there.
 apiVersion: batch/v1
 kind: Job
 metadata:
@@ -23,11 +28,17 @@ spec:
       restartPolicy: Never
       containers:
         - name: palpate
-          image: palpate:latest          # your image
+          image: REGISTRY/palpate:0.1.0  # the image you built and pushed
+          # A tagged image is pulled once per node, not at every pod start.
+          imagePullPolicy: IfNotPresent
           workingDir: /palpate
           env:
             - name: SHARDS
               value: "10"
+            # The cores each pod requests (resources below): one trial per
+            # core at a time.
+            - name: RAYON_NUM_THREADS
+              value: "2"
           command: ["/bin/sh", "-c"]
           args:
             - |

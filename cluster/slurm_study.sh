@@ -6,6 +6,9 @@
 #   # when every task has finished:
 #   palpate merge --out results/study.json results/shards/study_*.json
 #
+# Run sbatch from the repository's root (the scenario is found from there).
+# Each task's log is palpate-study_JOB_TASK.log in that directory: Slurm
+# opens --output before the script runs and creates no directory for it.
 # SLURM_ARRAY_TASK_COUNT is set by Slurm; shards are numbered from 0, as
 # array task ids here. A task that is preempted or killed can be re-run with
 # the same command plus --resume: its journal (study_I.jsonl) keeps every
@@ -14,9 +17,12 @@
 #SBATCH --cpus-per-task=2
 #SBATCH --mem=4G
 #SBATCH --time=01:00:00
-#SBATCH --output=results/shards/slurm_%A_%a.log
+#SBATCH --output=palpate-study_%A_%a.log
 set -euo pipefail
 SCENARIO=${SCENARIO:-scenarios/justin_mug_study.toml}
+# Each trial is single-threaded inside; the shard runs as many trials at
+# once as the cores the task was given.
+export RAYON_NUM_THREADS=${SLURM_CPUS_PER_TASK:-2}
 mkdir -p results/shards
 OUT=results/shards/study_${SLURM_ARRAY_TASK_ID}.json
 RESUME=()
