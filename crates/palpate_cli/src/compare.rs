@@ -14,6 +14,12 @@
 //! any non-finite one); how often the object was tracked; and what the
 //! updates after a fault did to the belief mass near the truth.
 //!
+//! Then the equivalence of the two conditions per strategy, as a change
+//! that should not alter outcomes (a speed-up, a smaller belief) is judged
+//! (docs/statistics.md, "Equivalence"): McNemar's p above 0.05 on success
+//! and TOST on the paired iterations (every paired trial, B - A) within
+//! `+-margin` (`--equivalence`, default 0.15) at alpha 0.05.
+//!
 //! Both reports must have the same master seed, and trials are paired by
 //! number, each with the same trial seed and injected error: two reports of
 //! different studies are refused.
@@ -22,7 +28,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use palpate_geometry::rng::derive_seed;
-use palpate_stats::paired::PairedComparison;
+use palpate_stats::equivalence::tost_paired;
+use palpate_stats::paired::{PairedComparison, mcnemar_exact};
 use palpate_stats::proportion::wilson_interval;
 
 use crate::merge::load;
@@ -32,7 +39,7 @@ use palpate::report::summary::{BOOTSTRAP_RESAMPLES, CONFIDENCE};
 use palpate::report::{Setup, StrategyRecord, TrialRecord, TrialsReport};
 
 /// The command's arguments.
-#[derive(Debug, Clone, PartialEq, Eq, clap::Args)]
+#[derive(Debug, Clone, PartialEq, clap::Args)]
 pub struct CompareArgs {
     /// The baseline report (`palpate trials --out`): differences are B - A.
     pub a: PathBuf,
@@ -46,7 +53,17 @@ pub struct CompareArgs {
     /// (repeatable; after the `--strategy` ones).
     #[arg(long = "pair", value_name = "A_NAME:B_NAME")]
     pub pairs: Vec<String>,
+    /// The equivalence margin on paired iterations (B - A): equivalent
+    /// when TOST holds within +-MARGIN at alpha 0.05 and McNemar's p on
+    /// success is above 0.05.
+    #[arg(long = "equivalence", value_name = "MARGIN", default_value_t = EQUIVALENCE_MARGIN)]
+    pub equivalence_margin: f64,
 }
+
+/// The default equivalence margin on paired iterations.
+pub const EQUIVALENCE_MARGIN: f64 = 0.15;
+/// The level of each one-sided test, and McNemar's threshold.
+pub const EQUIVALENCE_ALPHA: f64 = 0.05;
 
 /// Seed of the bootstrap (fixed: the same reports give the same text).
 const BOOTSTRAP_SEED: u64 = 0xC0FFEE;
@@ -58,6 +75,12 @@ const BOOTSTRAP_SEED: u64 = 0xC0FFEE;
 pub fn run(args: &CompareArgs) -> Result<(String, Outcome), CliError> {
     let a = load(&args.a)?;
     let b = load(&args.b)?;
+    if !(args.equivalence_margin.is_finite() && args.equivalence_margin > 0.0) {
+        return Err(CliError::BadInput(format!(
+            "--equivalence {}: the margin must be finite and > 0",
+            args.equivalence_margin
+        )));
+    }
     let pairs = pair_trials(&a, &b, args)?;
     let strategies = compared_strategies(&a, &b, args)?;
     let mut out = String::new();
@@ -85,6 +108,16 @@ pub fn run(args: &CompareArgs) -> Result<(String, Outcome), CliError> {
             &pairs,
             derive_seed(BOOTSTRAP_SEED, k as u64),
         );
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "equivalence (McNemar p > {EQUIVALENCE_ALPHA} on success, TOST on paired iterations B-A \
+         within +-{} at alpha {EQUIVALENCE_ALPHA}):",
+        args.equivalence_margin
+    );
+    for names in &strategies {
+        equivalence_line(&mut out, names, &pairs, args.equivalence_margin);
     }
     for (label, second) in [("A", false), ("B", true)] {
         let _ = writeln!(out);
@@ -262,6 +295,56 @@ fn compare_strategy(
         }
     }
     let _ = writeln!(out);
+}
+
+/// One strategy's equivalence under A and B over every paired trial where
+/// it ran in both: success by McNemar, iterations by TOST.
+fn equivalence_line(
+    out: &mut String,
+    (name_a, name_b): &(String, String),
+    pairs: &[(&TrialRecord, &TrialRecord)],
+    margin: f64,
+) {
+    let runs: Vec<(&StrategyRecord, &StrategyRecord)> = pairs
+        .iter()
+        .filter_map(|(ta, tb)| Some((ta.strategy(name_a)?, tb.strategy(name_b)?)))
+        .collect();
+    let only_a = runs.iter().filter(|(a, b)| a.success && !b.success).count();
+    let only_b = runs.iter().filter(|(a, b)| !a.success && b.success).count();
+    let mcnemar = mcnemar_exact(only_a as u64, only_b as u64);
+    let differences: Vec<f64> = runs
+        .iter()
+        .map(|(a, b)| b.iteration_count() as f64 - a.iteration_count() as f64)
+        .collect();
+    let name = if name_a == name_b {
+        name_a.clone()
+    } else {
+        format!("{name_a}:{name_b}")
+    };
+    match tost_paired(&differences, margin, EQUIVALENCE_ALPHA) {
+        Ok(t) => {
+            let equivalent = t.equivalent && mcnemar > EQUIVALENCE_ALPHA;
+            let _ = writeln!(
+                out,
+                "  {name:<14} n {:>4}  McNemar p {mcnemar:<7.4}  iterations B-A {:+.3}, \
+                 {:.0}% [{:+.3}, {:+.3}], TOST p {:<9.3e} -> {}",
+                t.n,
+                t.mean_difference,
+                100.0 * (1.0 - 2.0 * EQUIVALENCE_ALPHA),
+                t.lo,
+                t.hi,
+                t.p_value,
+                if equivalent {
+                    "equivalent"
+                } else {
+                    "not shown equivalent"
+                }
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(out, "  {name:<14} (no equivalence test: {e})");
+        }
+    }
 }
 
 /// Faults, object motion and belief health over one strategy's runs.

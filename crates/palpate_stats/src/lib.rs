@@ -9,6 +9,9 @@
 //! - [`paired`]: exact McNemar on paired successes, sign and Wilcoxon
 //!   signed-rank tests on paired differences, and
 //!   [`paired::PairedComparison`], which composes them for two strategies.
+//! - [`equivalence`]: TOST (two one-sided tests) on paired differences and
+//!   paired successes: equivalence within a margin, not the absence of a
+//!   difference.
 //!
 //! All result types serialise with serde for JSON reports. Pure functions,
 //! no I/O; the normal and t quantiles come from statrs, erfc from libm
@@ -40,6 +43,7 @@
 
 pub mod binned;
 pub mod bootstrap;
+pub mod equivalence;
 pub mod interval;
 pub mod mean;
 pub mod paired;

@@ -47,6 +47,17 @@ fn t_upper_tail(t: f64, df: f64) -> f64 {
     0.5 * beta_reg(0.5 * df, 0.5, df / (df + t * t))
 }
 
+/// `P(T >= t)` for Student t with `df` degrees of freedom, any `t`
+/// (scipy: `t.sf(t, df)`): the tail itself on the side it is small, so
+/// that a small p-value keeps its relative precision.
+pub(crate) fn t_survival(t: f64, df: f64) -> f64 {
+    if t >= 0.0 {
+        t_upper_tail(t, df)
+    } else {
+        1.0 - t_upper_tail(-t, df)
+    }
+}
+
 /// `t` such that `P(|T| <= t) = confidence` for Student t with `df` degrees
 /// of freedom (scipy: `t.ppf(0.5 + 0.5 * confidence, df)`).
 ///

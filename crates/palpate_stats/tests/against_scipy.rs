@@ -7,6 +7,7 @@
 //! for values that are zero only up to rounding (Wilson's lower end at 0/n is
 //! `center - half_width` of two equal numbers in scipy).
 
+use palpate_stats::equivalence::tost_paired;
 use palpate_stats::paired::{
     PairedComparison, WilcoxonMethod, mcnemar_exact, sign_test, wilcoxon_signed_rank,
 };
@@ -25,6 +26,20 @@ struct Reference {
     sign: Vec<SignCase>,
     wilcoxon: Vec<WilcoxonCase>,
     paired: Vec<PairedCase>,
+    tost: Vec<TostCase>,
+}
+
+#[derive(Deserialize)]
+struct TostCase {
+    differences: Vec<f64>,
+    margin: f64,
+    alpha: f64,
+    mean: f64,
+    p_lower: f64,
+    p_upper: f64,
+    p_value: f64,
+    lo: f64,
+    hi: f64,
 }
 
 #[derive(Deserialize)]
@@ -253,4 +268,27 @@ fn paired_comparison_matches_scipy_on_the_same_trials() {
         check_sign(&c.sign);
         assert_eq!(it.sign, sign_test(&c.sign.differences));
     }
+}
+
+#[test]
+fn tost_matches_two_one_sided_ttest_1samp() {
+    let cases = reference().tost;
+    assert!(cases.len() >= 5);
+    for c in &cases {
+        let t = tost_paired(&c.differences, c.margin, c.alpha).expect("valid parameters");
+        let what = format!("tost n={} margin={}", c.differences.len(), c.margin);
+        close(t.mean_difference, c.mean, &what);
+        close(t.p_lower, c.p_lower, &what);
+        close(t.p_upper, c.p_upper, &what);
+        close(t.p_value, c.p_value, &what);
+        // The interval's ends are checked as its centre and half width: an
+        // end near zero is the difference of two larger numbers, and its
+        // own relative error says nothing of the t quantile's.
+        close((t.hi - t.lo) / 2.0, (c.hi - c.lo) / 2.0, &what);
+        close((t.hi + t.lo) / 2.0, (c.hi + c.lo) / 2.0, &what);
+        assert_eq!(t.equivalent, c.p_value < c.alpha, "{what}");
+    }
+    // The cases include both decisions.
+    assert!(cases.iter().any(|c| c.p_value < c.alpha));
+    assert!(cases.iter().any(|c| c.p_value >= c.alpha));
 }

@@ -11,7 +11,7 @@ use std::sync::atomic::AtomicBool;
 use palpate::records::Tracking;
 use palpate::report::{IterationOutcome, TrialsReport};
 use palpate::tracking::MIN_TRACKED_TRANSLATION_M;
-use palpate_cli::compare::{CompareArgs, run as compare};
+use palpate_cli::compare::{CompareArgs, EQUIVALENCE_MARGIN, run as compare};
 use palpate_cli::trials::{TrialsArgs, run};
 use palpate_tests::{reduced_table, set, write_scenario};
 
@@ -102,6 +102,7 @@ fn false_contacts_are_recorded_survived_and_counted_by_compare() {
         b: faulty_path.clone(),
         strategies: Vec::new(),
         pairs: Vec::new(),
+        equivalence_margin: EQUIVALENCE_MARGIN,
     })
     .unwrap_or_else(|e| panic!("{e}"));
     assert!(text.contains("trials paired: 2"), "{text}");
@@ -118,6 +119,7 @@ fn false_contacts_are_recorded_survived_and_counted_by_compare() {
         b: other_path,
         strategies: Vec::new(),
         pairs: Vec::new(),
+        equivalence_margin: EQUIVALENCE_MARGIN,
     })
     .expect_err("different studies");
     assert!(err.to_string().contains("different studies"), "{err}");
@@ -126,8 +128,21 @@ fn false_contacts_are_recorded_survived_and_counted_by_compare() {
         b: faulty_path.clone(),
         strategies: vec!["regrasp-ig".into()],
         pairs: Vec::new(),
+        equivalence_margin: EQUIVALENCE_MARGIN,
     })
     .expect_err("a strategy neither ran");
+    // A report is equivalent to itself: no discordant success, every
+    // paired difference zero.
+    let (same, _) = compare(&CompareArgs {
+        a: faulty_path.clone(),
+        b: faulty_path.clone(),
+        strategies: Vec::new(),
+        pairs: Vec::new(),
+        equivalence_margin: EQUIVALENCE_MARGIN,
+    })
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert!(same.contains("-> equivalent"), "{same}");
+    assert!(!same.contains("not shown equivalent"), "{same}");
     assert!(
         unknown.to_string().contains("--strategy regrasp-ig"),
         "{unknown}"
@@ -141,6 +156,7 @@ fn false_contacts_are_recorded_survived_and_counted_by_compare() {
         b: faulty_path.clone(),
         strategies: Vec::new(),
         pairs: vec!["single:regrasp".into()],
+        equivalence_margin: EQUIVALENCE_MARGIN,
     })
     .unwrap_or_else(|e| panic!("{e}"));
     let line = text
@@ -154,6 +170,7 @@ fn false_contacts_are_recorded_survived_and_counted_by_compare() {
             b: faulty_path.clone(),
             strategies: Vec::new(),
             pairs: vec![bad.into()],
+            equivalence_margin: EQUIVALENCE_MARGIN,
         })
         .expect_err("a malformed or unknown pair");
         assert!(err.to_string().contains("--pair"), "{err}");

@@ -140,6 +140,46 @@ def paired_case(a_success, b_success, a_iter, b_iter):
     }
 
 
+def tost_case(differences, margin, alpha):
+    """TOST as two of scipy's one-sided t tests; the interval is the
+    1 - 2 alpha t interval of the mean difference."""
+    d = np.asarray(differences, dtype=float)
+    lower = stats.ttest_1samp(d, -margin, alternative="greater")
+    upper = stats.ttest_1samp(d, margin, alternative="less")
+    ci = stats.ttest_1samp(d, 0.0).confidence_interval(confidence_level=1.0 - 2.0 * alpha)
+    return {
+        "differences": [float(x) for x in differences],
+        "margin": margin,
+        "alpha": alpha,
+        "mean": float(np.mean(d)),
+        "p_lower": float(lower.pvalue),
+        "p_upper": float(upper.pvalue),
+        "p_value": float(max(lower.pvalue, upper.pvalue)),
+        "lo": float(ci.low),
+        "hi": float(ci.high),
+    }
+
+
+def tost_cases():
+    # A generator of its own, so that the other cases' inputs stay as they were.
+    rng = np.random.default_rng(20261224)
+    # Paired iterations of two near-identical runs: mostly zero, a few +-1, +-2.
+    same = rng.choice([-2, -1, 0, 0, 0, 0, 0, 0, 1, 2], 400).tolist()
+    # Two strategies' paired iterations: wide spread, small shift.
+    strategies = rng.integers(-4, 5, 300).tolist()
+    # Paired successes b - a in {-1, 0, 1}.
+    successes = rng.choice([-1, 0, 0, 0, 0, 0, 0, 0, 0, 1], 500).tolist()
+    return [
+        tost_case(same, 0.15, 0.05),
+        tost_case(strategies, 0.15, 0.05),
+        tost_case(strategies, 0.5, 0.05),
+        tost_case(rounded(rng.normal(0.1, 0.4, 120)), 0.15, 0.025),
+        tost_case(rounded(rng.normal(-0.3, 1.0, 50)), 0.2, 0.05),
+        tost_case(successes, 0.03, 0.05),
+        tost_case([1.0, -1.0, 0.0], 1.0, 0.1),
+    ]
+
+
 def rounded(x, digits=4):
     return [round(float(v), digits) for v in x]
 
@@ -249,6 +289,7 @@ def main():
         "sign": sign_cases,
         "wilcoxon": wilcoxon_cases,
         "paired": paired_cases,
+        "tost": tost_cases(),
     }
     path = pathlib.Path(__file__).with_name("reference.json")
     path.write_text(json.dumps(out, indent=1) + "\n")
