@@ -13,7 +13,7 @@
 //!   error), the histograms of iterations per strategy, and the
 //!   goal error against the number of tactile updates before the iteration.
 
-use palpate_plot::{Bar, Figure, Layer, Mark, Panel, Range, Shape};
+use palpate_plot::{Bar, Figure, Layer, LegendPlace, Mark, Panel, Range, Shape};
 
 use crate::report::TrialsReport;
 use crate::trace::{IterationTrace, ParticleSample, TracePose, TrialTrace};
@@ -52,7 +52,6 @@ pub fn trace_figure(trace: &TrialTrace, strategies: &[String]) -> Figure {
         ),
         3,
     );
-    figure.shared_legend = true;
     for run in &trace.strategies {
         if !strategies.is_empty() && !strategies.contains(&run.strategy) {
             continue;
@@ -335,6 +334,7 @@ pub fn report_figure(report: &TrialsReport) -> Figure {
         ),
         3,
     );
+    figure.legend = LegendPlace::Right;
     figure.panels.push(success_panel(report));
     figure.panels.push(iterations_panel(report));
     figure.panels.push(goal_error_panel(report));
