@@ -2,21 +2,25 @@
 //! detail to draw it (`palpate plot`) or replay it: the hypotheses, a
 //! fixed-size subsample of the particles before and after each update, the
 //! planned and the executed trajectories with the palm and fingertip world
-//! positions, the contacts, and once per trial the camera's cloud and,
-//! marked as scoring only, the true pose. The format is versioned
-//! ([`TRACE_FORMAT_VERSION`]) and described in `docs/trace.md`.
+//! positions, the contacts, how each iteration ended, the weight the
+//! iteration's touch gave each sampled particle, the hand's outline at the
+//! goal, and once per trial the camera's cloud, the object's convex hull
+//! and, marked as scoring only, the true pose and each goal's error. The
+//! format is versioned ([`TRACE_FORMAT_VERSION`]) and described in
+//! `docs/trace.md`; the fields added since version 1 was first written have
+//! defaults, so that older traces still read.
 //!
 //! Tracing only observes: it draws no random number, changes no belief and
 //! no record, so a traced trial's record is the untraced one's, bit for bit.
 
 use std::path::Path;
 
-use palpate_belief::Belief;
-use palpate_geometry::math::{Pose, Real};
-use palpate_kinematics::{JointTrajectory, LinkId};
+use palpate_belief::{Belief, ParticleScore, log_sum_exp};
+use palpate_geometry::math::{Point3, Pose, Real};
+use palpate_kinematics::{JointTrajectory, LinkId, LinkSamples};
 use serde::{Deserialize, Serialize};
 
-use crate::report::{ContactRecord, IterationRecord};
+use crate::report::{ContactRecord, IterationOutcome, IterationRecord, PoseError};
 use crate::world::World;
 
 /// The value of [`TrialTrace::format`].
@@ -27,6 +31,9 @@ pub const TRACE_FORMAT_VERSION: u32 = 1;
 /// Particles in each subsample of the belief (all of them when the belief
 /// has fewer).
 pub const TRACE_PARTICLES: usize = 200;
+/// Spacing of the samples on the hand's link surfaces whose hull is the
+/// hand's outline at the goal (m).
+const HAND_SAMPLE_SPACING_M: Real = 0.01;
 
 /// A pose as a translation and a unit quaternion.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -99,9 +106,10 @@ pub struct TrialTrace {
     pub trial: usize,
     /// The run's master seed.
     pub seed: u64,
-    /// The robot's URDF, as the scenario resolved it (for a replay).
+    /// The robot's URDF, as the scenario resolved it, made absolute (for a
+    /// replay; a relative path is read from the trace file's directory).
     pub robot_urdf: String,
-    /// The object's mesh, as the scenario resolved it (for a replay).
+    /// The object's mesh, as [`Self::robot_urdf`].
     pub object_mesh: String,
     /// The actuated joints, in the order of every configuration.
     pub joint_names: Vec<String>,
@@ -111,6 +119,11 @@ pub struct TrialTrace {
     /// The object's volume centroid in its own frame (m): a particle's
     /// position on the plots is its pose applied to it.
     pub object_centroid: [Real; 3],
+    /// The vertices of the convex hull of the object's mesh, in its own
+    /// frame (m): its outline on the table plane at a pose is the hull of
+    /// their projections. Empty in traces written before it existed.
+    #[serde(default)]
+    pub object_hull: Vec<[Real; 3]>,
     /// The table box: centre and half extents (m, world frame).
     pub table_centre: [Real; 3],
     /// Half extents of the table box (m).
@@ -154,6 +167,27 @@ pub struct IterationTrace {
     pub contacts: Vec<ContactRecord>,
     /// The belief after the update; `None` when there was none.
     pub particles_after: Option<ParticleSample>,
+    /// How the iteration ended, as in the record; `None` in traces written
+    /// before it existed.
+    #[serde(default)]
+    pub outcome: Option<IterationOutcome>,
+    /// Scoring only: the goal's error, as in the record's
+    /// `scoring.goal_error`.
+    #[serde(default)]
+    pub goal_error: Option<PoseError>,
+    /// The weight the iteration's update gave each particle of
+    /// `particles_before` (their prior weight times the evidence's
+    /// likelihood, normalised over the whole belief, before any
+    /// resampling): what the touch said of each. `None` without an update.
+    #[serde(default)]
+    pub touch_weights: Option<Vec<Real>>,
+    /// The hand at the goal: for each of the hand's links (the palm's, then
+    /// the fingers', sampled every 1 cm on their collision surfaces), the
+    /// vertices of the convex hull of its samples at the planned
+    /// trajectory's last configuration, world frame (m). Empty when nothing
+    /// was planned.
+    #[serde(default)]
+    pub hand_at_goal: Vec<Vec<[Real; 3]>>,
 }
 
 /// A fixed-size subsample of a belief: the particles at evenly spaced
@@ -236,6 +270,34 @@ impl PathTrace {
     }
 }
 
+/// `path` made absolute against the working directory (as it was when the
+/// scenario was read), so that a trace names its files wherever it is read.
+fn absolute(path: &Path) -> String {
+    std::path::absolute(path)
+        .unwrap_or_else(|_| path.to_path_buf())
+        .display()
+        .to_string()
+}
+
+/// The vertices of the convex hull of `points`, in input order; the points
+/// themselves when they span no volume (the hull cannot be built).
+fn hull_vertices(points: Vec<[Real; 3]>) -> Vec<[Real; 3]> {
+    let Ok(hull) = palpate_grasp::hull::convex_hull(&points) else {
+        return points;
+    };
+    let mut on_hull = vec![false; points.len()];
+    for facet in hull.facets() {
+        for &v in &facet.vertices {
+            on_hull[v] = true;
+        }
+    }
+    points
+        .into_iter()
+        .zip(on_hull)
+        .filter_map(|(p, kept)| kept.then_some(p))
+        .collect()
+}
+
 /// The links a trace follows: the palm link, then each sensor's.
 fn traced_links(world: &World) -> Vec<TracedLink> {
     let (model, parts) = (world.model(), world.parts());
@@ -267,11 +329,20 @@ impl TrialTrace {
             scenario: scenario.source.display().to_string(),
             trial,
             seed,
-            robot_urdf: scenario.robot.urdf.display().to_string(),
-            object_mesh: scenario.object.mesh.display().to_string(),
+            robot_urdf: absolute(&scenario.robot.urdf),
+            object_mesh: absolute(&scenario.object.mesh),
             joint_names: world.model().joint_names().to_vec(),
             links: traced_links(world),
             object_centroid: world.object().centroid().coords.into(),
+            object_hull: hull_vertices(
+                world
+                    .object()
+                    .mesh()
+                    .vertices
+                    .iter()
+                    .map(|v| v.coords.into())
+                    .collect(),
+            ),
             table_centre: scenario.table.centre,
             table_half_extents: scenario.table.half_extents,
             cloud: Vec::new(),
@@ -331,7 +402,29 @@ impl TrialTrace {
 /// few points of the loop.
 pub(crate) struct StrategyTracer {
     links: Vec<LinkId>,
+    /// The hand's links (the palm's and the fingers') with their surface
+    /// samples in the link frame.
+    hand: Vec<(LinkId, Vec<Point3<Real>>)>,
     trace: StrategyTrace,
+}
+
+/// The palm link and every link of the hand's chains, each with its
+/// surface samples (link frame); a link without collision geometry, or
+/// whose geometry cannot be read, is left out of the outline.
+fn hand_samples(world: &World) -> Vec<(LinkId, Vec<Point3<Real>>)> {
+    let (model, parts) = (world.model(), world.parts());
+    let mut links = vec![parts.palm()];
+    for part in parts.parts().iter().filter(|p| p.role.is_hand()) {
+        links.extend(part.chain.links.iter().filter(|l| **l != parts.palm()));
+    }
+    links
+        .into_iter()
+        .filter_map(|link| {
+            let shapes = model.link_collision(link).ok()?;
+            let samples = LinkSamples::from_shapes(shapes, HAND_SAMPLE_SPACING_M)?;
+            Some((link, samples.points))
+        })
+        .collect()
 }
 
 impl StrategyTracer {
@@ -342,6 +435,7 @@ impl StrategyTracer {
                 .iter()
                 .filter_map(|l| model.link_index(&l.link))
                 .collect(),
+            hand: hand_samples(world),
             trace: StrategyTrace {
                 strategy: strategy.into(),
                 iterations: Vec::new(),
@@ -359,7 +453,33 @@ impl StrategyTracer {
             executed: None,
             contacts: Vec::new(),
             particles_after: None,
+            outcome: None,
+            goal_error: None,
+            touch_weights: None,
+            hand_at_goal: Vec::new(),
         });
+    }
+
+    /// Each hand link's hull at `q` (world frame); empty when `q` is not a
+    /// configuration of the model.
+    fn hand_at(&self, world: &World, q: &[Real]) -> Vec<Vec<[Real; 3]>> {
+        let model = world.model();
+        let mut scratch = model.new_scratch();
+        if model.forward_kinematics(q, &mut scratch).is_err() {
+            return Vec::new();
+        }
+        self.hand
+            .iter()
+            .map(|(link, points)| {
+                let world_from_link = scratch.world_from_link(*link);
+                hull_vertices(
+                    points
+                        .iter()
+                        .map(|p| (world_from_link * p).coords.into())
+                        .collect(),
+                )
+            })
+            .collect()
     }
 
     /// The trajectory about to be executed and what was traversed of it.
@@ -369,8 +489,13 @@ impl StrategyTracer {
         planned: &JointTrajectory,
         traversed: &[(Real, Vec<Real>)],
     ) {
+        let hand = planned
+            .configurations
+            .last()
+            .map_or_else(Vec::new, |q| self.hand_at(world, q));
         let links = &self.links;
         if let Some(it) = self.trace.iterations.last_mut() {
+            it.hand_at_goal = hand;
             it.planned = Some(PathTrace::new(
                 world,
                 links,
@@ -386,10 +511,46 @@ impl StrategyTracer {
         }
     }
 
+    /// The update is about to apply `scores` to `belief` (the iteration's
+    /// starting belief), a contradicted particle's non-finite likelihood
+    /// counting as `penetration_log_likelihood` as the update counts it.
+    pub(crate) fn touched(
+        &mut self,
+        belief: &Belief,
+        scores: &[ParticleScore],
+        penetration_log_likelihood: Real,
+    ) {
+        let Some(it) = self.trace.iterations.last_mut() else {
+            return;
+        };
+        let log: Vec<Real> = belief
+            .log_weights()
+            .iter()
+            .zip(scores)
+            .map(|(w, s)| {
+                w + if s.log_likelihood.is_finite() {
+                    s.log_likelihood
+                } else {
+                    penetration_log_likelihood
+                }
+            })
+            .collect();
+        let total = log_sum_exp(&log);
+        it.touch_weights = Some(
+            it.particles_before
+                .indices
+                .iter()
+                .map(|&i| log.get(i).map_or(0.0, |l| (l - total).exp()))
+                .collect(),
+        );
+    }
+
     /// The iteration ended with this record and this belief.
     pub(crate) fn end(&mut self, belief: &Belief, rec: &IterationRecord) {
         if let Some(it) = self.trace.iterations.last_mut() {
             it.goal_hypothesis = rec.goal_hypothesis;
+            it.outcome = Some(rec.outcome.clone());
+            it.goal_error = rec.scoring.goal_error;
             it.contacts.clone_from(&rec.contacts);
             it.particles_after = rec.update.map(|_| ParticleSample::of(belief));
         }

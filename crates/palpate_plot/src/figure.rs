@@ -223,6 +223,7 @@ mod tests {
                         segments: vec![[[0.0, 0.0], [1.0, 1.0]]],
                         width: 1.0,
                         arrows: true,
+                        opacity: Vec::new(),
                     },
                 ),
             ],

@@ -55,7 +55,8 @@ pub enum Mark {
         /// Dashed rather than solid.
         dashed: bool,
     },
-    /// Separate straight segments, each with an arrow head when `arrows`.
+    /// Separate straight segments, each with an arrow head when `arrows`;
+    /// `opacity` is per segment (empty: all opaque).
     Segments {
         /// The segments, from and to.
         segments: Vec<[[f64; 2]; 2]>,
@@ -63,13 +64,15 @@ pub enum Mark {
         width: f64,
         /// An arrow head at each segment's end.
         arrows: bool,
+        /// Opacity of each segment in `[0, 1]`, or empty.
+        opacity: Vec<f64>,
     },
-    /// A closed outline through the vertices (an object's silhouette),
-    /// filled at `fill_opacity` (0: not filled); non-finite vertices are
-    /// left out.
-    Polygon {
-        /// The vertices, in order around the outline.
-        vertices: Vec<[f64; 2]>,
+    /// Closed outlines, each through its vertices (an object's silhouette,
+    /// a hand's links), filled at `fill_opacity` (0: not filled);
+    /// non-finite vertices are left out.
+    Polygons {
+        /// Each outline's vertices, in order around it.
+        outlines: Vec<Vec<[f64; 2]>>,
         /// Stroke width (px).
         width: f64,
         /// Dashed rather than solid.
@@ -120,15 +123,17 @@ impl Layer {
         }
     }
 
-    /// The marks it draws: points, segments, bars, or the band's, the
-    /// line's and the outline's finite vertices.
+    /// The marks it draws: points, segments, outlines (with a finite
+    /// vertex), bars, or the band's and the line's finite vertices.
     #[must_use]
     pub fn count(&self) -> usize {
         match &self.mark {
             Mark::Points { points, .. } | Mark::Line { points, .. } => {
                 points.iter().filter(|p| finite(p)).count()
             }
-            Mark::Polygon { vertices, .. } => vertices.iter().filter(|p| finite(p)).count(),
+            Mark::Polygons { outlines, .. } => {
+                outlines.iter().filter(|o| o.iter().any(finite)).count()
+            }
             Mark::Segments { segments, .. } => segments
                 .iter()
                 .filter(|[a, b]| finite(a) && finite(b))
@@ -142,7 +147,7 @@ impl Layer {
     pub(crate) fn extent(&self) -> Vec<[f64; 2]> {
         let mut out: Vec<[f64; 2]> = match &self.mark {
             Mark::Points { points, .. } | Mark::Line { points, .. } => points.clone(),
-            Mark::Polygon { vertices, .. } => vertices.clone(),
+            Mark::Polygons { outlines, .. } => outlines.iter().flatten().copied().collect(),
             Mark::Segments { segments, .. } => segments.iter().flatten().copied().collect(),
             Mark::Band { x, lo, hi } => band_vertices(x, lo, hi),
             Mark::Bars { bars } => bars
@@ -181,14 +186,17 @@ mod tests {
         let outline = Layer::new(
             "outline",
             "black",
-            Mark::Polygon {
-                vertices: vec![[0.0, 0.0], [1.0, 0.0], [f64::NAN, 2.0], [0.0, 1.0]],
+            Mark::Polygons {
+                outlines: vec![
+                    vec![[0.0, 0.0], [1.0, 0.0], [f64::NAN, 2.0], [0.0, 1.0]],
+                    vec![[f64::NAN, 0.0]],
+                ],
                 width: 1.0,
                 dashed: false,
                 fill_opacity: 0.0,
             },
         );
-        assert_eq!(outline.count(), 3);
+        assert_eq!(outline.count(), 1);
         assert_eq!(outline.extent().len(), 3);
         let band = Layer::new(
             "",

@@ -6,7 +6,8 @@
 //! Text is left to the SVG viewer (`<text>` elements in a generic
 //! sans-serif font), so nothing here measures glyphs: no font library, no
 //! fontconfig. The output is meant to be read back by tests as well as by
-//! eyes: each panel is a `<g class="panel" data-title="...">`, each layer a
+//! eyes: each panel is a `<g class="panel" data-title="..."
+//! data-x-range="lo hi" data-y-range="lo hi">` (the ranges drawn), each layer a
 //! `<g class="layer" data-label="..." data-count="N">` holding its `N`
 //! drawn marks (non-finite values are skipped and not counted).
 //!

@@ -53,33 +53,37 @@ pub(crate) fn draw_layer(svg: &mut String, layer: &Layer, frame: &Frame) {
                 dash(*dashed)
             );
         }
-        Mark::Polygon {
-            vertices,
+        Mark::Polygons {
+            outlines,
             width,
             dashed,
             fill_opacity,
         } => {
-            let points = pixel_list(frame, vertices.iter().filter(|p| finite(p)));
-            if !points.is_empty() {
-                let _ = writeln!(
-                    svg,
-                    r#"<polygon points="{points}" fill="{colour}" fill-opacity="{:.2}" stroke="{colour}" stroke-width="{width:.1}"{}/>"#,
-                    fill_opacity.clamp(0.0, 1.0),
-                    dash(*dashed)
-                );
+            for outline in outlines {
+                let points = pixel_list(frame, outline.iter().filter(|p| finite(p)));
+                if !points.is_empty() {
+                    let _ = writeln!(
+                        svg,
+                        r#"<polygon points="{points}" fill="{colour}" fill-opacity="{:.2}" stroke="{colour}" stroke-width="{width:.1}"{}/>"#,
+                        fill_opacity.clamp(0.0, 1.0),
+                        dash(*dashed)
+                    );
+                }
             }
         }
         Mark::Segments {
             segments,
             width,
             arrows,
+            opacity,
         } => {
-            for [a, b] in segments {
+            for (k, [a, b]) in segments.iter().enumerate() {
                 if finite(a) && finite(b) {
                     let d = segment(frame.px(*a), frame.px(*b), *arrows);
+                    let alpha = opacity.get(k).copied().unwrap_or(1.0).clamp(0.0, 1.0);
                     let _ = writeln!(
                         svg,
-                        r#"<path d="{d}" fill="none" stroke="{colour}" stroke-width="{width:.1}"/>"#
+                        r#"<path d="{d}" fill="none" stroke="{colour}" stroke-width="{width:.1}" stroke-opacity="{alpha:.3}"/>"#
                     );
                 }
             }
@@ -207,8 +211,8 @@ mod tests {
         let layer = Layer::new(
             "hand",
             "#9467bd",
-            Mark::Polygon {
-                vertices: vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
+            Mark::Polygons {
+                outlines: vec![vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]],
                 width: 1.0,
                 dashed: true,
                 fill_opacity: 0.25,

@@ -1,5 +1,5 @@
 //! The convex outline of points on a plane: what an object or a hand looks
-//! like from above, drawn as a [`crate::Mark::Polygon`].
+//! like from above, drawn as a [`crate::Mark::Polygons`].
 
 /// The convex hull of the finite `points`, counter-clockwise from the
 /// lowest-leftmost vertex, with no repeated or collinear vertex (Andrew's

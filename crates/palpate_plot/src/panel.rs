@@ -69,7 +69,8 @@ impl Panel {
         (x.widened_to(per_px * width), y.widened_to(per_px * height))
     }
 
-    /// Writes the panel as a `<g class="panel" data-title=...>` in `slot`.
+    /// Writes the panel as a `<g class="panel" data-title=... data-x-range=
+    /// "lo hi" data-y-range="lo hi">` (the ranges drawn) in `slot`.
     pub(crate) fn render(&self, svg: &mut String, slot: &Slot) {
         let [ml, mr, mt, mb] = MARGIN;
         let (width, height) = (slot.width - ml - mr, slot.height - mt - mb);
@@ -83,7 +84,11 @@ impl Panel {
             height,
         };
         let title = escape(&self.title);
-        let _ = writeln!(svg, r#"<g class="panel" data-title="{title}">"#);
+        let _ = writeln!(
+            svg,
+            r#"<g class="panel" data-title="{title}" data-x-range="{} {}" data-y-range="{} {}">"#,
+            x.lo, x.hi, y.lo, y.hi
+        );
         let _ = writeln!(
             svg,
             r#"<text class="panel-title" x="{:.1}" y="{:.1}" text-anchor="middle" font-size="12">{title}</text>"#,

@@ -22,11 +22,18 @@ use palpate_cli::plot::{PlotArgs, run as plot};
 use palpate_cli::trials::{TrialsArgs, run};
 use palpate_tests::{REDUCED_PARTICLES, reduced_table, scenario_from_table, write_scenario};
 
-/// Each panel's title with its layers' labels and mark counts, as an XML
-/// parser reads the SVG (which must be well-formed).
-fn panels(svg: &Path) -> Vec<(String, Vec<(String, usize)>)> {
+/// A panel as an XML parser reads it: its title, its ranges
+/// (`data-x-range`, `data-y-range`) and its layers' labels and mark counts.
+struct Drawn {
+    title: String,
+    ranges: (String, String),
+    layers: Vec<(String, usize)>,
+}
+
+/// The panels of an SVG (which must be well-formed).
+fn panels(svg: &Path) -> Vec<Drawn> {
     let text = std::fs::read_to_string(svg).expect("the SVG was written");
-    let mut panels: Vec<(String, Vec<(String, usize)>)> = Vec::new();
+    let mut panels: Vec<Drawn> = Vec::new();
     let mut root = None;
     for event in xml::reader::EventReader::from_str(&text) {
         let event = event.unwrap_or_else(|e| panic!("{}: not XML: {e}", svg.display()));
@@ -43,13 +50,17 @@ fn panels(svg: &Path) -> Vec<(String, Vec<(String, usize)>)> {
                     .unwrap_or_default()
             };
             match (name.local_name.as_str(), attr("class").as_str()) {
-                ("g", "panel") => panels.push((attr("data-title"), Vec::new())),
+                ("g", "panel") => panels.push(Drawn {
+                    title: attr("data-title"),
+                    ranges: (attr("data-x-range"), attr("data-y-range")),
+                    layers: Vec::new(),
+                }),
                 ("g", "layer") => {
                     let count = attr("data-count").parse().expect("a count");
                     panels
                         .last_mut()
                         .expect("a layer is in a panel")
-                        .1
+                        .layers
                         .push((attr("data-label"), count));
                 }
                 _ => {}
@@ -158,15 +169,48 @@ fn traces_read_back_change_nothing_and_plot() {
 
         let svg = plot_to(&path, dir.join(format!("trial-{}.svg", record.index)));
         let drawn = panels(&svg);
-        let expected: Vec<String> = trace
+        let iterations: Vec<_> = trace
             .strategies
             .iter()
-            .flat_map(|s| (1..=s.iterations.len()).map(|k| iteration_title(&s.strategy, k)))
+            .flat_map(|s| {
+                s.iterations
+                    .iter()
+                    .enumerate()
+                    .map(|(k, it)| (&s.strategy, k + 1, it))
+            })
             .collect();
-        let titles: Vec<String> = drawn.iter().map(|(t, _)| t.clone()).collect();
+        let titles: Vec<String> = drawn.iter().map(|d| d.title.clone()).collect();
+        let expected: Vec<String> = iterations
+            .iter()
+            .map(|(strategy, k, it)| iteration_title(strategy, *k, it))
+            .collect();
         assert_eq!(titles, expected);
-        let iterations = trace.strategies.iter().flat_map(|s| &s.iterations);
-        for ((_, layers), it) in drawn.iter().zip(iterations) {
+        // One frame for every panel, so that the belief's shrinking shows.
+        assert!(
+            drawn
+                .iter()
+                .all(|d| d.ranges == drawn[0].ranges && !d.ranges.0.is_empty())
+        );
+        assert!(!trace.object_hull.is_empty(), "the object's hull");
+        for (d, ((_, _, it), (record_it, title))) in drawn.iter().zip(
+            iterations.iter().zip(
+                record
+                    .strategies
+                    .iter()
+                    .flat_map(|s| &s.iterations)
+                    .zip(&titles),
+            ),
+        ) {
+            let layers = &d.layers;
+            // The title says what happened and the goal's error.
+            assert_eq!(it.outcome.as_ref(), Some(&record_it.outcome));
+            assert_eq!(it.goal_error, record_it.scoring.goal_error);
+            if let Some(error) = record_it.scoring.goal_error {
+                assert!(
+                    title.ends_with(&format!("goal error {:.1} cm", 100.0 * error.linear_m)),
+                    "{title}"
+                );
+            }
             assert_eq!(
                 count(layers, "particles before"),
                 Some(it.particles_before.poses.len())
@@ -175,15 +219,33 @@ fn traces_read_back_change_nothing_and_plot() {
                 count(layers, "particles after"),
                 it.particles_after.as_ref().map(|s| s.poses.len())
             );
+            // The touch's weights of the particles before, with an update.
+            assert_eq!(
+                it.touch_weights.as_ref().map(Vec::len),
+                it.particles_after
+                    .as_ref()
+                    .map(|_| it.particles_before.poses.len())
+            );
             assert_eq!(count(layers, "hypotheses"), Some(it.hypotheses.len()));
             assert_eq!(count(layers, "truth (scoring)"), Some(1));
+            // One outline of the object at the truth and at the goal, one
+            // of each of the hand's links at the goal.
+            assert_eq!(count(layers, "object at the truth"), Some(1));
+            if it.planned.is_some() {
+                assert!(it.hand_at_goal.len() > 1, "the palm and the fingers");
+                assert_eq!(
+                    count(layers, "hand at the goal"),
+                    Some(it.hand_at_goal.len())
+                );
+                assert_eq!(count(layers, "object at the goal"), Some(1));
+            }
             let object_contacts = it.contacts.iter().filter(|c| c.with_object).count();
             assert_eq!(
                 count(layers, "contacts (object)").unwrap_or(0),
                 object_contacts
             );
         }
-        let first = &drawn[0].1;
+        let first = &drawn[0].layers;
         let stride = cloud_points.div_ceil(CLOUD_POINTS);
         assert_eq!(
             count(first, "camera cloud"),
@@ -193,9 +255,9 @@ fn traces_read_back_change_nothing_and_plot() {
 
     let svg = plot_to(&dir.join("report.json"), dir.join("report.svg"));
     let drawn = panels(&svg);
-    let titles: Vec<&str> = drawn.iter().map(|(t, _)| t.as_str()).collect();
+    let titles: Vec<&str> = drawn.iter().map(|d| d.title.as_str()).collect();
     assert_eq!(titles, REPORT_PANELS);
-    for (_, layers) in &drawn {
+    for Drawn { layers, .. } in &drawn {
         for strategy in &report.strategies {
             assert!(
                 count(layers, strategy).is_some(),
@@ -212,7 +274,7 @@ fn traces_read_back_change_nothing_and_plot() {
             .collect();
         seen.sort_unstable();
         seen.dedup();
-        assert_eq!(count(&drawn[1].1, strategy), Some(seen.len()));
+        assert_eq!(count(&drawn[1].layers, strategy), Some(seen.len()));
     }
 }
 

@@ -453,12 +453,27 @@ impl StrategyRun<'_> {
             traversed,
             contacts,
         };
+        let params = &world.scenario().belief;
+        if let Some(tracer) = &mut self.tracer {
+            // What the touch says of each particle, for the trace only: no
+            // random number, no change to the belief.
+            let scores = palpate_belief::score_particles(
+                &self.belief,
+                &evidence,
+                world.observed_robot(),
+                world.contact_model(),
+                params,
+            );
+            if let Ok(scores) = scores {
+                tracer.touched(&self.belief, &scores, params.penetration_log_likelihood);
+            }
+        }
         let report = palpate_belief::update(
             &mut self.belief,
             &evidence,
             world.observed_robot(),
             world.contact_model(),
-            &world.scenario().belief,
+            params,
             &mut self.rng,
         )
         .map_err(|e| failure(TrialStep::Update)(e.to_string()))?;
