@@ -1,10 +1,11 @@
 //! `cargo xtask <task>`: repository tasks for palpate that produce committed
 //! artefacts (the mug and bottle meshes, the family of everyday objects, a
-//! scenario's grasp), run the trials, and check
+//! scenario's grasp, the documentation's figures), run the trials, and check
 //! the architecture (`tidy`). One module per task; each task is a plain
 //! function over a small argument struct.
 
 mod bottle;
+mod figures;
 mod generated;
 mod grasp;
 mod mesh_topology;
@@ -40,6 +41,9 @@ enum Task {
     ObjectScenarios(object_scenarios::ObjectScenariosArgs),
     /// Build palpate in release and run the scenario's trials (Table I).
     Trials(trials::TrialsArgs),
+    /// Draw every figure of the documentation (docs/img) from the shipped
+    /// scenarios and strategies.
+    Figures(figures::FiguresArgs),
     /// Check the crate dependencies and the places rapier and glam are named
     /// against ARCHITECTURE.md, and that no crate's modules import each other
     /// in a cycle.
@@ -54,6 +58,7 @@ fn main() -> anyhow::Result<()> {
         Task::Grasp(args) => grasp::run(&args),
         Task::ObjectScenarios(args) => object_scenarios::run(&args),
         Task::Trials(args) => trials::run(&args),
+        Task::Figures(args) => figures::run(&args),
         Task::Tidy(args) => tidy::run(&args),
     }
 }
