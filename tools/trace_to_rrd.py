@@ -11,21 +11,27 @@ and a sequence timeline `iteration`:
 - the robot, its links' primitive shapes from the URDF (rerun's own URDF
   loader), posed by the executed joint configurations;
 - the table (a box), the camera's cloud (`world/cloud`);
-- the mug at its true pose (`world/mug_true`, scoring only) and at `p1`
-  (`world/mug_p1`, per iteration);
+- the object, named after its mesh's file (`mug` for `mug.obj`), at its true
+  pose (`world/<object>_true`, scoring only) and at `p1`
+  (`world/<object>_p1`, per iteration);
 - the particles before and after each update (`world/belief/*`, points
-  coloured by weight), the hypotheses;
+  whose opacity is the weight the touch gave them, before, and their own
+  weight, after), the hypotheses;
 - the palm and fingertip paths, planned and executed, and the contacts as
   arrows along their normals (`world/contacts`).
 
 Needs the `rerun-sdk` Python package (`pip install rerun-sdk`); reads only
-the trace and the URDF and mesh it names. Exit code 2 on a bad trace.
+the trace and the URDF and mesh it names (`robot_urdf`, `object_mesh`: a
+relative path is read from the trace file's directory, never from the
+working directory). Exit code 2 on a bad trace or a file it names that is
+not there.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -54,6 +60,27 @@ def load(path: Path) -> dict:
     return trace
 
 
+def resolve(trace_path: Path, trace: dict, field: str) -> Path:
+    """The file the trace's `field` names: as written when absolute, else
+    relative to the trace file's directory."""
+    value = trace.get(field)
+    if not isinstance(value, str) or not value:
+        fail(f"{trace_path}: field `{field}`: not a path: {value!r}")
+    path = Path(value)
+    if not path.is_absolute():
+        path = trace_path.parent / path
+    if not path.is_file():
+        fail(f"{trace_path}: field `{field}`: no file {path} (a relative path is read from the trace file's directory)")
+    return path
+
+
+def object_name(mesh: Path) -> str:
+    """The entity name of the object: its mesh's file name without the
+    extension, reduced to letters, digits and underscores."""
+    name = re.sub(r"[^A-Za-z0-9_]+", "_", mesh.stem).strip("_")
+    return name or "object"
+
+
 def centre(pose: dict, centroid: list[float]):
     """The object's centroid in the world for a pose {t, q=[x,y,z,w]}."""
     import numpy as np
@@ -74,8 +101,14 @@ def transform(rr, pose: dict):
 
 
 def weight_colours(weights: list[float], rgb: tuple[int, int, int]):
-    heaviest = max(weights, default=0.0)
-    return [(*rgb, int(255 * (0.15 + 0.85 * w / heaviest)) if heaviest > 0 else 255) for w in weights]
+    """Opacity by weight scaled to the weights' own range, as `palpate plot`
+    draws them: the lightest at 8%, the heaviest opaque, all at 50% when the
+    weights are equal (a resampled belief)."""
+    lo, hi = min(weights, default=0.0), max(weights, default=0.0)
+    span = hi - lo
+    if not span > 1e-9 * abs(hi):
+        return [(*rgb, 128) for _ in weights]
+    return [(*rgb, int(255 * (0.08 + 0.92 * (w - lo) / span))) for w in weights]
 
 
 class Robot:
@@ -102,7 +135,7 @@ class Robot:
             self.rec.log(f"robot_joints/{joint.name}", joint.compute_transform(value, clamp=False))
 
 
-def convert(trace: dict, out: Path, strategies: list[str]) -> int:
+def convert(trace_path: Path, trace: dict, out: Path, strategies: list[str]) -> int:
     import numpy as np
     import rerun as rr
 
@@ -116,12 +149,14 @@ def convert(trace: dict, out: Path, strategies: list[str]) -> int:
     )
     if trace["cloud"]:
         rec.log("world/cloud", rr.Points3D(trace["cloud"], radii=0.002, colors=[(120, 120, 120)]), static=True)
-    mesh = Path(trace["object_mesh"])
+    mesh = resolve(trace_path, trace, "object_mesh")
+    urdf = resolve(trace_path, trace, "robot_urdf")
+    name = object_name(mesh)
     if trace.get("scoring") is not None:
-        rec.log("world/mug_true", transform(rr, trace["scoring"]["true_pose"]), static=True)
-        rec.log("world/mug_true/mesh", rr.Asset3D(path=mesh, albedo_factor=(60, 170, 60, 255)), static=True)
-    rec.log("world/mug_p1/mesh", rr.Asset3D(path=mesh, albedo_factor=(40, 110, 220, 140)), static=True)
-    robot = Robot(rr, rec, Path(trace["robot_urdf"]), trace["joint_names"])
+        rec.log(f"world/{name}_true", transform(rr, trace["scoring"]["true_pose"]), static=True)
+        rec.log(f"world/{name}_true/mesh", rr.Asset3D(path=mesh, albedo_factor=(60, 170, 60, 255)), static=True)
+    rec.log(f"world/{name}_p1/mesh", rr.Asset3D(path=mesh, albedo_factor=(40, 110, 220, 140)), static=True)
+    robot = Robot(rr, rec, urdf, trace["joint_names"])
     centroid = trace["object_centroid"]
     chains = [link["chain"] for link in trace["links"]]
 
@@ -139,11 +174,13 @@ def convert(trace: dict, out: Path, strategies: list[str]) -> int:
                 rr.Points3D(
                     [centre(p, centroid) for p in before["poses"]],
                     radii=0.002,
-                    colors=weight_colours(before["weights"], (31, 119, 180)),
+                    # Shaded by the weight the iteration's touch gave each
+                    # particle, when there was an update (docs/trace.md).
+                    colors=weight_colours(it.get("touch_weights") or before["weights"], (31, 119, 180)),
                 ),
             )
             rec.log("world/belief/hypotheses", rr.Points3D([centre(p, centroid) for p in it["hypotheses"]], radii=0.005, colors=[(0, 0, 0)]))
-            rec.log("world/mug_p1", transform(rr, it["hypotheses"][0]))
+            rec.log(f"world/{name}_p1", transform(rr, it["hypotheses"][0]))
             rec.log("world/contacts", rr.Clear(recursive=False))
             end = clock
             for name, path in (("planned", it["planned"]), ("executed", it["executed"])):
@@ -204,7 +241,9 @@ def main() -> None:
         import rerun  # noqa: F401
     except ImportError:
         fail("the rerun-sdk Python package is needed: pip install rerun-sdk")
-    steps = convert(trace, args.out, args.strategy)
+    resolve(args.trace, trace, "object_mesh")
+    resolve(args.trace, trace, "robot_urdf")
+    steps = convert(args.trace, trace, args.out, args.strategy)
     print(f"{args.out}: {steps} iterations of trial {trace['trial']}")
 
 

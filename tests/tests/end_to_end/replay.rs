@@ -1,7 +1,10 @@
 //! The 3-D replay: `tools/trace_to_rrd.py` turns a trace into a
 //! rerun recording that rerun's own reader verifies (`rerun rrd verify`)
-//! and that holds the robot, the belief, the mug and the contacts; a
-//! malformed trace is refused with exit code 2.
+//! and that holds the robot, the belief, the object (named after its
+//! mesh) and the contacts; the URDF and the mesh a trace names relatively
+//! are read from the trace file's directory, whatever the working
+//! directory; a malformed trace, or one naming a file that is not there, is
+//! refused with exit code 2.
 //!
 //! Runs only where the `rerun-sdk` Python package is importable (`.ci/run`
 //! installs it); elsewhere it says so on standard error and passes.
@@ -14,8 +17,14 @@ use palpate::world::World;
 use palpate_tests::{reduced_table, scenario_from_table, workspace_root, write_scenario};
 
 fn python(args: &[&str]) -> Output {
+    python_in(Path::new("."), args)
+}
+
+/// `python3 ARGS` run from the directory `cwd`.
+fn python_in(cwd: &Path, args: &[&str]) -> Output {
     Command::new("python3")
         .args(args)
+        .current_dir(cwd)
         .output()
         .unwrap_or_else(|e| panic!("cannot run python3 {args:?}: {e}"))
 }
@@ -55,8 +64,17 @@ fn a_trace_becomes_a_recording_rerun_reads_back() {
         true,
     )
     .unwrap_or_else(|e| panic!("{e}"));
-    let trace = trace.expect("a traced trial has a trace");
-    let trace_path = dir.join("trial-1.trace.json");
+    let mut trace = trace.expect("a traced trial has a trace");
+    // The trace moved with copies of its files, named relatively: the
+    // replay finds them beside the trace, run from another directory, and
+    // names the object after its mesh (a mug under another name).
+    let moved = dir.join("moved");
+    std::fs::create_dir_all(&moved).expect("a directory");
+    std::fs::copy(&trace.robot_urdf, moved.join("robot.urdf")).expect("copy the URDF");
+    std::fs::copy(&trace.object_mesh, moved.join("cup.obj")).expect("copy the mesh");
+    trace.robot_urdf = "robot.urdf".into();
+    trace.object_mesh = "cup.obj".into();
+    let trace_path = moved.join("trial-1.trace.json");
     trace.write(&trace_path).unwrap_or_else(|e| panic!("{e}"));
     let iterations: usize = trace.strategies.iter().map(|s| s.iterations.len()).sum();
 
@@ -65,7 +83,7 @@ fn a_trace_becomes_a_recording_rerun_reads_back() {
     let rrd = dir.join("trial-1.rrd");
     let rrd = rrd.to_str().expect("a UTF-8 path");
     let trace_arg = trace_path.to_str().expect("a UTF-8 path");
-    let converted = python(&[script, trace_arg, rrd]);
+    let converted = python_in(&dir, &[script, trace_arg, rrd]);
     assert!(converted.status.success(), "{}", text(&converted));
     assert!(
         text(&converted).contains(&format!("{iterations} iterations")),
@@ -81,8 +99,8 @@ fn a_trace_becomes_a_recording_rerun_reads_back() {
     for entity in [
         "/world/table",
         "/world/cloud",
-        "/world/mug_true",
-        "/world/mug_p1",
+        "/world/cup_true",
+        "/world/cup_p1",
         "/world/belief/particles",
         "/world/belief/hypotheses",
         "/world/contacts",
@@ -105,4 +123,17 @@ fn a_trace_becomes_a_recording_rerun_reads_back() {
         "{}",
         text(&refused)
     );
+
+    // A relative path is never read from the working directory.
+    std::fs::copy(moved.join("cup.obj"), dir.join("cup.obj")).expect("copy the mesh");
+    std::fs::remove_file(moved.join("cup.obj")).expect("remove the mesh");
+    let refused = python_in(&dir, &[script, trace_arg, rrd]);
+    assert_eq!(refused.status.code(), Some(2), "{}", text(&refused));
+    for part in ["trial-1.trace.json", "object_mesh", "cup.obj"] {
+        assert!(
+            text(&refused).contains(part),
+            "`{part}` not in: {}",
+            text(&refused)
+        );
+    }
 }
