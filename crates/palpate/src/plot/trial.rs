@@ -265,8 +265,19 @@ fn iteration_panel(trace: &TrialTrace, first: bool, it: &IterationTrace) -> Pane
         layers.push(cloud_layer(trace));
     }
     layers.extend(outline_layers(trace, it, truth));
-    // Before the update, each particle shaded by the weight the touch gave
-    // it (its own weight when there was no update).
+    // The belief after the update underneath, so that the particles before
+    // it the touch weighed heaviest (most of them where the update moved
+    // the belief) show on top; before the update, each particle is shaded
+    // by the weight the touch gave it (its own weight without an update).
+    if let Some(after) = &it.particles_after {
+        layers.extend(particle_layers(
+            trace,
+            after,
+            &after.weights,
+            "particles after",
+            "#ff7f0e",
+        ));
+    }
     let before_weights = it
         .touch_weights
         .as_deref()
@@ -278,15 +289,6 @@ fn iteration_panel(trace: &TrialTrace, first: bool, it: &IterationTrace) -> Pane
         "particles before",
         "#1f77b4",
     ));
-    if let Some(after) = &it.particles_after {
-        layers.extend(particle_layers(
-            trace,
-            after,
-            &after.weights,
-            "particles after",
-            "#ff7f0e",
-        ));
-    }
     layers.extend(path_layers(trace, it));
     let hypotheses: Vec<[f64; 2]> = it.hypotheses.iter().map(|p| centre(trace, p)).collect();
     layers.push(Layer::new(
