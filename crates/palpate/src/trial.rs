@@ -226,6 +226,7 @@ impl StrategyResult {
             success: end == StrategyEnd::Grasped,
             quality: first.quality,
             simulated_secs: first.simulated_secs,
+            fast_forwarded_share: first.fast_forwarded_share,
             iterations: self
                 .record
                 .iterations
@@ -276,6 +277,7 @@ fn run_caught(
             success: false,
             quality: 0.0,
             simulated_secs: 0.0,
+            fast_forwarded_share: None,
             iterations: vec![failed_iteration(failure(TrialStep::Internal)(
                 panic_detail(p.as_ref()),
             ))],

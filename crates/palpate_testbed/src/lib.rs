@@ -66,6 +66,7 @@
 //! [`JointTrajectory`]: palpate_kinematics::trajectory::JointTrajectory
 
 mod camera;
+mod clearance;
 mod error;
 mod faults;
 mod grasp;
@@ -81,4 +82,4 @@ pub use grasp::{GraspContact, GraspOutcome, GraspReport};
 pub use palpate_grasp::GraspQuality;
 pub use params::{ObjectMode, PdGains, RobotGravity, TestbedParams};
 pub use sensing::{SensedContact, Touch};
-pub use testbed::{ExecutionReport, TableBox, Testbed, TestbedSetup};
+pub use testbed::{ExecutionReport, StepCounts, TableBox, Testbed, TestbedSetup};

@@ -118,6 +118,16 @@ pub struct TestbedParams {
     /// Injected sensing faults (false and missed contacts), beyond the
     /// paper. Default none.
     pub faults: SensingFaults,
+    /// Free-space fast-forward (docs/testbed.md): while every robot
+    /// collider is farther from the object and the table than the robot
+    /// can move in two steps (plus the contact prediction distance), the
+    /// robot follows its trajectory kinematically, without the solver,
+    /// and the physics takes over, in the state of that motion, before
+    /// anything comes within reach. Nothing can be sensed in free space,
+    /// so only the robot's tracking lag differs. Default off; left out of
+    /// the serialised parameters when off, so that fingerprints stay.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub fast_forward: bool,
 }
 
 impl Default for TestbedParams {
@@ -157,6 +167,7 @@ impl Default for TestbedParams {
             torque_filter_secs: 0.01,
             trace_interval_secs: 0.01,
             faults: SensingFaults::default(),
+            fast_forward: false,
         }
     }
 }

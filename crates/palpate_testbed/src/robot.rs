@@ -19,7 +19,7 @@ use rapier3d_f64::parry::mass_properties::MassProperties;
 use rapier3d_f64::prelude::{
     ColliderBuilder, ColliderHandle, GenericJoint, GenericJointBuilder, Group, ImpulseJointHandle,
     InteractionGroups, InteractionTestMode, JointAxesMask, JointAxis, MotorModel, PhysicsWorld,
-    RigidBodyBuilder, RigidBodyHandle,
+    RigidBodyBuilder, RigidBodyHandle, RigidBodyVelocity,
 };
 
 use crate::error::TestbedError;
@@ -251,8 +251,7 @@ impl RobotBodies {
     /// Teleports the robot to `q` at rest (every body still), and holds it
     /// there with the motors.
     pub fn teleport(&self, world: &mut PhysicsWorld, q: &[Real]) {
-        let world_from_link =
-            forward_kinematics(&self.model, &self.world_from_base, &self.joint_values(q));
+        let world_from_link = self.world_from_links(q);
         for (l, (body, body_from_link)) in self.link_body.iter().enumerate() {
             // Each body is placed once, by the link that defines its frame.
             if *body_from_link == Pose::identity()
@@ -265,6 +264,44 @@ impl RobotBodies {
         }
         let zeros = vec![0.0; q.len()];
         self.set_motor_targets(world, q, &zeros, None);
+    }
+
+    /// Places the robot at `q` moving at `qd` (every body at its pose for
+    /// `q` with the velocity of its centre of mass and its angular velocity
+    /// from the poses at `q - qd dt` and `q`), with the motors tracking `q`
+    /// at `qd`: where the physics takes over from the free-space
+    /// fast-forward.
+    pub fn place(&self, world: &mut PhysicsWorld, q: &[Real], qd: &[Real], dt: Real) {
+        let now = self.world_from_links(q);
+        let before_q: Vec<Real> = q.iter().zip(qd).map(|(q, v)| q - v * dt).collect();
+        let before = self.world_from_links(&before_q);
+        for (l, (body, body_from_link)) in self.link_body.iter().enumerate() {
+            // Each body is placed once, by the link that defines its frame.
+            if *body_from_link == Pose::identity()
+                && let Some(rb) = world.bodies.get_mut(*body)
+                && rb.is_dynamic()
+            {
+                let local_com = rb.local_center_of_mass();
+                let com = Point3::new(local_com.x, local_com.y, local_com.z);
+                let linvel = (now[l] * com - before[l] * com) / dt;
+                let turn = (now[l].rotation * before[l].rotation.inverse()).scaled_axis() / dt;
+                rb.set_position(pose_to_glam(&now[l]), true);
+                rb.set_vels(
+                    RigidBodyVelocity {
+                        linvel: vec_to_glam(&linvel),
+                        angvel: vec_to_glam(&turn),
+                    },
+                    true,
+                );
+            }
+        }
+        self.set_motor_targets(world, q, qd, None);
+    }
+
+    /// World pose of every link at configuration `q`, as the model has it
+    /// (the simulated poses differ by the joints' compliance).
+    pub fn world_from_links(&self, q: &[Real]) -> Vec<Pose> {
+        forward_kinematics(&self.model, &self.world_from_base, &self.joint_values(q))
     }
 
     /// World pose of link `l` as the simulation has it.

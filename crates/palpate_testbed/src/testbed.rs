@@ -9,13 +9,14 @@ use palpate_geometry::mesh::TriangleMesh;
 use palpate_kinematics::trajectory::JointTrajectory;
 use palpate_kinematics::{ChainId, LinkId, Model, RobotParts};
 use rapier3d_f64::parry::mass_properties::MassProperties;
-use rapier3d_f64::parry::shape::TriMesh;
+use rapier3d_f64::parry::shape::{Shape, TriMesh};
 use rapier3d_f64::prelude::{
     ColliderBuilder, ColliderHandle, FrictionModel, IntegrationParameters, PhysicsWorld,
     RigidBodyBuilder, RigidBodyHandle, SharedShape, SpringCoefficients,
 };
 use serde::{Deserialize, Serialize};
 
+use crate::clearance::{Clearance, Surroundings};
 use crate::error::TestbedError;
 use crate::faults::{FalseTrip, FaultInjector};
 use crate::params::{ObjectMode, TestbedParams};
@@ -107,6 +108,30 @@ pub struct ExecutionReport {
     pub missed_chains: Vec<ChainId>,
 }
 
+/// How many control steps the testbed ran, and how many of them the
+/// free-space fast-forward took without the physics.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct StepCounts {
+    /// Steps the physics solved.
+    pub physics: u64,
+    /// Steps the robot followed its trajectory kinematically, with every
+    /// collider out of reach of the object and the table.
+    pub fast_forwarded: u64,
+}
+
+impl StepCounts {
+    /// The share of steps fast-forwarded (0 when none ran).
+    #[must_use]
+    pub fn fast_forwarded_share(&self) -> Real {
+        let all = self.physics + self.fast_forwarded;
+        if all == 0 {
+            0.0
+        } else {
+            self.fast_forwarded as Real / all as Real
+        }
+    }
+}
+
 /// The physics testbed.
 pub struct Testbed {
     pub(crate) world: PhysicsWorld,
@@ -117,6 +142,10 @@ pub struct Testbed {
     pub(crate) object_body: RigidBodyHandle,
     /// The object's mesh in the object frame, for the camera.
     pub(crate) object_shape: TriMesh,
+    /// The convex hull of the object's mesh (object frame): the
+    /// fast-forward's distances are to it, a lower bound on those to the
+    /// mesh at a fraction of their cost. `None` for a flat mesh.
+    pub(crate) object_hull: Option<SharedShape>,
     /// Volume centroid of the object, object frame.
     pub(crate) object_centroid: Point3<Real>,
     /// Largest distance from the centroid to the mesh (m).
@@ -134,6 +163,10 @@ pub struct Testbed {
     pub(crate) time_secs: Real,
     /// The source of injected sensing faults.
     pub(crate) faults: FaultInjector,
+    /// The robot's colliders and speed levers, for the fast-forward.
+    pub(crate) clearance: Clearance,
+    /// Steps run so far.
+    pub(crate) steps: StepCounts,
 }
 
 impl std::fmt::Debug for Testbed {
@@ -190,11 +223,13 @@ impl Testbed {
             .map_err(|e| TestbedError::ObjectMesh {
                 reason: e.to_string(),
             })?;
+        let object_hull = SharedShape::convex_hull(object_shape.vertices());
         let object_centroid = object_mesh.volume_centroid();
         let object_radius = object_mesh.radius_about(&object_centroid);
         let (object_body, object_collider) =
             insert_object(&mut world, &object_shape, &world_from_object_true, &params)?;
 
+        let clearance = Clearance::new(&model, &robot, &world);
         let link_source = link_sources(&robot);
         let n_sources = robot.parts.parts().len() + 1;
         let target = vec![0.0; robot.actuated.len()];
@@ -208,6 +243,7 @@ impl Testbed {
             object_collider,
             object_body,
             object_shape,
+            object_hull,
             object_centroid,
             object_radius,
             table,
@@ -217,6 +253,8 @@ impl Testbed {
             sensed,
             time_secs: 0.0,
             faults,
+            clearance,
+            steps: StepCounts::default(),
         })
     }
 
@@ -348,6 +386,7 @@ impl Testbed {
             .set_motor_targets(&mut self.world, q, qd, finger_torque_limit);
         q.clone_into(&mut self.target);
         self.world.step();
+        self.steps.physics += 1;
         self.time_secs += self.params.time_step_secs;
         let forces = robot_contact_forces(
             &self.world,
@@ -366,6 +405,27 @@ impl Testbed {
         self.sensed
             .low_pass(&raw, dt / (self.params.torque_filter_secs + dt));
         (forces, self.sensed.clone())
+    }
+
+    /// One fast-forwarded step toward `q`: no solver, no contact (every
+    /// collider is out of reach), so the raw external torque is zero and
+    /// the filtered one decays as the physics would have it. Returns the
+    /// sensed torques.
+    fn step_kinematic(&mut self, q: &[Real]) -> JointTorques {
+        q.clone_into(&mut self.target);
+        self.steps.fast_forwarded += 1;
+        self.time_secs += self.params.time_step_secs;
+        let dt = self.params.time_step_secs;
+        let silence = JointTorques::zeros(self.dof(), self.n_sources);
+        self.sensed
+            .low_pass(&silence, dt / (self.params.torque_filter_secs + dt));
+        self.sensed.clone()
+    }
+
+    /// The control steps run so far, solved and fast-forwarded.
+    #[must_use]
+    pub fn step_counts(&self) -> StepCounts {
+        self.steps
     }
 
     /// Holds the measured configuration for `secs`.
@@ -481,13 +541,44 @@ impl Testbed {
             None
         };
         let mut missed_chains: Vec<ChainId> = Vec::new();
+        let free_space = self
+            .params
+            .fast_forward
+            .then(|| FreeSpace::new(self, trajectory));
+        // Fast-forwarded steps left before the next look around, and
+        // whether the robot is being moved kinematically now.
+        let mut free_steps = 0usize;
+        let mut kinematic = false;
+        let mut qd_prev = vec![0.0; dof];
         for k in 1..=steps {
             let t = (t0 + k as Real * dt).min(t_end);
             trajectory.sample(t, &mut q_t);
             for i in 0..dof {
                 qd[i] = (q_t[i] - q_prev[i]) / dt;
             }
-            let (forces, torques) = self.step_tracking(&q_t, &qd, None);
+            if let Some(free) = &free_space
+                && free_steps == 0
+            {
+                free_steps = free.steps_clear(self, &q_prev, kinematic);
+                if free_steps == 0 && kinematic {
+                    // Hand back to the physics in the state of the motion.
+                    self.robot.place(&mut self.world, &q_prev, &qd_prev, dt);
+                }
+                kinematic = free_steps > 0;
+            }
+            let (forces, torques) = if kinematic {
+                free_steps -= 1;
+                // The claim the fast-forward rests on, checked exactly in
+                // debug builds: no collider is within the solver's reach.
+                debug_assert!(
+                    FreeSpace::gap(self, &q_t, Real::INFINITY) > PREDICTION_DISTANCE_M,
+                    "a fast-forwarded step at t = {t} came within {} m of a surface",
+                    PREDICTION_DISTANCE_M
+                );
+                (Vec::new(), self.step_kinematic(&q_t))
+            } else {
+                self.step_tracking(&q_t, &qd, None)
+            };
             let mut tripped = if guarded {
                 tripped_guards(&self.robot, &torques)
             } else {
@@ -502,8 +593,15 @@ impl Testbed {
                 tripped.push(self.false_contact_on(actuated));
                 false_contact = true;
             }
-            let reached = self.configuration();
+            let reached = if kinematic {
+                q_t.clone()
+            } else {
+                self.configuration()
+            };
             if !tripped.is_empty() {
+                if kinematic {
+                    self.robot.place(&mut self.world, &q_t, &qd, dt);
+                }
                 traversed.push((t, reached));
                 // Read before the hold: the touch as it was when the guard
                 // fired, not after the contact relaxed.
@@ -525,6 +623,12 @@ impl Testbed {
                 last_record = t;
             }
             std::mem::swap(&mut q_prev, &mut q_t);
+            qd_prev.clone_from(&qd);
+        }
+        if kinematic {
+            // The trajectory ended in free space: the physics goes on from
+            // its last configuration.
+            self.robot.place(&mut self.world, &q_prev, &qd_prev, dt);
         }
         Ok(ExecutionReport {
             completed: true,
@@ -605,6 +709,102 @@ fn physics_world(params: &TestbedParams) -> PhysicsWorld {
     };
     world
 }
+
+/// What the fast-forward knows of one trajectory: how fast the robot's
+/// colliders can move along it, and the gap it keeps from every surface.
+struct FreeSpace {
+    /// Upper bound on the speed of any robot collider point (m/s).
+    speed: Real,
+    /// The gap at which the physics takes over (m): the contact prediction
+    /// distance plus two steps of the fastest motion, so that the solver
+    /// sees every contact from before it begins.
+    margin: Real,
+    /// Beyond this bounding-sphere gap no exact distance is computed (m).
+    near: Real,
+}
+
+impl FreeSpace {
+    fn new(testbed: &Testbed, trajectory: &JointTrajectory) -> Self {
+        let dof = testbed.dof();
+        let mut qd_max = vec![0.0; dof];
+        for (w, t) in trajectory
+            .configurations
+            .windows(2)
+            .zip(trajectory.times_secs.windows(2))
+        {
+            let span = t[1] - t[0];
+            if span > 0.0 {
+                for i in 0..dof {
+                    qd_max[i] = Real::max(qd_max[i], (w[1][i] - w[0][i]).abs() / span);
+                }
+            }
+        }
+        let speed = testbed.clearance.speed_bound(&testbed.model, &qd_max);
+        let dt = testbed.params.time_step_secs;
+        let margin = PREDICTION_DISTANCE_M + 2.0 * speed * dt;
+        Self {
+            speed,
+            margin,
+            near: margin + FREE_SPACE_EXACT_BAND_M,
+        }
+    }
+
+    /// How many steps the robot, at the commanded `q` (and, unless it is
+    /// already kinematic, at its measured configuration, a jump away), can
+    /// follow the trajectory with every collider farther than the margin
+    /// from the object and the table. 0 means: the physics now.
+    fn steps_clear(&self, testbed: &Testbed, q: &[Real], kinematic: bool) -> usize {
+        let gap = Self::gap(testbed, q, self.near);
+        // Leaving the physics puts the robot from where it is onto its
+        // command: that jump must fit in the gap too.
+        let jump = if kinematic {
+            0.0
+        } else {
+            let offsets: Vec<Real> = testbed
+                .configuration()
+                .iter()
+                .zip(q)
+                .map(|(a, b)| a - b)
+                .collect();
+            testbed.clearance.speed_bound(&testbed.model, &offsets)
+        };
+        let room = gap - jump - self.margin;
+        // A NaN gap (a degenerate pose) is no room either.
+        if room.is_nan() || room <= 0.0 {
+            return 0;
+        }
+        let per_step = self.speed * testbed.params.time_step_secs;
+        if per_step > 0.0 {
+            // Truncation leaves the last step's motion inside the room.
+            (room / per_step).floor().min(1e9) as usize
+        } else {
+            usize::MAX
+        }
+    }
+}
+
+impl FreeSpace {
+    /// A lower bound on the gap between the robot at `q` and the object and
+    /// the table, exact where a bounding sphere comes within `near`.
+    fn gap(testbed: &Testbed, q: &[Real], near: Real) -> Real {
+        let around = Surroundings {
+            world_from_object: testbed.true_object_pose(),
+            object_shape: testbed
+                .object_hull
+                .as_ref()
+                .map_or(&testbed.object_shape as &dyn Shape, |hull| hull.as_ref()),
+            object_sphere: (testbed.object_centroid, testbed.object_radius),
+            world_from_table: testbed.table.world_from_table,
+            table_half_extents: testbed.table.half_extents,
+        };
+        testbed
+            .clearance
+            .distance(&testbed.robot.world_from_links(q), &around, near)
+    }
+}
+
+/// Bounding-sphere gaps below `margin` plus this get an exact distance (m).
+const FREE_SPACE_EXACT_BAND_M: Real = 0.05;
 
 /// The table: a fixed box.
 fn insert_table(world: &mut PhysicsWorld, table: &TableBox, friction: Real) {

@@ -413,6 +413,11 @@ pub struct StrategyRecord {
     /// withdrawals. 0 in records written before it existed.
     #[serde(default)]
     pub simulated_secs: f64,
+    /// The share of the run's control steps the testbed's free-space
+    /// fast-forward took without the physics (`[testbed] fast_forward`);
+    /// absent when it is off.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fast_forwarded_share: Option<f64>,
     /// Every iteration, in order.
     pub iterations: Vec<IterationRecord>,
 }
@@ -541,6 +546,7 @@ mod tests {
             success: false,
             quality: 0.0,
             simulated_secs: 0.0,
+            fast_forwarded_share: None,
             iterations: vec![IterationRecord {
                 goal_hypothesis: None,
                 refusals: Vec::new(),

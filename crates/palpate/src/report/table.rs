@@ -236,6 +236,20 @@ impl TrialsReport {
                 60.0 * self.trials.len() as f64 / t.wall_secs.max(f64::MIN_POSITIVE)
             );
         }
+        let fast_forwarded: Vec<f64> = self
+            .trials
+            .iter()
+            .flat_map(|t| &t.strategies)
+            .filter_map(|s| s.fast_forwarded_share)
+            .collect();
+        if !fast_forwarded.is_empty() {
+            let _ = writeln!(
+                out,
+                "free-space fast-forward: {:.0}% of the control steps on average over {} strategy runs",
+                100.0 * fast_forwarded.iter().sum::<f64>() / fast_forwarded.len() as f64,
+                fast_forwarded.len()
+            );
+        }
         out
     }
 

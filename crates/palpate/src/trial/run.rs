@@ -11,7 +11,7 @@ use palpate_geometry::math::{Pose, Real};
 use palpate_geometry::rng::{SeededRng, derive_seed, seeded_rng};
 use palpate_kinematics::ChainId;
 use palpate_planner::reach::{ReachPlan, ReachPlanner};
-use palpate_testbed::{ExecutionReport, GraspReport, Testbed};
+use palpate_testbed::{ExecutionReport, GraspReport, StepCounts, Testbed};
 
 use super::recording::{
     chain_names, chains_with_object, failed_iteration, failure, path_length, timed,
@@ -55,6 +55,8 @@ pub struct FirstIteration {
     pub quality: Real,
     /// The testbed time then.
     pub simulated_secs: Real,
+    /// The share of steps fast-forwarded then (`None`: fast-forward off).
+    pub fast_forwarded_share: Option<Real>,
 }
 
 /// What one iteration leads to.
@@ -128,6 +130,7 @@ pub fn run_strategy_traced(
         success: false,
         quality: 0.0,
         simulated_secs: 0.0,
+        fast_forwarded_share: None,
         iterations: Vec::new(),
     };
     let parts = world
@@ -149,6 +152,7 @@ pub fn run_strategy_traced(
     };
     testbed.seed_faults(derive_seed(seed, FAULT_STREAM));
     let clock_started = testbed.time_secs();
+    let steps_started = testbed.step_counts();
     let object_started = testbed.true_object_pose();
     let mut run = StrategyRun {
         world,
@@ -194,6 +198,7 @@ pub fn run_strategy_traced(
                 end: ended.unwrap_or(StrategyEnd::OutOfIterations),
                 quality: run.quality,
                 simulated_secs: run.testbed.time_secs() - clock_started,
+                fast_forwarded_share: fast_forwarded_share(&run.testbed, steps_started),
             });
         }
         if let Some(end) = ended {
@@ -204,7 +209,21 @@ pub fn run_strategy_traced(
     record.success = record.end == StrategyEnd::Grasped;
     record.quality = run.quality;
     record.simulated_secs = run.testbed.time_secs() - clock_started;
+    record.fast_forwarded_share = fast_forwarded_share(&run.testbed, steps_started);
     (record, run.tracer.map(StrategyTracer::finish), first)
+}
+
+/// The share of the steps since `started` that the testbed fast-forwarded,
+/// when its fast-forward is on.
+fn fast_forwarded_share(testbed: &Testbed, started: StepCounts) -> Option<Real> {
+    testbed.params().fast_forward.then(|| {
+        let now = testbed.step_counts();
+        StepCounts {
+            physics: now.physics - started.physics,
+            fast_forwarded: now.fast_forwarded - started.fast_forwarded,
+        }
+        .fast_forwarded_share()
+    })
 }
 
 impl StrategyRun<'_> {
