@@ -113,40 +113,20 @@ def run_trial(
     return TrialRecord(record, csv_text, Trace(trace_json) if trace_json is not None else None)
 
 
-def _trial_indices(trials: Union[None, str, Iterable[int]], count: int) -> Optional[list]:
-    """0-based indices of a 1-based selection (``"1,3,5-8"`` or numbers)."""
-    if trials is None:
-        return None
-    if isinstance(trials, str):
-        numbers = []
-        for item in trials.split(","):
-            item = item.strip()
-            first, sep, last = item.partition("-")
-            try:
-                numbers.extend(range(int(first), int(last) + 1) if sep else [int(item)])
-            except ValueError:
-                raise StudyError("trials=%r: %r is not a number or a range a-b" % (trials, item)) from None
-    else:
-        numbers = [int(n) for n in trials]
-    for n in numbers:
-        if not 1 <= n <= count:
-            raise StudyError("trials=: trial %d does not exist: the scenario has trials 1 to %d" % (n, count))
-    if len(set(numbers)) != len(numbers):
-        raise StudyError("trials=: a trial is listed twice")
-    return sorted(n - 1 for n in numbers)
+def _trial_list(trials: Union[None, str, Iterable[int]]) -> Optional[str]:
+    """A 1-based selection as the CLI's list text (``"1,3,5-8"``); the
+    library checks it."""
+    if trials is None or isinstance(trials, str):
+        return trials
+    return ",".join(str(int(n)) for n in trials)
 
 
-def _shard(shard: Union[None, str, Tuple[int, int]]) -> Optional[Tuple[int, int]]:
-    if shard is None:
-        return None
-    if isinstance(shard, str):
-        index, sep, count = shard.partition("/")
-        try:
-            return int(index), int(count)
-        except ValueError:
-            raise StudyError("shard=%r: expected 'I/N', e.g. '0/4'" % shard) from None
+def _shard_text(shard: Union[None, str, Tuple[int, int]]) -> Optional[str]:
+    """A shard as the CLI's ``"I/N"`` text; the library checks it."""
+    if shard is None or isinstance(shard, str):
+        return shard
     index, count = shard
-    return int(index), int(count)
+    return "%d/%d" % (int(index), int(count))
 
 
 def run_study(
@@ -179,9 +159,9 @@ def run_study(
     scenario = _with_strategies(scenario, strategies)
     report_json, csv_text, interrupted, write_error = _native.run_study(
         scenario,
-        _trial_indices(trials, scenario.trial_count),
+        _trial_list(trials),
         seed,
-        _shard(shard),
+        _shard_text(shard),
         os.fspath(out) if out is not None else None,
         bool(resume),
         os.fspath(trace_dir) if trace_dir is not None else None,

@@ -71,7 +71,33 @@ def _dataframe(csv_text: str):
     return pd.read_csv(io.StringIO(csv_text))
 
 
-class TrialRecord(Fields):
+class _Rows(Fields):
+    """A JSON record or report with its rows of the report's CSV (one per
+    trial and strategy: pandas' long format)."""
+
+    def __init__(self, json_text: str, csv_text: str):
+        super().__init__(json.loads(json_text))
+        self._json = json_text
+        self._csv = csv_text
+
+    def to_rows(self) -> List[Dict[str, str]]:
+        """The CSV rows, as dicts of strings (no pandas needed)."""
+        return _rows(self._csv)
+
+    def to_dataframe(self):
+        """The CSV rows as a pandas DataFrame."""
+        return _dataframe(self._csv)
+
+    def to_csv(self) -> str:
+        """The CSV the CLI writes, with the header."""
+        return self._csv
+
+    def to_json(self) -> str:
+        """The JSON the CLI writes."""
+        return self._json
+
+
+class TrialRecord(_Rows):
     """One trial's record: its setup and each strategy's iterations.
 
     ``trace`` is the trial's :class:`Trace` when it was run with
@@ -79,26 +105,8 @@ class TrialRecord(Fields):
     """
 
     def __init__(self, record_json: str, csv_text: str, trace: Optional["Trace"] = None):
-        super().__init__(json.loads(record_json))
-        self._json = record_json
-        self._csv = csv_text
+        super().__init__(record_json, csv_text)
         self.trace = trace
-
-    def to_rows(self) -> List[Dict[str, str]]:
-        """The trial's rows of the report's CSV, as dicts of strings."""
-        return _rows(self._csv)
-
-    def to_dataframe(self):
-        """The trial's rows of the report's CSV as a pandas DataFrame."""
-        return _dataframe(self._csv)
-
-    def to_csv(self) -> str:
-        """The trial's rows of the report's CSV, with the header."""
-        return self._csv
-
-    def to_json(self) -> str:
-        """The record as the CLI writes it."""
-        return self._json
 
     def without_timings(self) -> "TrialRecord":
         """The record with its wall-clock figures at zero: what two runs of
@@ -108,33 +116,15 @@ class TrialRecord(Fields):
         return TrialRecord(*_native.record_without_timings(self._json), trace=self.trace)
 
 
-class Report(Fields):
+class Report(_Rows):
     """A study's report: its header, summary (with the paired tests),
     timing and trials (as :class:`Fields`)."""
 
     def __init__(self, report_json: str, csv_text: str, write_error: Optional[str] = None):
-        super().__init__(json.loads(report_json))
-        self._json = report_json
-        self._csv = csv_text
+        super().__init__(report_json, csv_text)
         #: The first output file that could not be written, if any (the
         #: journal keeps the records).
         self.write_error = write_error
-
-    def to_rows(self) -> List[Dict[str, str]]:
-        """The report's CSV, one dict of strings per trial and strategy."""
-        return _rows(self._csv)
-
-    def to_dataframe(self):
-        """The report's CSV (one row per trial and strategy) as a DataFrame."""
-        return _dataframe(self._csv)
-
-    def to_json(self) -> str:
-        """The report as the CLI writes it (``--out``)."""
-        return self._json
-
-    def to_csv(self) -> str:
-        """The CSV the CLI writes beside the JSON."""
-        return self._csv
 
     def without_timings(self) -> "Report":
         """The report with every wall-clock figure at zero: what two runs of

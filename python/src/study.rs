@@ -76,8 +76,8 @@ impl StudyProgress for PythonProgress<'_> {
     fn finish(&self) {}
 }
 
-/// Runs the study: `trials` are 0-based indices (all when `None`), `shard`
-/// is `(index, count)`, and `progress` is called as `progress(done, total)`
+/// Runs the study: `trials` is a 1-based list such as `1,3,5-8` (all when
+/// `None`) and `shard` is `I/N`, both read as the CLI reads them, and `progress` is called as `progress(done, total)`
 /// after each strategy run.
 #[pyfunction]
 #[pyo3(signature = (scenario, trials = None, seed = None, shard = None, out = None, resume = false, trace_dir = None, progress = None))]
@@ -85,21 +85,34 @@ impl StudyProgress for PythonProgress<'_> {
 pub fn run_study(
     py: Python<'_>,
     scenario: &Scenario,
-    trials: Option<Vec<usize>>,
+    trials: Option<String>,
     seed: Option<u64>,
-    shard: Option<(usize, usize)>,
+    shard: Option<String>,
     out: Option<PathBuf>,
     resume: bool,
     trace_dir: Option<PathBuf>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<StudyTexts> {
     let shard = shard
-        .map(|(index, count)| study::parse_shard(&format!("{index}/{count}")))
+        .as_deref()
+        .map(study::parse_shard)
         .transpose()
         .map_err(|e| study_error(py, e.replace("--shard", "shard=")))?;
+    let count = scenario.scenario.trials.len();
+    let selection = trials
+        .as_deref()
+        .map(|list| {
+            study::parse_trial_list(list, count).map_err(|e| {
+                study_error(
+                    py,
+                    format!("trials={list:?}: {e} (scenario {})", scenario.label),
+                )
+            })
+        })
+        .transpose()?;
     let request = StudyRequest {
         label: scenario.label.clone(),
-        selection: trials,
+        selection,
         seed,
         shard,
         out,

@@ -230,23 +230,37 @@ fn percent_range(successes: usize, runs: usize) -> String {
     format!("{:.1}-{:.1}", 100.0 * ci.lo, 100.0 * ci.hi)
 }
 
+/// The runs of strategy `name_a` in A and `name_b` in B, paired over the
+/// trials where it ran in both.
+fn strategy_runs<'r>(
+    (name_a, name_b): &(String, String),
+    pairs: &[(&'r TrialRecord, &'r TrialRecord)],
+) -> Vec<(&'r StrategyRecord, &'r StrategyRecord)> {
+    pairs
+        .iter()
+        .filter_map(|(ta, tb)| Some((ta.strategy(name_a)?, tb.strategy(name_b)?)))
+        .collect()
+}
+
+/// How a compared pair is named: the strategy, or `A_NAME:B_NAME`.
+fn pair_label((name_a, name_b): &(String, String)) -> String {
+    if name_a == name_b {
+        name_a.clone()
+    } else {
+        format!("{name_a}:{name_b}")
+    }
+}
+
 /// One line: the strategy under A and B, paired over the trials where it
 /// ran in both.
 fn compare_strategy(
     out: &mut String,
-    (name_a, name_b): &(String, String),
+    names: &(String, String),
     pairs: &[(&TrialRecord, &TrialRecord)],
     seed: u64,
 ) {
-    let runs: Vec<(&StrategyRecord, &StrategyRecord)> = pairs
-        .iter()
-        .filter_map(|(ta, tb)| Some((ta.strategy(name_a)?, tb.strategy(name_b)?)))
-        .collect();
-    let name = if name_a == name_b {
-        name_a.clone()
-    } else {
-        format!("{name_a}:{name_b}")
-    };
+    let runs = strategy_runs(names, pairs);
+    let name = pair_label(names);
     let column = |second: bool| -> (Vec<bool>, Vec<f64>) {
         runs.iter()
             .map(|&(a, b)| {
@@ -301,14 +315,11 @@ fn compare_strategy(
 /// it ran in both: success by McNemar, iterations by TOST.
 fn equivalence_line(
     out: &mut String,
-    (name_a, name_b): &(String, String),
+    names: &(String, String),
     pairs: &[(&TrialRecord, &TrialRecord)],
     margin: f64,
 ) {
-    let runs: Vec<(&StrategyRecord, &StrategyRecord)> = pairs
-        .iter()
-        .filter_map(|(ta, tb)| Some((ta.strategy(name_a)?, tb.strategy(name_b)?)))
-        .collect();
+    let runs = strategy_runs(names, pairs);
     let only_a = runs.iter().filter(|(a, b)| a.success && !b.success).count();
     let only_b = runs.iter().filter(|(a, b)| !a.success && b.success).count();
     let mcnemar = mcnemar_exact(only_a as u64, only_b as u64);
@@ -316,11 +327,7 @@ fn equivalence_line(
         .iter()
         .map(|(a, b)| b.iteration_count() as f64 - a.iteration_count() as f64)
         .collect();
-    let name = if name_a == name_b {
-        name_a.clone()
-    } else {
-        format!("{name_a}:{name_b}")
-    };
+    let name = pair_label(names);
     match tost_paired(&differences, margin, EQUIVALENCE_ALPHA) {
         Ok(t) => {
             let equivalent = t.equivalent && mcnemar > EQUIVALENCE_ALPHA;
